@@ -1,0 +1,3 @@
+from oacplan.cli import main
+
+raise SystemExit(main())

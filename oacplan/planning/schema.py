@@ -1,0 +1,217 @@
+"""The lifted task: typed predicates, action schemas, objects, initial facts and goal.
+
+This is the hub of the planning package.  Both front ends produce it: the YAML of the
+object-action complexes (``oacplan.oac``) and the PDDL reader (``oacplan.planning.pddl``);
+grounding turns it into the compact STRIPS task the search runs on, and the PDDL writer
+prints it.  Nothing here knows about DMPs, YAML or PyBullet.
+
+Terms are strings: a variable starts with ``?``, anything else names an object or a
+constant.  Every element may carry a :class:`Mark` (where it was written) so that
+:func:`validate` can point at the file, line and column; marks take no part in equality.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from oacplan.errors import InputError
+
+ROOT_TYPE = "object"
+
+
+@dataclass(frozen=True)
+class Mark:
+    """Where an element was written: file and 1-based line and column."""
+
+    file: str | None = None
+    line: int | None = None
+    column: int | None = None
+
+    def error(self, message: str, field: str | None = None) -> InputError:
+        return InputError(message, file=self.file, line=self.line, column=self.column,
+                          field=field)
+
+
+NOWHERE = Mark()
+
+
+def is_variable(term: str) -> bool:
+    return term.startswith("?")
+
+
+@dataclass(frozen=True)
+class Atom:
+    """``(predicate arg ...)``; ground when no argument is a variable."""
+
+    predicate: str
+    args: tuple[str, ...] = ()
+    mark: Mark = field(default=NOWHERE, compare=False, hash=False, repr=False)
+
+    def __str__(self) -> str:
+        return "(" + " ".join((self.predicate, *self.args)) + ")"
+
+    def substitute(self, binding: dict[str, str]) -> Atom:
+        return Atom(self.predicate, tuple(binding.get(a, a) for a in self.args), self.mark)
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A typed variable of a predicate or an action schema, e.g. ``?obj - graspable``."""
+
+    name: str
+    type: str = ROOT_TYPE
+    mark: Mark = field(default=NOWHERE, compare=False, hash=False, repr=False)
+
+
+@dataclass(frozen=True)
+class Predicate:
+    name: str
+    parameters: tuple[Parameter, ...] = ()
+    mark: Mark = field(default=NOWHERE, compare=False, hash=False, repr=False)
+
+    @property
+    def arity(self) -> int:
+        return len(self.parameters)
+
+
+@dataclass(frozen=True)
+class ActionSchema:
+    """A STRIPS operator schema with negative pre-conditions and (in)equality.
+
+    Semantics of one ground action (stated once, used everywhere): it is applicable in a
+    state ``s`` when every ``precondition`` atom is in ``s``, no ``negative_precondition``
+    atom is, each ``equalities`` pair names the same object and each ``inequalities``
+    pair names different ones.  The successor is ``(s - delete) | add``: delete first,
+    then add, so an atom both deleted and added holds afterwards.
+    """
+
+    name: str
+    parameters: tuple[Parameter, ...] = ()
+    precondition: tuple[Atom, ...] = ()
+    negative_precondition: tuple[Atom, ...] = ()
+    equalities: tuple[tuple[str, str], ...] = ()
+    inequalities: tuple[tuple[str, str], ...] = ()
+    add: tuple[Atom, ...] = ()
+    delete: tuple[Atom, ...] = ()
+    cost: int = 1
+    mark: Mark = field(default=NOWHERE, compare=False, hash=False, repr=False)
+
+
+@dataclass
+class Domain:
+    """Types (child -> parent, the root ``object`` has parent ``None``), predicates,
+    constants (name -> type) and action schemas."""
+
+    name: str
+    types: dict[str, str | None] = field(default_factory=lambda: {ROOT_TYPE: None})
+    predicates: dict[str, Predicate] = field(default_factory=dict)
+    constants: dict[str, str] = field(default_factory=dict)
+    actions: list[ActionSchema] = field(default_factory=list)
+
+    def is_subtype(self, child: str, ancestor: str) -> bool:
+        seen = set()
+        while child is not None and child not in seen:
+            if child == ancestor:
+                return True
+            seen.add(child)
+            child = self.types.get(child)
+        return False
+
+
+@dataclass
+class Problem:
+    """Objects (name -> type), ground initial atoms and goal (positive and negative)."""
+
+    name: str
+    domain_name: str
+    objects: dict[str, str] = field(default_factory=dict)
+    init: set[Atom] = field(default_factory=set)
+    goal: list[Atom] = field(default_factory=list)
+    negative_goal: list[Atom] = field(default_factory=list)
+
+
+def validate(domain: Domain, problem: Problem | None = None) -> None:
+    """Raise :class:`InputError` at the first thing that does not fit together.
+
+    Checks: every type's parent is declared and the hierarchy has no cycle; predicate,
+    parameter, constant and object types are declared; every atom names a declared
+    predicate with the right arity; every variable of an action is one of its parameters;
+    every constant argument is a declared constant (or, in the problem, object) of a
+    fitting type; the goal is not empty.
+    """
+    for child, parent in domain.types.items():
+        if parent is not None and parent not in domain.types:
+            raise NOWHERE.error(f"type '{child}' has parent '{parent}', which is not declared",
+                                "types")
+        if not domain.is_subtype(child, ROOT_TYPE) and child != ROOT_TYPE:
+            raise NOWHERE.error(f"type '{child}' is in a cycle of parent types", "types")
+
+    def check_type(type_name: str, mark: Mark, what: str) -> None:
+        if type_name not in domain.types:
+            raise mark.error(f"type '{type_name}' is not declared "
+                             f"(declared: {', '.join(sorted(domain.types))})", what)
+
+    for predicate in domain.predicates.values():
+        for p in predicate.parameters:
+            check_type(p.type, p.mark or predicate.mark, f"predicate {predicate.name}")
+    for name, type_name in domain.constants.items():
+        check_type(type_name, NOWHERE, f"constant {name}")
+
+    def check_atom(atom: Atom, what: str, variables: dict[str, str] | None,
+                   objects: dict[str, str]) -> None:
+        predicate = domain.predicates.get(atom.predicate)
+        if predicate is None:
+            raise atom.mark.error(f"unknown predicate '{atom.predicate}' in {atom} "
+                                  f"(declared: {', '.join(sorted(domain.predicates))})", what)
+        if len(atom.args) != predicate.arity:
+            raise atom.mark.error(f"{atom} has {len(atom.args)} arguments, predicate "
+                                  f"'{predicate.name}' takes {predicate.arity}", what)
+        for arg, param in zip(atom.args, predicate.parameters):
+            if is_variable(arg):
+                if variables is None:
+                    raise atom.mark.error(f"{atom} has variable {arg} where an object was "
+                                          "expected", what)
+                if arg not in variables:
+                    raise atom.mark.error(f"{atom} uses {arg}, which is not a parameter "
+                                          f"(parameters: {', '.join(variables) or 'none'})",
+                                          what)
+                arg_type = variables[arg]
+            else:
+                if arg not in objects:
+                    raise atom.mark.error(f"{atom} names '{arg}', which is not a declared "
+                                          "object or constant", what)
+                arg_type = objects[arg]
+            if not (domain.is_subtype(arg_type, param.type) or
+                    (is_variable(arg) and domain.is_subtype(param.type, arg_type))):
+                raise atom.mark.error(f"{atom}: '{arg}' is a {arg_type}, predicate "
+                                      f"'{predicate.name}' expects a {param.type} there", what)
+
+    for action in domain.actions:
+        variables: dict[str, str] = {}
+        for p in action.parameters:
+            check_type(p.type, p.mark or action.mark, f"{action.name}.parameters")
+            if p.name in variables:
+                raise (p.mark or action.mark).error(f"parameter {p.name} is declared twice",
+                                                    f"{action.name}.parameters")
+            variables[p.name] = p.type
+        for part in ("precondition", "negative_precondition", "add", "delete"):
+            for atom in getattr(action, part):
+                check_atom(atom, f"{action.name}.{part}", variables, domain.constants)
+        for a, b in (*action.equalities, *action.inequalities):
+            for term in (a, b):
+                if term not in variables and term not in domain.constants:
+                    raise action.mark.error(f"(= {a} {b}) names '{term}', which is neither a "
+                                            "parameter nor a constant", action.name)
+
+    if problem is None:
+        return
+    objects = dict(domain.constants)
+    for name, type_name in problem.objects.items():
+        check_type(type_name, NOWHERE, f"objects.{name}")
+        objects[name] = type_name
+    for atom in problem.init:
+        check_atom(atom, "init", None, objects)
+    for atom in (*problem.goal, *problem.negative_goal):
+        check_atom(atom, "goal", None, objects)
+    if not problem.goal and not problem.negative_goal:
+        raise NOWHERE.error("the goal is empty: expected at least one goal fact", "goal")
