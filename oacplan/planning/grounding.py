@@ -1,0 +1,214 @@
+"""Grounding: the lifted :class:`~oacplan.planning.schema.Domain` and
+:class:`~oacplan.planning.schema.Problem` -> a compact STRIPS :class:`Task`.
+
+Instantiation is driven by the pre-conditions and by relaxed reachability at once.
+Starting from the initial facts ``R``, every action schema is joined against ``R``: its
+positive pre-condition atoms are matched one after the other (static atoms and atoms
+with bound arguments first), each match binding parameters, each binding checked
+against the parameter types and the (in)equalities as soon as its variables are bound.
+Only parameters that no positive pre-condition mentions are enumerated over all objects
+of their type.  The add effects of every binding found join ``R``; this repeats until
+``R`` no longer grows.  Negative pre-conditions are ignored while doing so, which can
+only make more facts reachable, so the fixpoint over-approximates every state
+reachable in the real task (the delete relaxation): a goal fact outside ``R`` can never
+be reached, and an operator not found can never be applied.
+
+What is left is compiled: facts true initially and deleted by no operator (among them
+every fact of a static predicate) are dropped from pre-conditions; an operator whose
+negative pre-condition is such a fact is dropped; a negative pre-condition on a fact
+outside ``R`` always holds and is dropped.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+
+from oacplan.planning.schema import ActionSchema, Atom, Domain, Problem, is_variable
+from oacplan.planning.task import Operator, Task, bits
+
+
+class _Index:
+    """Facts by predicate and by (predicate, position, object), for the joins."""
+
+    def __init__(self, atoms) -> None:
+        self.by_pred: dict[str, list[tuple[str, ...]]] = defaultdict(list)
+        self.by_arg: dict[tuple[str, int, str], list[tuple[str, ...]]] = defaultdict(list)
+        for atom in sorted(atoms, key=_atom_key):
+            self.by_pred[atom.predicate].append(atom.args)
+            for pos, arg in enumerate(atom.args):
+                self.by_arg[atom.predicate, pos, arg].append(atom.args)
+
+
+def _atom_key(atom: Atom) -> tuple:
+    return atom.predicate, atom.args
+
+
+def objects_by_type(domain: Domain, problem: Problem) -> dict[str, list[str]]:
+    """Every declared type -> the sorted objects and constants of it or a subtype."""
+    every = {**domain.constants, **problem.objects}
+    return {t: sorted(o for o, ot in every.items() if domain.is_subtype(ot, t))
+            for t in domain.types}
+
+
+def _bindings(schema: ActionSchema, index: _Index, fits: dict[str, set[str]],
+              objects_of: dict[str, list[str]]):
+    """Yield every parameter tuple whose positive pre-conditions are in the index."""
+    params = [p.name for p in schema.parameters]
+    ptype = {p.name: p.type for p in schema.parameters}
+    unequal, equal = schema.inequalities, schema.equalities
+
+    # Join order: greedily take the atom with the most arguments already bound, ties
+    # broken by the fewer candidate facts, so each match filters the next.
+    remaining = list(schema.precondition)
+    order: list[Atom] = []
+    bound: set[str] = set()
+    while remaining:
+        best = min(remaining, key=lambda a: (-sum(1 for x in a.args
+                                                    if not is_variable(x) or x in bound),
+                                              len(index.by_pred.get(a.predicate, ()))))
+        remaining.remove(best)
+        order.append(best)
+        bound.update(x for x in best.args if is_variable(x))
+    free = [p for p in params if p not in bound]
+
+    def value(binding: dict[str, str], term: str) -> str | None:
+        return binding.get(term) if is_variable(term) else term
+
+    def consistent(binding: dict[str, str]) -> bool:
+        for a, b in unequal:
+            va = value(binding, a)
+            if va is not None and va == value(binding, b):
+                return False
+        for a, b in equal:
+            va, vb = value(binding, a), value(binding, b)
+            if va is not None and vb is not None and va != vb:
+                return False
+        return True
+
+    def match(k: int, binding: dict[str, str]):
+        if k == len(order):
+            yield from enumerate_free(0, binding)
+            return
+        atom = order[k]
+        candidates = index.by_pred.get(atom.predicate, ())
+        for pos, arg in enumerate(atom.args):
+            known = value(binding, arg)
+            if known is not None:
+                bucket = index.by_arg.get((atom.predicate, pos, known), ())
+                if len(bucket) < len(candidates):
+                    candidates = bucket
+        for fact in candidates:
+            new = dict(binding)
+            ok = True
+            for arg, obj in zip(atom.args, fact):
+                if is_variable(arg):
+                    have = new.get(arg)
+                    if have is None:
+                        if obj not in fits[ptype[arg]]:
+                            ok = False
+                            break
+                        new[arg] = obj
+                    elif have != obj:
+                        ok = False
+                        break
+                elif arg != obj:
+                    ok = False
+                    break
+            if ok and consistent(new):
+                yield from match(k + 1, new)
+
+    def enumerate_free(k: int, binding: dict[str, str]):
+        if k == len(free):
+            yield tuple(binding[p] for p in params)
+            return
+        for obj in objects_of[ptype[free[k]]]:
+            new = dict(binding)
+            new[free[k]] = obj
+            if consistent(new):
+                yield from enumerate_free(k + 1, new)
+
+    yield from match(0, {})
+
+
+def relaxed_reachability(domain: Domain, problem: Problem):
+    """The delete-relaxed fixpoint: (reachable facts, {schema index: bindings})."""
+    objects_of = objects_by_type(domain, problem)
+    fits = {t: set(objs) for t, objs in objects_of.items()}
+    reached: set[Atom] = set(problem.init)
+    while True:
+        index = _Index(reached)
+        found: dict[int, list[tuple[str, ...]]] = {}
+        new: set[Atom] = set()
+        for k, schema in enumerate(domain.actions):
+            found[k] = list(_bindings(schema, index, fits, objects_of))
+            for args in found[k]:
+                binding = dict(zip((p.name for p in schema.parameters), args))
+                for atom in schema.add:
+                    ground = atom.substitute(binding)
+                    if ground not in reached:
+                        new.add(Atom(ground.predicate, ground.args))
+        if not new:
+            return reached, found
+        reached |= new
+
+
+def ground(domain: Domain, problem: Problem) -> Task:
+    """Ground and compile the task; see the module docstring.
+
+    Goal facts unreachable even in the delete relaxation are kept as facts no operator
+    adds (so the task stays exact: unsolvable) and listed in ``task.unreachable``, with
+    negative goal facts that are true initially and never deleted.
+    """
+    reached, found = relaxed_reachability(domain, problem)
+    init = {Atom(a.predicate, a.args) for a in problem.init}
+
+    candidates = []  # (schema, args, pre, neg, add, delete) as ground atoms
+    deleted: set[Atom] = set()
+    for k, schema in enumerate(domain.actions):
+        names = [p.name for p in schema.parameters]
+        for args in found[k]:
+            binding = dict(zip(names, args))
+            sub = [tuple(Atom(g.predicate, g.args) for g in (a.substitute(binding)
+                                                              for a in part))
+                   for part in (schema.precondition, schema.negative_precondition,
+                                schema.add, schema.delete)]
+            candidates.append((schema, args, *sub))
+            deleted.update(sub[3])
+    constant = {a for a in init if a not in deleted}
+
+    facts_needed: set[Atom] = set()
+    kept = []
+    for schema, args, pre, neg, add, delete in candidates:
+        if any(a in constant for a in neg):
+            continue
+        neg = tuple(a for a in neg if a in reached)
+        pre_fluent = tuple(a for a in pre if a not in constant)
+        delete = tuple(a for a in delete if a in reached)
+        kept.append((schema, args, pre, pre_fluent, neg, add, delete))
+        facts_needed.update(pre_fluent, neg, add, delete)
+
+    goal = [Atom(a.predicate, a.args) for a in problem.goal]
+    negative_goal = [Atom(a.predicate, a.args) for a in problem.negative_goal]
+    unreachable = [a for a in goal if a not in reached]
+    unreachable += [a for a in negative_goal if a in constant]
+    goal_fluent = [a for a in goal if a not in constant]
+    neg_goal_fluent = [a for a in negative_goal if a in reached]
+    facts_needed.update(goal_fluent, neg_goal_fluent)
+    facts_needed.update(a for a in init if a not in constant)
+
+    facts = sorted(facts_needed, key=_atom_key)
+    number = {a: i for i, a in enumerate(facts)}
+    operators = []
+    for schema, args, pre, pre_fluent, neg, add, delete in kept:
+        conditions = tuple(str(a) for a in pre) + tuple(f"(not {a})" for a in neg)
+        operators.append(Operator(
+            name="(" + " ".join((schema.name, *args)) + ")", schema=schema.name, args=args,
+            pre=tuple(sorted(number[a] for a in set(pre_fluent))),
+            neg=tuple(sorted(number[a] for a in set(neg))),
+            add=tuple(sorted(number[a] for a in set(add))),
+            delete=tuple(sorted(number[a] for a in set(delete))),
+            cost=schema.cost, conditions=conditions))
+    return Task(problem.name, facts, bits(number[a] for a in init if a in number),
+                tuple(number[a] for a in goal_fluent),
+                tuple(number[a] for a in neg_goal_fluent), operators,
+                unreachable=tuple(unreachable))

@@ -1,0 +1,15 @@
+"""Heuristics over the ground task: blind, hmax, hadd, hFF and LM-cut.
+
+Each is built once per task and then called with a state bitset; it returns the
+estimated cost to the goal, ``math.inf`` when the goal is unreachable even in the delete
+relaxation.  All ignore negative pre-conditions and negative goals, which only lowers
+the estimate (and so keeps hmax and LM-cut admissible).
+"""
+
+from oacplan.planning.heuristics.blind import BlindHeuristic
+from oacplan.planning.heuristics.lm_cut import LmCutHeuristic
+from oacplan.planning.heuristics.relaxation import (FFHeuristic, HAddHeuristic,
+                                                    HMaxHeuristic)
+
+__all__ = ["BlindHeuristic", "FFHeuristic", "HAddHeuristic", "HMaxHeuristic",
+           "LmCutHeuristic"]

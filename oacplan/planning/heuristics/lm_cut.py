@@ -1,0 +1,123 @@
+"""The LM-cut heuristic (Helmert & Domshlak 2009): admissible, dominates hmax.
+
+Add an artificial fact ``I`` (true in every state, the pre-condition of operators that
+have none) and ``G`` (added by a zero-cost goal operator whose pre-conditions are the
+goal facts).  Repeat, with operator costs ``c`` starting at their real costs:
+
+1. Compute hmax under ``c``.  If ``hmax(G) = inf`` return ``inf``; if it is 0, return
+   the sum of the cut costs found so far.
+2. Each operator's pre-condition choice ``pcf(o)`` is a pre-condition of maximal hmax.
+   The justification graph has an edge ``pcf(o) -> e`` for every add effect ``e``.
+3. The goal zone ``V*`` holds the facts that reach ``G`` over zero-cost edges; ``V0``
+   the facts reachable from the state without entering ``V*``.  The cut ``L`` are the
+   operators with ``pcf(o)`` in ``V0`` and an add effect in ``V*``: every relaxed plan
+   uses one of them, so ``L`` is a disjunctive action landmark.
+4. Add ``m = min_{o in L} c(o)`` to the estimate and subtract ``m`` from ``c`` on ``L``.
+
+The landmarks found are cost-disjoint under the cost partitioning, so the sum of the
+``m`` is a lower bound on the optimal relaxed (hence real) plan cost.  Ties in ``pcf``
+go to the pre-condition popped last by the Dijkstra search (deterministic).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+from oacplan.planning.task import Task, members
+
+INF = math.inf
+
+
+class LmCutHeuristic:
+    def __init__(self, task: Task) -> None:
+        n = len(task.facts)
+        self.init_fact, self.goal_fact = n, n + 1
+        self.n_facts = n + 2
+        self.pre = [op.pre or (self.init_fact,) for op in task.operators]
+        self.add = [op.add for op in task.operators]
+        self.cost = [op.cost for op in task.operators]
+        self.goal_op = len(self.pre)
+        self.pre.append(task.goal or (self.init_fact,))
+        self.add.append((self.goal_fact,))
+        self.cost.append(0)
+        self.users: list[list[int]] = [[] for _ in range(self.n_facts)]
+        self.achievers: list[list[int]] = [[] for _ in range(self.n_facts)]
+        for o, (pre, add) in enumerate(zip(self.pre, self.add)):
+            for f in pre:
+                self.users[f].append(o)
+            for f in add:
+                self.achievers[f].append(o)
+        self.n_pre = [len(p) for p in self.pre]
+
+    def _hmax(self, sources: list[int], cost: list[int]):
+        """hmax values of facts and operators, and each operator's pcf."""
+        fact_val = [INF] * self.n_facts
+        op_val = [INF] * len(self.pre)
+        pcf = [-1] * len(self.pre)
+        done = [False] * self.n_facts
+        unsat = self.n_pre[:]
+        heap = [(0, f) for f in sources]
+        for f in sources:
+            fact_val[f] = 0
+        add, users = self.add, self.users
+        pop, push = heapq.heappop, heapq.heappush
+        while heap:
+            v, f = pop(heap)
+            if done[f]:
+                continue
+            done[f] = True
+            if f == self.goal_fact:
+                break
+            for o in users[f]:
+                unsat[o] -= 1
+                if unsat[o] == 0:
+                    pcf[o] = f
+                    w = v + cost[o]
+                    op_val[o] = w
+                    for g in add[o]:
+                        if w < fact_val[g]:
+                            fact_val[g] = w
+                            push(heap, (w, g))
+        return fact_val, op_val, pcf
+
+    def __call__(self, state: int) -> float:
+        sources = members(state) + [self.init_fact]
+        cost = self.cost[:]
+        total = 0
+        while True:
+            fact_val, op_val, pcf = self._hmax(sources, cost)
+            if fact_val[self.goal_fact] == INF:
+                return INF
+            if fact_val[self.goal_fact] == 0:
+                return total
+            # Goal zone: backwards from G over zero-cost justification edges.
+            zone = {self.goal_fact}
+            stack = [self.goal_fact]
+            while stack:
+                f = stack.pop()
+                for o in self.achievers[f]:
+                    if cost[o] == 0 and op_val[o] < INF and pcf[o] not in zone:
+                        zone.add(pcf[o])
+                        stack.append(pcf[o])
+            # Forwards from the state without entering the zone; collect the cut.
+            by_pcf: dict[int, list[int]] = {}
+            for o, p in enumerate(pcf):
+                if p >= 0:
+                    by_pcf.setdefault(p, []).append(o)
+            reached = set(sources)
+            stack = list(sources)
+            cut = set()
+            while stack:
+                f = stack.pop()
+                for o in by_pcf.get(f, ()):
+                    for e in self.add[o]:
+                        if e in zone:
+                            cut.add(o)
+                        elif e not in reached:
+                            reached.add(e)
+                            stack.append(e)
+            m = min(cost[o] for o in cut)
+            total += m
+            for o in cut:
+                cost[o] -= m

@@ -1,0 +1,143 @@
+"""Delete-relaxation heuristics: hmax, hadd and hFF.
+
+In the delete relaxation a fact once reached stays true.  With ``c(o)`` the operator
+cost and ``s`` the state, the fact costs are the least fixpoint of::
+
+    h(f) = 0                                        if f in s
+    h(f) = min over o adding f of  c(o) + (+)_{p in pre(o)} h(p)   otherwise
+
+where ``(+)`` is ``max`` for hmax (Bonet & Geffner 2001; admissible) and ``sum`` for
+hadd (not admissible, better informed).  The estimate of a state is ``(+)`` over the
+goal facts.  hFF (Hoffmann & Nebel 2001) extracts a relaxed plan by following, from the
+goal facts backwards, the operator that gave each fact its hadd cost (its best
+supporter), and sums the costs of the distinct operators in it; the operators of that
+relaxed plan applicable in ``s`` are its *preferred operators*.
+
+The fixpoint is computed by a generalised Dijkstra search over facts: an operator fires
+when the last of its pre-conditions is popped, and the search stops once every goal fact
+has been popped.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+from oacplan.planning.task import Task, members
+
+INF = math.inf
+
+
+class _Relaxed:
+    """The task's operators as flat lists, shared by the three heuristics."""
+
+    def __init__(self, task: Task) -> None:
+        ops = task.operators
+        self.n_facts = len(task.facts)
+        self.pre = [op.pre for op in ops]
+        self.add = [op.add for op in ops]
+        self.cost = [op.cost for op in ops]
+        self.n_pre = [len(op.pre) for op in ops]
+        self.users: list[list[int]] = [[] for _ in task.facts]
+        for i, op in enumerate(ops):
+            for f in op.pre:
+                self.users[f].append(i)
+        self.no_pre = [i for i, op in enumerate(ops) if not op.pre]
+        self.goal = task.goal
+        self.goal_mask = task.goal_mask
+
+    def explore(self, state: int, use_max: bool):
+        """Fact costs and best supporters (None for facts in ``state``/unreached)."""
+        n = self.n_facts
+        cost = [INF] * n
+        supporter: list[int | None] = [None] * n
+        done = [False] * n
+        unsat = self.n_pre[:]
+        acc = self.cost[:]  # c(o) + (+) over the pre-conditions popped so far
+        add, users = self.add, self.users
+        heap = []
+        for f in members(state):
+            cost[f] = 0
+            heap.append((0, f))
+        for o in self.no_pre:
+            v = acc[o]
+            for g in add[o]:
+                if v < cost[g]:
+                    cost[g], supporter[g] = v, o
+                    heap.append((v, g))
+        heapq.heapify(heap)
+        left = len(self.goal) - bin(state & self.goal_mask).count("1")
+        goal_bits = self.goal_mask
+        pop, push = heapq.heappop, heapq.heappush
+        while heap and left:
+            c, f = pop(heap)
+            if done[f]:
+                continue
+            done[f] = True
+            if goal_bits >> f & 1 and c > 0:
+                left -= 1
+            for o in users[f]:
+                if use_max:
+                    # Popped in non-decreasing order: the last pre-condition is the max.
+                    v = self.cost[o] + c
+                else:
+                    v = acc[o] + c
+                    acc[o] = v
+                unsat[o] -= 1
+                if unsat[o] == 0:
+                    for g in add[o]:
+                        if v < cost[g]:
+                            cost[g], supporter[g] = v, o
+                            push(heap, (v, g))
+        return cost, supporter
+
+
+class HMaxHeuristic:
+    def __init__(self, task: Task) -> None:
+        self.relaxed = _Relaxed(task)
+
+    def __call__(self, state: int) -> float:
+        cost, _ = self.relaxed.explore(state, True)
+        return max((cost[g] for g in self.relaxed.goal), default=0)
+
+
+class HAddHeuristic:
+    def __init__(self, task: Task) -> None:
+        self.relaxed = _Relaxed(task)
+
+    def __call__(self, state: int) -> float:
+        cost, _ = self.relaxed.explore(state, False)
+        return sum(cost[g] for g in self.relaxed.goal)
+
+
+class FFHeuristic:
+    """hFF with preferred operators (see the module docstring)."""
+
+    def __init__(self, task: Task) -> None:
+        self.relaxed = _Relaxed(task)
+
+    def __call__(self, state: int) -> float:
+        return self.evaluate(state)[0]
+
+    def evaluate(self, state: int) -> tuple[float, list[int]]:
+        """``(h, relaxed plan)``: the relaxed plan's operators, in discovery order."""
+        relaxed = self.relaxed
+        cost, supporter = relaxed.explore(state, False)
+        plan: list[int] = []
+        in_plan = set()
+        stack = [g for g in relaxed.goal if not state >> g & 1]
+        seen = set(stack)
+        while stack:
+            f = stack.pop()
+            o = supporter[f]
+            if o is None:
+                return INF, []
+            if o in in_plan:
+                continue
+            in_plan.add(o)
+            plan.append(o)
+            for p in relaxed.pre[o]:
+                if p not in seen and not state >> p & 1:
+                    seen.add(p)
+                    stack.append(p)
+        return sum(relaxed.cost[o] for o in plan), plan

@@ -1,0 +1,84 @@
+"""Write a :class:`Domain` and :class:`Problem` as PDDL (domain.pddl, problem.pddl).
+
+The output is the fragment the reader accepts, so ``read(write(task))`` gives the same
+task back (tested); requirements are declared as far as the task uses them.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from oacplan.planning.schema import ROOT_TYPE, ActionSchema, Domain, Parameter, Problem
+
+
+def _typed(items: list[tuple[str, str]]) -> str:
+    return " ".join(f"{name} - {type_name}" for name, type_name in items)
+
+
+def _params(params: tuple[Parameter, ...]) -> str:
+    return _typed([(p.name, p.type) for p in params])
+
+
+def _conjunction(parts: list[str]) -> str:
+    if len(parts) == 1:
+        return parts[0]
+    return "(and " + " ".join(parts) + ")" if parts else "(and)"
+
+
+def _action(action: ActionSchema) -> str:
+    pre = [str(a) for a in action.precondition]
+    pre += [f"(not {a})" for a in action.negative_precondition]
+    pre += [f"(= {a} {b})" for a, b in action.equalities]
+    pre += [f"(not (= {a} {b}))" for a, b in action.inequalities]
+    effect = [str(a) for a in action.add] + [f"(not {a})" for a in action.delete]
+    return (f"  (:action {action.name}\n"
+            f"    :parameters ({_params(action.parameters)})\n"
+            f"    :precondition {_conjunction(pre)}\n"
+            f"    :effect {_conjunction(effect)})\n")
+
+
+def domain_text(domain: Domain) -> str:
+    requirements = [":strips", ":typing"]
+    if any(a.negative_precondition for a in domain.actions):
+        requirements.append(":negative-preconditions")
+    if any(a.equalities or a.inequalities for a in domain.actions):
+        requirements.append(":equality")
+    types = [(t, p) for t, p in domain.types.items() if t != ROOT_TYPE]
+    out = [f"(define (domain {domain.name})\n",
+           f"  (:requirements {' '.join(requirements)})\n"]
+    if types:
+        out.append(f"  (:types {_typed(types)})\n")
+    if domain.constants:
+        out.append(f"  (:constants {_typed(list(domain.constants.items()))})\n")
+    out.append("  (:predicates\n")
+    out.extend(f"    ({' '.join((p.name, _params(p.parameters))).strip()})\n"
+               for p in domain.predicates.values())
+    out.append("  )\n")
+    out.extend(_action(a) for a in domain.actions)
+    out.append(")\n")
+    return "".join(out)
+
+
+def problem_text(problem: Problem) -> str:
+    init = sorted(problem.init, key=lambda a: (a.predicate, a.args))
+    goal = [str(a) for a in problem.goal] + [f"(not {a})" for a in problem.negative_goal]
+    out = [f"(define (problem {problem.name})\n",
+           f"  (:domain {problem.domain_name})\n",
+           f"  (:objects {_typed(list(problem.objects.items()))})\n",
+           "  (:init\n"]
+    out.extend(f"    {a}\n" for a in init)
+    out.append("  )\n")
+    out.append(f"  (:goal {_conjunction(goal)})\n")
+    out.append(")\n")
+    return "".join(out)
+
+
+def write(domain: Domain, problem: Problem, directory) -> tuple[Path, Path]:
+    """Write ``domain.pddl`` and ``problem.pddl`` into ``directory`` (created)."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    domain_path, problem_path = directory / "domain.pddl", directory / "problem.pddl"
+    domain_text_, problem_text_ = domain_text(domain), problem_text(problem)
+    domain_path.write_text(domain_text_)
+    problem_path.write_text(problem_text_)
+    return domain_path, problem_path

@@ -1,0 +1,111 @@
+"""Greedy best-first search with hFF: eager, or lazy with preferred operators.
+
+Eager (pyperplan's): every generated state is evaluated and queued by its own ``h``.
+
+Lazy, or deferred evaluation (Richter & Helmert 2009, Fast Downward's ``lazy_greedy``):
+a successor is queued by its *parent's* ``h`` and evaluated only when it is taken from
+the queue, so the many successors never taken cost nothing.  Successors reached by a
+preferred operator (one of the relaxed plan's operators applicable in the state, Hoffmann
+& Nebel 2001 "helpful actions") go into a second queue as well; the two queues take turns,
+and each time ``h`` improves the preferred queue gets 1000 extra turns (FD's boost).
+Ties go first in first out.  Neither variant is optimal; the plan is what it finds first.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+from oacplan.planning.heuristics import FFHeuristic
+from oacplan.planning.search.result import (LIMIT, SOLVED, Limits, SearchResult, exhausted,
+                                            trace)
+from oacplan.planning.task import Task
+
+BOOST = 1000
+
+
+def greedy_best_first(task: Task, heuristic: FFHeuristic, limits: Limits | None = None,
+                      lazy: bool = True) -> SearchResult:
+    if lazy:
+        return _lazy(task, heuristic, limits or Limits())
+    return _eager(task, heuristic, limits or Limits())
+
+
+def _eager(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
+    ops = task.operators
+    h_root = heuristic(task.init)
+    if h_root == math.inf:
+        return exhausted(0)
+    parent: dict = {task.init: None}
+    heap = [(h_root, 0, task.init)]
+    counter = expanded = generated = 0
+    evaluated = 1
+    while heap:
+        _, _, state = heapq.heappop(heap)
+        expanded += 1
+        if task.is_goal(state):
+            return SearchResult(SOLVED, trace(parent, state), expanded, generated, evaluated)
+        why = limits.hit(expanded)
+        if why:
+            return SearchResult(LIMIT, expanded=expanded, generated=generated,
+                                evaluated=evaluated, message=why)
+        for o in task.applicable(state):
+            succ = ops[o].apply(state)
+            generated += 1
+            if succ in parent:
+                continue
+            h = heuristic(succ)
+            evaluated += 1
+            parent[succ] = (state, o)
+            if h < math.inf:
+                counter += 1
+                heapq.heappush(heap, (h, counter, succ))
+    return exhausted(expanded)
+
+
+def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
+    ops = task.operators
+    parent: dict = {}
+    queues: tuple[list, list] = ([], [])  # (all successors, preferred successors)
+    turns = [0, 0]  # the queue with fewer turns taken goes next
+    best_h = math.inf
+    counter = expanded = generated = evaluated = 0
+    pending = (None, None)  # (parent state, operator) of the next state to evaluate
+    pop, push = heapq.heappop, heapq.heappush
+    while True:
+        parent_state, o = pending
+        state = task.init if o is None else ops[o].apply(parent_state)
+        if state not in parent:
+            parent[state] = None if o is None else (parent_state, o)
+            h, relaxed_plan = heuristic.evaluate(state)
+            evaluated += 1
+            if h < math.inf:
+                expanded += 1
+                if task.is_goal(state):
+                    return SearchResult(SOLVED, trace(parent, state), expanded, generated,
+                                        evaluated)
+                why = limits.hit(expanded)
+                if why:
+                    return SearchResult(LIMIT, expanded=expanded, generated=generated,
+                                        evaluated=evaluated, message=why)
+                if h < best_h:
+                    best_h = h
+                    turns[1] -= BOOST
+                preferred = set(relaxed_plan)
+                for succ_op in task.applicable(state):
+                    generated += 1
+                    counter += 1
+                    entry = (h, counter, state, succ_op)
+                    push(queues[0], entry)
+                    if succ_op in preferred:
+                        push(queues[1], entry)
+        while True:
+            choices = [k for k in (1, 0) if queues[k]]
+            if not choices:
+                return exhausted(expanded)
+            k = min(choices, key=turns.__getitem__)
+            turns[k] += 1
+            _, _, parent_state, o = pop(queues[k])
+            if ops[o].apply(parent_state) not in parent:
+                pending = (parent_state, o)
+                break

@@ -1,0 +1,148 @@
+"""The ground STRIPS task the search runs on: facts are integers, states are bitsets.
+
+A state is a Python ``int`` whose bit ``i`` is set when fact ``i`` holds.  Python ints
+are arbitrary-precision, immutable and hashable, and the set operations of STRIPS are
+single machine-word loops in C (``&``, ``|``, ``~``), which makes them several times
+faster than ``frozenset`` states here (see ``benchmarks/planner_speed.py``).
+
+Semantics of one operator ``o`` in state ``s`` (that of
+:class:`oacplan.planning.schema.ActionSchema`, delete first, then add)::
+
+    applicable(o, s)  <=>  pre(o) <= s  and  neg(o) & s == {}
+    succ(o, s)        =    (s - del(o)) | add(o)
+
+so a fact that an operator both deletes and adds holds afterwards.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from oacplan.planning.schema import Atom
+
+
+def bits(facts) -> int:
+    """The bitset of an iterable of fact indices."""
+    mask = 0
+    for fact in facts:
+        mask |= 1 << fact
+    return mask
+
+
+def members(state: int) -> list[int]:
+    """The fact indices set in a bitset, ascending."""
+    out = []
+    while state:
+        low = state & -state
+        out.append(low.bit_length() - 1)
+        state ^= low
+    return out
+
+
+@dataclass
+class Operator:
+    """A ground action.
+
+    ``pre``/``neg``/``add``/``delete`` are fact indices of the fluent facts only (static
+    facts were compiled away by grounding); ``conditions`` keeps every ground
+    pre-condition, static ones included, for explaining a plan.
+    """
+
+    name: str
+    schema: str
+    args: tuple[str, ...]
+    pre: tuple[int, ...]
+    neg: tuple[int, ...]
+    add: tuple[int, ...]
+    delete: tuple[int, ...]
+    cost: int = 1
+    conditions: tuple[str, ...] = ()
+    pre_mask: int = field(init=False, repr=False)
+    neg_mask: int = field(init=False, repr=False)
+    add_mask: int = field(init=False, repr=False)
+    del_mask: int = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self.pre_mask = bits(self.pre)
+        self.neg_mask = bits(self.neg)
+        self.add_mask = bits(self.add)
+        self.del_mask = bits(self.delete)
+
+    def applicable(self, state: int) -> bool:
+        return state & self.pre_mask == self.pre_mask and not state & self.neg_mask
+
+    def apply(self, state: int) -> int:
+        return (state & ~self.del_mask) | self.add_mask
+
+
+class Task:
+    """Facts, initial state, goal and operators of a ground STRIPS task.
+
+    Parameters
+    ----------
+    name : str
+    facts : list of Atom
+        Fact ``i`` is ``facts[i]``.
+    init : int
+        Bitset of the initial state.
+    goal, negative_goal : tuple of int
+        Facts that must hold / must not hold in a goal state.
+    operators : list of Operator
+        In a deterministic order; search generates successors in this order.
+    unreachable : tuple of Atom
+        Goal facts that no state reachable even in the delete relaxation has (and
+        negative goal facts that hold forever); non-empty means unsolvable.
+    """
+
+    def __init__(self, name: str, facts: list[Atom], init: int, goal: tuple[int, ...],
+                 negative_goal: tuple[int, ...], operators: list[Operator],
+                 unreachable: tuple[Atom, ...] = ()):
+        self.name = name
+        self.facts = facts
+        self.fact_index = {atom: i for i, atom in enumerate(facts)}
+        self.init = init
+        self.goal = goal
+        self.negative_goal = negative_goal
+        self.goal_mask = bits(goal)
+        self.neg_goal_mask = bits(negative_goal)
+        self.operators = operators
+        self.unreachable = unreachable
+        self._build_successor_index()
+
+    def _build_successor_index(self) -> None:
+        # Each operator is filed under one of its pre-condition facts, the one shared
+        # by the fewest operators, so a state only looks at operators whose trigger
+        # fact holds instead of testing all of them.
+        uses = [0] * len(self.facts)
+        for op in self.operators:
+            for f in op.pre:
+                uses[f] += 1
+        self._always: list[int] = []
+        self._by_trigger: list[list[int]] = [[] for _ in self.facts]
+        for i, op in enumerate(self.operators):
+            if op.pre:
+                self._by_trigger[min(op.pre, key=uses.__getitem__)].append(i)
+            else:
+                self._always.append(i)
+
+    def is_goal(self, state: int) -> bool:
+        return state & self.goal_mask == self.goal_mask and not state & self.neg_goal_mask
+
+    def applicable(self, state: int) -> list[int]:
+        """Indices of the operators applicable in ``state``, ascending."""
+        ops = self.operators
+        out = [i for i in self._always if ops[i].applicable(state)]
+        by_trigger = self._by_trigger
+        s = state
+        while s:
+            low = s & -s
+            s ^= low
+            for i in by_trigger[low.bit_length() - 1]:
+                op = ops[i]
+                if state & op.pre_mask == op.pre_mask and not state & op.neg_mask:
+                    out.append(i)
+        out.sort()
+        return out
+
+    def state_atoms(self, state: int) -> list[Atom]:
+        return [self.facts[i] for i in members(state)]
