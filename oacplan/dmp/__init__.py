@@ -1,0 +1,19 @@
+"""Dynamic movement primitives: learning, integration, coupling (arrays in, arrays out).
+
+The papers' equations are cited by number: Ude, Gams, Asfour, "Generalization of example
+movements with dynamic systems"; Pastor, Hoffmann, Asfour, Schaal, ICRA 2009.
+"""
+
+from ._coupling import CouplingTerm, ObstacleAvoidance
+from ._dmp import DMP
+from ._state import DMPState
+from ._trajectory import CartesianTrajectory, Trajectory
+
+__all__ = [
+    "CartesianTrajectory",
+    "CouplingTerm",
+    "DMP",
+    "DMPState",
+    "ObstacleAvoidance",
+    "Trajectory",
+]

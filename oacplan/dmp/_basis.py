@@ -1,0 +1,61 @@
+r"""The forcing term's basis: normalized Gaussians in phase (Ude eq. 5, Pastor eq. 3).
+
+.. math::
+
+    f(x) = \frac{\sum_i w_i \Psi_i(x)}{\sum_i \Psi_i(x)}\, x, \qquad
+    \Psi_i(x) = \exp(-h_i (x - c_i)^2).
+
+Centres are spaced evenly in *time* over the demonstration, i.e.
+:math:`c_i = \exp(-\alpha_x\, i / (N - 1))`, so every part of the movement gets the same
+number of basis functions although the phase decays exponentially.  Widths are chosen so
+that neighbouring Gaussians overlap at ``OVERLAP``:
+:math:`h_i = -\ln(\text{OVERLAP}) / (c_{i+1} - c_i)^2` (the last one takes its
+neighbour's width).
+
+The rows of the basis matrix :math:`\Phi_{ji} = \Psi_i(x_j) x_j / \sum_k \Psi_k(x_j)` are
+the rows of Ude's :math:`\mathbf{X}` (eq. 10), so :math:`f = \Phi w`.  These functions are
+what locally weighted regression over many examples (Ude eq. 11) is built from.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+#: Value of a Gaussian at its neighbour's centre.
+OVERLAP = 0.5
+
+
+def basis_centres(n_basis: int, alpha_x: float) -> np.ndarray:
+    """Centres :math:`c_i` (N,), evenly spaced in time from phase 1 to :math:`x(\\tau)`."""
+    if int(n_basis) != n_basis or n_basis < 2:
+        raise ValueError(f"n_basis: expected an integer >= 2, got {n_basis}")
+    return np.exp(-alpha_x * np.linspace(0.0, 1.0, int(n_basis)))
+
+
+def basis_widths(centres: np.ndarray) -> np.ndarray:
+    """Widths :math:`h_i` (N,) so that neighbours overlap at :data:`OVERLAP`."""
+    widths = np.empty_like(centres)
+    widths[:-1] = -math.log(OVERLAP) / np.diff(centres) ** 2
+    widths[-1] = widths[-2]
+    return widths
+
+
+def basis_matrix(x: np.ndarray, centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
+    r"""Basis matrix :math:`\Phi` (T, N) at phases ``x`` (T,) (Ude eq. 5 and 10).
+
+    The Gaussians are normalized by subtracting the largest exponent before ``exp``,
+    which leaves the ratio unchanged and keeps it finite far outside the centres.
+    """
+    x = np.asarray(x, dtype=float).reshape(-1, 1)
+    exponent = -widths * (x - centres) ** 2
+    exponent -= exponent.max(axis=1, keepdims=True)
+    psi = np.exp(exponent)
+    return psi * (x / psi.sum(axis=1, keepdims=True))
+
+
+def forcing(x: np.ndarray, weights: np.ndarray, centres: np.ndarray,
+            widths: np.ndarray) -> np.ndarray:
+    """Forcing term :math:`f(x) = \\Phi(x) w` (T, D) for weights (N, D)."""
+    return basis_matrix(x, centres, widths) @ weights

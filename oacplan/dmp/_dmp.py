@@ -1,0 +1,260 @@
+"""The joint-space DMP: D transformation systems sharing one phase."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ._basis import basis_centres, basis_matrix, basis_widths
+from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
+from ._coupling import CouplingTerm, coupling_acceleration
+from ._demonstration import demonstration_terms
+from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, FORMULATIONS,
+                           critical_damping, drive)
+from ._integrators import DEFAULT_INTEGRATOR, END, INTEGRATORS, advance
+from ._io import load, save
+from ._learning import solve_weights
+from ._open_loop import linear_rollout, spring_derivative
+from ._state import DMPState
+from ._trajectory import Trajectory
+from ._validation import as_vector, choice, positive
+
+#: Default gain :math:`\alpha_e` of phase stopping (1/m^2): 1 cm of tracking error slows
+#: the phase by 10 %, 10 cm ten-fold.
+DEFAULT_PHASE_STOP_GAIN = 1.0e3
+
+
+def sample_times(dt: float, duration: float) -> np.ndarray:
+    """Samples 0, dt, 2 dt, ... up to ``duration`` (inclusive within rounding)."""
+    return np.arange(int(math.floor(duration / dt + 1e-9)) + 1) * dt
+
+
+class DMP:
+    r"""A discrete dynamic movement primitive with D DOFs (Ude eq. 5-8, Pastor eq. 1-9).
+
+    Usually made by :meth:`learn`.  The transformation system (see
+    :mod:`oacplan.dmp._formulation`) is
+
+    .. math::
+
+        \tau^2 \ddot{y} = K (g - y) - D \tau \dot{y} + s(x) + p, \qquad
+        \tau \dot{x} = -\alpha_x x,
+
+    and a changed goal is approached through the goal filter
+    :math:`\tau \dot{g} = \alpha_g (g_\mathrm{new} - g)` (Ijspeert et al.), so the
+    acceleration does not jump.
+
+    Parameters
+    ----------
+    weights : array (N, D)
+        Forcing weights per basis function and DOF.
+    start, goal : array (D,)
+        The demonstration's start and goal (defaults of :meth:`rollout`).
+    tau : float
+        The demonstration's duration (default temporal scaling).
+    formulation : {"pastor", "ude", "schaal"}
+    stiffness : float
+        K (Ude's :math:`\alpha_z \beta_z`), default 156.25.
+    damping : float, optional
+        D (Ude's :math:`\alpha_z`); default :math:`2\sqrt{K}` (critical damping).
+    alpha_x : float
+        Canonical-system rate; default :math:`\ln 100`, so :math:`x(\tau) = 0.01`.
+    alpha_g : float, optional
+        Goal-filter rate; default :math:`D / 2`.
+    """
+
+    def __init__(self, weights: ArrayLike, start: ArrayLike, goal: ArrayLike, tau: float, *,
+                 formulation: str = DEFAULT_FORMULATION, stiffness: float = DEFAULT_STIFFNESS,
+                 damping: float | None = None, alpha_x: float = DEFAULT_ALPHA_X,
+                 alpha_g: float | None = None):
+        weights = np.array(weights, dtype=float)
+        if weights.ndim != 2 or weights.shape[0] < 2 or not np.all(np.isfinite(weights)):
+            raise ValueError(f"weights: expected a finite array (N >= 2, D), got shape "
+                             f"{weights.shape}")
+        self.weights = weights
+        self.start = as_vector(start, self.n_dims, "start")
+        self.goal = as_vector(goal, self.n_dims, "goal")
+        self.tau = positive(tau, "tau")
+        self.formulation = choice(formulation, FORMULATIONS, "formulation")
+        self.stiffness = positive(stiffness, "stiffness")
+        self.damping = positive(critical_damping(self.stiffness) if damping is None
+                                else damping, "damping")
+        self.alpha_x = positive(alpha_x, "alpha_x")
+        self.alpha_g = positive(0.5 * self.damping if alpha_g is None else alpha_g, "alpha_g")
+        self.centres = basis_centres(self.n_basis, self.alpha_x)
+        self.widths = basis_widths(self.centres)
+
+    @property
+    def n_dims(self) -> int:
+        """Number of DOFs D."""
+        return self.weights.shape[1]
+
+    @property
+    def n_basis(self) -> int:
+        """Number of basis functions N."""
+        return self.weights.shape[0]
+
+    @classmethod
+    def learn(cls, t: ArrayLike, y: ArrayLike, n_basis: int = 50,
+              formulation: str = DEFAULT_FORMULATION, yd: ArrayLike | None = None,
+              ydd: ArrayLike | None = None, *, stiffness: float = DEFAULT_STIFFNESS,
+              damping: float | None = None, alpha_x: float = DEFAULT_ALPHA_X,
+              alpha_g: float | None = None) -> DMP:
+        """Learn from one demonstration by least squares (Ude eq. 9-10, Pastor eq. 8).
+
+        Parameters
+        ----------
+        t : array (T,)
+            Strictly increasing times (any spacing); ``tau = t[-1] - t[0]``.
+        y : array (T, D) or (T,)
+            Positions; start and goal are the first and last sample.
+        yd, ydd : array (T, D), optional
+            Velocities and accelerations; computed from ``y`` when not given
+            (second-order differences, non-uniform spacing allowed).
+        """
+        choice(formulation, FORMULATIONS, "formulation")
+        stiffness = positive(stiffness, "stiffness")
+        damping = critical_damping(stiffness) if damping is None else positive(damping,
+                                                                                "damping")
+        terms = demonstration_terms(t, y, yd, ydd, n_basis=n_basis, formulation=formulation,
+                                    stiffness=stiffness, damping=damping,
+                                    alpha_x=positive(alpha_x, "alpha_x"))
+        return cls(solve_weights(terms.gram, terms.moment), terms.start, terms.goal,
+                   terms.tau, formulation=formulation, stiffness=stiffness, damping=damping,
+                   alpha_x=alpha_x, alpha_g=alpha_g)
+
+    def forcing(self, x: ArrayLike) -> np.ndarray:
+        """Forcing term f(x) (T, D) at phases ``x`` (T,) (Ude eq. 5)."""
+        return basis_matrix(x, self.centres, self.widths) @ self.weights
+
+    def _drive(self, x: np.ndarray, goal: np.ndarray, start: np.ndarray, tau: float,
+               f: np.ndarray | None = None) -> np.ndarray:
+        """Drive :math:`b = (K g + s(x)) / \\tau^2` (T, D) at phases ``x`` (T, 1)."""
+        f = self.forcing(x[:, 0]) if f is None else f
+        return (self.stiffness * goal + drive(self.formulation, f, goal - start, x,
+                                              self.stiffness)) / tau ** 2
+
+    def initial_state(self, start: ArrayLike | None = None, goal: ArrayLike | None = None,
+                      tau: float | None = None,
+                      start_velocity: ArrayLike | None = None) -> DMPState:
+        """The state at t = 0: phase 1, at ``start`` with ``start_velocity`` (default 0)."""
+        start = self.start.copy() if start is None else as_vector(start, self.n_dims, "start")
+        goal = self.goal.copy() if goal is None else as_vector(goal, self.n_dims, "goal")
+        tau = self.tau if tau is None else positive(tau, "tau")
+        yd = (np.zeros(self.n_dims) if start_velocity is None
+              else as_vector(start_velocity, self.n_dims, "start_velocity"))
+        ydd = self._acceleration(np.ones((1, 1)), goal, start, tau, start, yd)
+        return DMPState(0.0, 1.0, start, yd, ydd, start, goal, goal.copy(), tau)
+
+    def _acceleration(self, x: np.ndarray, goal: np.ndarray, start: np.ndarray, tau: float,
+                      y: np.ndarray, yd: np.ndarray, f: np.ndarray | None = None) -> np.ndarray:
+        spring = self._drive(x, goal, start, tau, f)[0]
+        return spring - (self.stiffness / tau ** 2) * y - (self.damping / tau) * yd
+
+    def step(self, state: DMPState, dt: float, *, goal: ArrayLike | None = None,
+             coupling: Sequence[CouplingTerm] | ArrayLike | None = None,
+             integrator: str = DEFAULT_INTEGRATOR, actual: ArrayLike | None = None,
+             phase_stop_gain: float = DEFAULT_PHASE_STOP_GAIN) -> DMPState:
+        r"""Advance one control tick of length ``dt``; returns the new state.
+
+        Parameters
+        ----------
+        state : DMPState
+            From :meth:`initial_state` or the previous :meth:`step`.
+        goal : array (D,), optional
+            A new goal; the goal in use moves towards it by the goal filter
+            :math:`\tau \dot{g} = \alpha_g (g_\mathrm{new} - g)`, solved exactly and
+            held constant within each tick.
+        coupling : sequence of CouplingTerm, or array (D,), optional
+            Terms evaluated at every integrator node, or a term measured outside and held
+            over the tick; both in Pastor's units of :math:`\tau \dot{v}` (eq. 9).
+        integrator : {"rk4", "euler", "abm"}
+        actual : array (D,), optional
+            Measured position; enables phase stopping (see :mod:`._canonical`).
+        """
+        h = positive(dt, "dt")
+        choice(integrator, INTEGRATORS, "integrator")
+        target = state.goal_target if goal is None else as_vector(goal, self.n_dims, "goal")
+        error = (0.0 if actual is None else
+                 float(np.linalg.norm(as_vector(actual, self.n_dims, "actual") - state.y)))
+        rate = phase_rate(state.tau, self.alpha_x, error, phase_stop_gain)
+        x = state.phase * np.exp(-rate * np.array([0.0, 0.5 * h, h]))[:, None]
+        f = self.forcing(x[:, 0])
+        tau = state.tau
+        b = self._drive(x, state.goal, state.start, tau, f)
+        extra = coupling_acceleration(coupling, self.n_dims, tau)
+        derivative = spring_derivative(-self.stiffness / tau ** 2, -self.damping / tau, b,
+                                       extra)
+        history = state.history if state.history_dt == h else ()
+        s, history = advance(integrator, derivative, np.stack((state.y, state.yd)), h, history)
+        new_goal = target + (state.goal - target) * math.exp(-self.alpha_g * h / tau)
+        ydd = self._acceleration(x[END:], new_goal, state.start, tau, s[0], s[1], f[END:])
+        if extra is not None:
+            ydd = ydd + extra(s[0], s[1])
+        return DMPState(state.t + h, float(x[END, 0]), s[0], s[1], ydd, state.start,
+                        new_goal, target, tau, history, h)
+
+    def rollout(self, dt: float = 0.002, start: ArrayLike | None = None,
+                goal: ArrayLike | None = None, tau: float | None = None,
+                duration: float | None = None, integrator: str = DEFAULT_INTEGRATOR,
+                start_velocity: ArrayLike | None = None,
+                coupling: Sequence[CouplingTerm] | None = None) -> Trajectory:
+        """Open-loop trajectory sampled at 0, dt, 2 dt, ... up to ``duration`` (default tau).
+
+        Without coupling the whole rollout is one linear recurrence run in C
+        (:mod:`._linear`), with the same numbers as :meth:`step` called in a loop;
+        with coupling terms it is that loop.
+        """
+        h = positive(dt, "dt")
+        choice(integrator, INTEGRATORS, "integrator")
+        state = self.initial_state(start, goal, tau, start_velocity)
+        duration = state.tau if duration is None else positive(duration, "duration")
+        t = sample_times(h, duration)
+        if coupling:
+            states = [state]
+            for _ in range(t.shape[0] - 1):
+                states.append(self.step(states[-1], h, coupling=coupling,
+                                        integrator=integrator))
+            return Trajectory(t, *(np.array([getattr(s, name) for s in states])
+                                   for name in ("y", "yd", "ydd")))
+        return self._linear_rollout(state, t, h, integrator)
+
+    def _linear_rollout(self, state: DMPState, t: np.ndarray, h: float,
+                        integrator: str) -> Trajectory:
+        tau, goal, start = state.tau, state.goal, state.start
+        n_steps = t.shape[0] - 1
+        # Phase and drive on the half-step grid: even points are samples, odd ones
+        # the RK4 midpoints.
+        x = phase(np.arange(2 * n_steps + 1) * (0.5 * h), tau, self.alpha_x)[:, None]
+        b = self._drive(x, goal, start, tau)
+        nodes = (b[0:-1:2], b[1::2], b[2::2])
+        s = linear_rollout(integrator, np.stack((state.y, state.yd)), h,
+                           -self.stiffness / tau ** 2, -self.damping / tau, nodes)
+        y, yd = s[:, 0], s[:, 1]
+        ydd = b[0::2] - (self.stiffness / tau ** 2) * y - (self.damping / tau) * yd
+        return Trajectory(t, y, yd, ydd)
+
+    def save(self, path: str) -> None:
+        """Write weights and parameters to an NPZ file (see :mod:`._io`)."""
+        save(self, path)
+
+    @classmethod
+    def load(cls, path: str) -> DMP:
+        """Read a DMP written by :meth:`save`."""
+        return load(path, cls)
+
+    @classmethod
+    def from_parameters(cls, parameters: dict) -> DMP:
+        """The inverse of :meth:`parameters`."""
+        p = dict(parameters)
+        return cls(p.pop("weights"), p.pop("start"), p.pop("goal"), p.pop("tau"), **p)
+
+    def parameters(self) -> dict:
+        """Everything that defines this DMP, as arrays and plain values."""
+        return {"weights": self.weights, "start": self.start, "goal": self.goal,
+                "tau": self.tau, "formulation": self.formulation,
+                "stiffness": self.stiffness, "damping": self.damping,
+                "alpha_x": self.alpha_x, "alpha_g": self.alpha_g}

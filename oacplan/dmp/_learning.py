@@ -1,0 +1,45 @@
+r"""Least-squares learning of forcing weights from demonstrations (Ude eq. 9-10).
+
+For one demonstration the weights minimize :math:`\lVert \Phi w - f \rVert^2`
+(Ude eq. 10, Pastor's criterion :math:`J`), solved through the normal equations
+
+.. math::
+
+    (\Phi^T \Phi + \lambda I)\, w = \Phi^T f,
+
+where :math:`\lambda` is a tiny ridge (relative to the trace) that only matters when a
+basis function sees (almost) no samples.  The normal-equation terms of each example are
+what Ude's locally weighted regression (eq. 11) sums with kernel weights, so they are
+exposed on their own.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Ridge relative to the mean diagonal of :math:`\Phi^T \Phi`.
+REGULARIZATION = 1e-10
+
+
+def derivatives(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Velocity and acceleration (T, D) of samples ``y`` (T, D) at times ``t`` (T,).
+
+    Second-order accurate central differences for non-uniform spacing
+    (:func:`numpy.gradient` with the sample coordinates, one-sided second-order at the
+    ends); the acceleration is the same difference applied to the velocity.
+    """
+    yd = np.gradient(y, t, axis=0, edge_order=2)
+    ydd = np.gradient(yd, t, axis=0, edge_order=2)
+    return yd, ydd
+
+
+def normal_equations(phi: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    r"""The terms :math:`\Phi^T \Phi` (N, N) and :math:`\Phi^T f` (N, D) of one example."""
+    return phi.T @ phi, phi.T @ f
+
+
+def solve_weights(gram: np.ndarray, moment: np.ndarray,
+                  regularization: float = REGULARIZATION) -> np.ndarray:
+    r"""Weights (N, D) from (possibly summed, weighted) normal-equation terms."""
+    ridge = regularization * max(float(np.trace(gram)) / gram.shape[0], np.finfo(float).tiny)
+    return np.linalg.solve(gram + ridge * np.eye(gram.shape[0]), moment)
