@@ -1,0 +1,24 @@
+"""The simulated world: PyBullet workbench with a Franka Panda, task-space control,
+friction grasps, particle water, perception, OAC fact checks and an FCL geometry mirror.
+
+This package and ``oacplan.execution`` are the only places that import PyBullet and FCL.
+
+Modules
+-------
+objects      ObjectSpec (what a task file says) and kinds (``sim/objects/KIND.yaml``)
+scene        World: builds table, arm, objects, water from a layout and specs; checks input
+arm          Panda: joints, limits, finger pair, TCP frame
+control      TaskSpaceController: resolved-rate DLS IK with quaternion feedback
+grasp        approach direction (Pastor IV-B), hand orientation from it, grasp point
+particles    water spheres: filling a container, counting those inside one
+perception   object poses read from the simulator, with optional seeded noise
+facts        holding, hand_empty, at, filled, on, observe
+geometry     GeometryMirror: FCL distances, nearest points, collisions
+scripted     minimum-jerk via-point scripts (test motions, demonstration teacher)
+frames       quaternions (w, x, y, z) and the conversion at the PyBullet boundary
+"""
+
+from oacplan.world.objects import ObjectSpec
+from oacplan.world.scene import World, load_layout
+
+__all__ = ["ObjectSpec", "World", "load_layout"]

@@ -1,0 +1,96 @@
+"""Grasp geometry: the approach direction, the hand orientation it implies, the grasp point.
+
+Pastor et al. 2009, section IV-B: the goal orientation of a grasp is not demonstrated but
+follows from the movement itself -- propagate the DMP to its Cartesian trajectory and
+average the velocity vectors at the end of the movement; that average is the approach
+direction, and the hand points along it.
+
+The hand frame (the Panda's TCP): z along the approach, y the fingers' closing axis.
+For a side grasp of an upright object the fingers must close horizontally, so
+
+.. math:: z = \\hat d, \\qquad y = \\pm \\frac{e_z \\times \\hat d}{\\lVert e_z \\times \\hat d\\rVert},
+          \\qquad x = y \\times z
+
+with the sign chosen so the hand's back (x) points down, the posture the Panda's wrist
+reaches on the table.  For an approach from above (``d`` near vertical) the closing
+axis is taken from ``closing`` (world y by default) made perpendicular to ``d``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from oacplan.world.assets import Body
+from oacplan.world.frames import from_matrix
+
+
+def approach_direction(velocities, window: int | None = None) -> np.ndarray:
+    """Unit approach direction: the mean of the last ``window`` velocity vectors.
+
+    Parameters
+    ----------
+    velocities : array (T, 3)
+        Velocities along the propagated movement (Pastor IV-B), or positions' differences.
+    window : int, optional
+        How many final samples to average; the last 10 % of the movement by default.
+        The very last samples of a DMP are near zero, which is why the mean, not the
+        last vector, is taken: it is their direction that counts.
+
+    Raises
+    ------
+    ValueError
+        If ``velocities`` is not (T, 3) or the averaged velocity is zero.
+    """
+    v = np.asarray(velocities, dtype=float)
+    if v.ndim != 2 or v.shape[1] != 3 or len(v) == 0:
+        raise ValueError(f"velocities: expected an array (T, 3), got shape {v.shape}")
+    window = max(1, len(v) // 10) if window is None else int(window)
+    if window < 1:
+        raise ValueError(f"window: expected >= 1, got {window}")
+    mean = v[-window:].mean(axis=0)
+    norm = np.linalg.norm(mean)
+    if norm < 1e-9:
+        raise ValueError("velocities: the movement does not move at its end; no direction")
+    return mean / norm
+
+
+def orientation_from_approach(direction, closing=(0.0, 1.0, 0.0)) -> np.ndarray:
+    """Hand orientation ``(w, x, y, z)`` whose z axis points along ``direction``.
+
+    Parameters
+    ----------
+    direction : array (3,)
+        Approach direction (need not be unit length).
+    closing : array (3,)
+        Closing axis hint, used only when ``direction`` is within 10 degrees of vertical.
+
+    Raises
+    ------
+    ValueError
+        If ``direction`` is zero, or ``closing`` is parallel to a vertical ``direction``.
+    """
+    z = np.asarray(direction, dtype=float)
+    if z.shape != (3,) or np.linalg.norm(z) < 1e-12:
+        raise ValueError(f"direction: expected a non-zero vector (3,), got {direction!r}")
+    z = z / np.linalg.norm(z)
+    y = np.cross([0.0, 0.0, 1.0], z)
+    if np.linalg.norm(y) < np.sin(np.radians(10.0)):
+        y = np.asarray(closing, dtype=float) - np.dot(closing, z) * z
+        if np.linalg.norm(y) < 1e-9:
+            raise ValueError("closing: parallel to a vertical approach direction")
+    y = y / np.linalg.norm(y)
+    x = np.cross(y, z)
+    if x[2] > 0.0:              # the hand's back down: flip the closing axis
+        y, x = -y, -x
+    return from_matrix(np.column_stack([x, y, z]))
+
+
+def grasp_point(body: Body, position, height: float = 0.5) -> np.ndarray:
+    """Where the TCP closes on ``body`` standing at ``position`` (its bottom centre).
+
+    ``height`` is the fraction of the object's height; containers are held below the
+    rim, balls and boxes at their centre by default.
+    """
+    p = np.asarray(position, dtype=float).copy()
+    p[2] += height * body.height
+    return p
