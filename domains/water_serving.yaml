@@ -1,0 +1,18 @@
+# Pastor et al. 2009, Fig. 12: a bottle of water and three cups on the table.  Fill every
+# cup and put the bottle back where it stood.  All three cups are within pour reach of
+# the bottle's home, so the plan is grasp, pour three times, retreat, release (6 steps).
+name: water_serving
+description: Fill three cups from a bottle and put the bottle back.
+scene: ../sim/scenes/table.yaml
+library: ../library
+objects:
+  bottle: {type: bottle, at: home, contains: water}
+  cup1:   {type: cup, at: spot_a, colour: [0.85, 0.15, 0.15, 1.0]}
+  cup2:   {type: cup, at: spot_f, colour: [0.15, 0.6, 0.2, 1.0]}
+  cup3:   {type: cup, at: spot_e, colour: [0.9, 0.8, 0.1, 1.0]}
+goal:
+  - (filled cup1)
+  - (filled cup2)
+  - (filled cup3)
+  - (at bottle home)
+  - hand_empty

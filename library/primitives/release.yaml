@@ -1,0 +1,19 @@
+# Release: open the gripper around an object that stands at a place and move the hand
+# up and away.  It needs the object standing (at): nothing is dropped from the air.
+name: release
+description: Let go of an object that stands at a place.
+parameters: {obj: graspable, place: support}
+pre:
+  - (holding ?obj)
+  - (at ?obj ?place)
+add:
+  - hand_empty
+delete:
+  - (holding ?obj)
+movement:
+  demo: ../demos/release.csv
+  goal:
+    position: relative
+    orientation: start
+    gripper: open
+  duration: 1.0

@@ -1,0 +1,152 @@
+"""The motion library: vocabulary, geometry rules and primitives, read from ``library/``.
+
+``library/library.yaml``::
+
+    name: tabletop
+    types:   {location: object, thing: object, graspable: thing, cup: graspable, ...}
+    roles:   {support: [location, coaster], pourer: [bottle], receptacle: [cup]}
+    predicates:
+      hand_empty: {}
+      at: {obj: thing, place: support}
+      ...
+    geometry:                      # the rules that derive static facts from the scene
+      arm_reach: [0.30, 0.80]      # (reachable ?p): horizontal distance from the base (m)
+      pour_reach: 0.32             # (pour_reach ?a ?b): centres at most this far apart (m)
+    primitives: primitives         # a folder (each *.yaml, sorted) or a list of files
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from oacplan.oac.primitive import Primitive, Variant, read_primitive
+from oacplan.oac.source import YNode, read_yaml, resolve
+from oacplan.oac.vocabulary import Vocabulary, read_vocabulary
+from oacplan.planning.schema import ActionSchema, Domain
+
+LIBRARY_FILE = "library.yaml"
+KEYS = ("name", "description", "types", "roles", "predicates", "geometry", "primitives")
+# Predicates whose initial facts follow from the scene (oacplan.oac.derive), with the
+# arity the rule needs.  A library that does not declare one simply gets no such facts.
+DERIVED = {"at": 2, "clear": 1, "hand_empty": 0, "filled": 1, "reachable": 1,
+           "pour_reach": 2}
+LOCATION_TYPE = "location"
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """Thresholds of the geometric rules (m); ``None`` when the library gives none."""
+
+    arm_reach: tuple[float, float] | None = None
+    pour_reach: float | None = None
+
+
+@dataclass
+class Library:
+    """A loaded motion library.
+
+    Attributes
+    ----------
+    primitives : dict
+        Primitive name -> :class:`Primitive` (sorted by name).
+    variants : dict
+        Schema name (what the plan names, e.g. ``grasp_cup``) -> :class:`Variant`, which
+        knows its primitive, variant name and movement.
+    """
+
+    name: str
+    file: Path
+    vocabulary: Vocabulary
+    geometry: Geometry
+    primitives: dict[str, Primitive] = field(default_factory=dict)
+    variants: dict[str, Variant] = field(default_factory=dict)
+
+    @property
+    def schemas(self) -> list[ActionSchema]:
+        return [variant.schema for variant in self.variants.values()]
+
+    def domain(self) -> Domain:
+        """A fresh :class:`Domain` (callers may extend it without touching the library)."""
+        return Domain(self.name, dict(self.vocabulary.types), dict(self.vocabulary.predicates),
+                      {}, list(self.schemas))
+
+
+def load_library(path: str | Path, named_by: YNode | None = None) -> Library:
+    """Load a motion library: a folder holding ``library.yaml``, or that file itself.
+
+    Raises
+    ------
+    InputError
+        At the first problem, with file, line, column, field and what was expected.
+    """
+    path = Path(path)
+    if path.is_dir():
+        path = path / LIBRARY_FILE
+    path = path.resolve()
+    root = read_yaml(path, named_by, "library file")
+    entries = root.mapping(KEYS, required=("name", "predicates", "primitives"))
+    name = entries["name"].name("a library name")
+    vocabulary = read_vocabulary(entries.get("types"), entries.get("roles"),
+                                 entries["predicates"])
+    if LOCATION_TYPE not in vocabulary.types:
+        raise (entries["types"] if "types" in entries else root).error(
+            f"type '{LOCATION_TYPE}' must be declared: the scene's named spots are locations")
+    for predicate, arity in DERIVED.items():
+        declared = vocabulary.predicates.get(predicate)
+        if declared is not None and declared.arity != arity:
+            node = entries["predicates"].mapping()[predicate]
+            raise node.key.error(f"predicate '{predicate}' is derived from the scene and must "
+                                 f"take {arity} parameter(s), got {declared.arity}")
+    geometry = _geometry(entries.get("geometry"), vocabulary, root)
+    library = Library(name, path, vocabulary, geometry)
+
+    files_node = entries["primitives"]
+    if files_node.is_null() or isinstance(files_node.scalar(), str):
+        folder = resolve(files_node, "primitives folder")
+        if not folder.is_dir():
+            raise files_node.error(f"primitives folder {folder}: not found")
+        files = [(f, files_node) for f in sorted(folder.glob("*.yaml"))]
+        if not files:
+            raise files_node.error(f"primitives folder {folder} holds no *.yaml file")
+    else:
+        files = [(resolve(item, "primitive file"), item) for item in files_node.sequence()]
+        if not files:
+            raise files_node.error("expected a folder or a list of at least one file")
+    primitives: dict[str, Primitive] = {}
+    for file, node in files:
+        primitive = read_primitive(file, vocabulary, node)
+        if primitive.name in primitives:
+            raise primitive.mark.error(f"duplicate primitive name '{primitive.name}' (also "
+                                       f"in {primitives[primitive.name].file})", "name")
+        primitives[primitive.name] = primitive
+    for primitive_name in sorted(primitives):
+        library.primitives[primitive_name] = primitives[primitive_name]
+    variants = [v for p in library.primitives.values() for v in p.variants]
+    for variant in sorted(variants, key=lambda v: v.schema_name):
+        other = library.variants.get(variant.schema_name)
+        if other is not None:
+            raise variant.schema.mark.error(
+                f"schema name '{variant.schema_name}' is taken twice (primitives "
+                f"'{other.primitive}' and '{variant.primitive}'): rename a variant", "variants")
+        library.variants[variant.schema_name] = variant
+    return library
+
+
+def _geometry(node: YNode | None, vocabulary: Vocabulary, root: YNode) -> Geometry:
+    entries = {} if node is None else node.mapping(("arm_reach", "pour_reach"))
+    arm_reach = pour_reach = None
+    if "arm_reach" in entries:
+        low, high = entries["arm_reach"].numbers((2,), "distances (m)")
+        if not 0 <= low < high:
+            raise entries["arm_reach"].error(f"expected [min, max] with 0 <= min < max, "
+                                             f"got [{low}, {high}]")
+        arm_reach = (low, high)
+    if "pour_reach" in entries:
+        pour_reach = entries["pour_reach"].number(positive=True)
+    for predicate, value, key in (("reachable", arm_reach, "arm_reach"),
+                                  ("pour_reach", pour_reach, "pour_reach")):
+        if predicate in vocabulary.predicates and value is None:
+            raise (node or root).error(f"missing key '{key}' in geometry: predicate "
+                                       f"'{predicate}' is derived from it")
+    return Geometry(arm_reach, pour_reach)

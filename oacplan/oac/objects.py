@@ -1,0 +1,156 @@
+"""The ``objects`` section of a task file: what each object is and where it stands.
+
+Format::
+
+    objects:
+      bottle:  {type: bottle, at: home, contains: water}
+      coaster: {type: coaster, at: spot_b, colour: [0.1, 0.7, 0.2, 1.0]}
+      cup1:    {type: cup, at: coaster}              # on the coaster
+      cup2:    {type: cup, position: [0.50, 0.01]}   # at spot_a: within its radius
+      ball:    {type: ball, position: [0.45, 0.05], size: [0.07]}
+
+``type`` is the planning type (a type of the library, not a role); ``kind`` the
+simulation asset ``sim/objects/KIND.yaml`` (default: the type).  Where it stands is
+either ``at`` (a location of the scene or an object playing the place role, e.g. a
+coaster) or ``position`` ([x, y] of the centre of its bottom, m, base frame): an object
+whose position lies within a location's radius is at that location (the nearest, if
+radii overlap), otherwise it stands at no named place.  The rest (``yaw``, ``size``,
+``colour``, ``mass``, ``contains``, ``particles``) is kept for the simulation;
+``contains`` also makes ``(filled OBJ)`` true.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from oacplan.oac.scene import Scene
+from oacplan.oac.source import YNode
+from oacplan.oac.vocabulary import Vocabulary
+from oacplan.planning.schema import Mark
+
+KEYS = ("type", "kind", "at", "position", "yaw", "size", "colour", "mass", "contains",
+        "particles")
+
+
+@dataclass(frozen=True)
+class TaskObject:
+    """One object of a task.
+
+    Attributes
+    ----------
+    at : str or None
+        The named place it stands at (a location or a support object), or None.
+    position : (x, y)
+        Centre of its bottom on the table (m, base frame); for an object standing at a
+        place named with ``at``, the place's centre.
+    properties : dict
+        ``size``, ``colour``, ``mass``, ``contains``, ``particles`` as written (tuples
+        for lists); absent keys are absent.
+    """
+
+    name: str
+    type: str
+    kind: str
+    at: str | None
+    position: tuple[float, float]
+    yaw: float = 0.0
+    properties: dict[str, object] = field(default_factory=dict)
+    mark: Mark = Mark()
+
+
+def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary,
+                 place_role: str | None) -> tuple[dict[str, TaskObject], dict[str, YNode]]:
+    """Read the objects and where they stand.
+
+    ``place_role`` is the type or role of the places things stand at (the second
+    parameter of ``at``), or None when the library has no ``at``.  Returns the objects
+    sorted by name, and each object's fields (for errors found later).
+    """
+    specs = node.mapping()
+    if not specs:
+        raise node.error("expected at least one object")
+    fields_of: dict[str, dict[str, YNode]] = {}
+    types: dict[str, str] = {}
+    for name, spec in specs.items():
+        spec.key.name("an object name")
+        if name in scene.locations:
+            raise spec.key.error(f"object name '{name}' is taken by a location of the scene "
+                                 f"{scene.file}")
+        fields = spec.mapping(KEYS, required=("type",))
+        types[name] = vocabulary.check_type(fields["type"], roles=False)
+        if ("at" in fields) == ("position" in fields):
+            raise spec.error("expected exactly one of 'at' (a place name) or 'position' "
+                             "([x, y] in m)")
+        fields_of[name] = fields
+
+    def is_place(name: str) -> bool:
+        return name in scene.locations or (
+            name in types and place_role is not None and vocabulary.fits(types[name], place_role))
+
+    places = [*scene.locations, *(n for n in types if is_place(n))]
+    standing: dict[str, tuple[str | None, tuple[float, float]]] = {}
+
+    def stand(name: str, chain: tuple[str, ...]) -> tuple[str | None, tuple[float, float]]:
+        if name in standing:
+            return standing[name]
+        fields = fields_of[name]
+        if "at" in fields:
+            place = fields["at"].name("a place name")
+            if not is_place(place):
+                raise fields["at"].error(f"'{place}' is not a place to stand at (places: "
+                                         f"{', '.join(places)})")
+            if place == name or place in chain:
+                raise fields["at"].error("objects stand on each other in a cycle: "
+                                         + " on ".join((*chain, name, place)))
+            xy = scene.locations[place].position[:2] if place in scene.locations \
+                else stand(place, (*chain, name))[1]
+            result = (place, (float(xy[0]), float(xy[1])))
+        else:
+            x, y = fields["position"].numbers((2,), "coordinates [x, y] (m)")
+            near = sorted((math.hypot(x - loc.position[0], y - loc.position[1]), loc.name)
+                          for loc in scene.locations.values())
+            near = [n for d, n in near if d <= scene.locations[n].radius]
+            result = (near[0] if near else None, (x, y))
+        standing[name] = result
+        return result
+
+    objects: dict[str, TaskObject] = {}
+    taken: dict[str, str] = {}
+    for name in specs:
+        place, xy = stand(name, ())
+        fields = fields_of[name]
+        if place is not None:
+            if place in taken:
+                where = fields["at"] if "at" in fields else fields["position"]
+                raise where.error(f"'{place}' is already taken by '{taken[place]}': one "
+                                  "object stands at a place")
+            taken[place] = name
+        properties = {}
+        for key in ("size", "colour", "mass", "contains", "particles"):
+            if key in fields:
+                properties[key] = _property(key, fields[key])
+        kind = fields["kind"].name("a kind (sim/objects/KIND.yaml)") if "kind" in fields \
+            else types[name]
+        yaw = fields["yaw"].number() if "yaw" in fields else 0.0
+        objects[name] = TaskObject(name, types[name], kind, place, xy, yaw, properties,
+                                   specs[name].key.mark)
+    return dict(sorted(objects.items())), fields_of
+
+
+def _property(key: str, node: YNode):
+    if key == "size":
+        values = node.numbers((1, 2, 3), "sizes (m)")
+        if min(values) <= 0:
+            raise node.error(f"expected positive sizes, got {list(values)}")
+        return values
+    if key == "colour":
+        values = node.numbers((3, 4), "values in [0, 1] (RGB or RGBA)")
+        if not all(0 <= v <= 1 for v in values):
+            raise node.error(f"expected values in [0, 1], got {list(values)}")
+        return values
+    if key == "mass":
+        return node.number(minimum=0.0)
+    if key == "particles":
+        return node.integer(minimum=0)
+    return node.name("what it contains, e.g. water")
