@@ -17,7 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from oacplan.world.arm import MAX_OPENING
 from oacplan.world.frames import conjugate, from_axis_angle, multiply, slerp, to_matrix
+from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.perception import Perception
 
 
 def min_jerk(u: float) -> tuple[float, float]:
@@ -136,3 +139,20 @@ def pour_waypoints(orientation, cup, side: float = 1.0, short: float = 0.155,
     return [Waypoint(over, orientation, 0.0, carry),
             Waypoint(over, tilted, 0.0, turn),
             Waypoint(over, tilted, 0.0, hold)]
+
+
+def grasp(world, name: str, approach, lift: float = 0.15, opening: float = MAX_OPENING):
+    """Scripted grasp and lift of object ``name`` along ``approach``; returns the orientation.
+
+    The hand orientation is Pastor IV-B's: the approach path is propagated first and the
+    direction of its final velocities gives the orientation
+    (:func:`oacplan.world.grasp.approach_direction`).  The object's pose is perceived.
+    """
+    g = grasp_point(world.bodies[name], Perception(world).pose(name).position)
+    p0, q0 = world.arm.tcp_pose()
+    path = Script(p0, q0, opening, grasp_waypoints(g, q0, approach, opening)[:3])
+    velocities = [path(t).velocity for t in np.arange(0.0, path.duration, world.dt)]
+    orientation = orientation_from_approach(approach_direction(velocities))
+    run(world, Script(p0, q0, opening, grasp_waypoints(g, orientation, approach, opening,
+                                                       lift=lift)))
+    return orientation
