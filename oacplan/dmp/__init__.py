@@ -4,12 +4,15 @@ The papers' equations are cited by number: Ude, Gams, Asfour, "Generalization of
 movements with dynamic systems"; Pastor, Hoffmann, Asfour, Schaal, ICRA 2009.
 """
 
+from ._cartesian import CartesianDMP, CartesianState
 from ._coupling import CouplingTerm, ObstacleAvoidance
 from ._dmp import DMP
 from ._state import DMPState
 from ._trajectory import CartesianTrajectory, Trajectory
 
 __all__ = [
+    "CartesianDMP",
+    "CartesianState",
     "CartesianTrajectory",
     "CouplingTerm",
     "DMP",

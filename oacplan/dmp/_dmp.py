@@ -32,6 +32,11 @@ def sample_times(dt: float, duration: float) -> np.ndarray:
     return np.arange(int(math.floor(duration / dt + 1e-9)) + 1) * dt
 
 
+def half_step_phase(n_steps: int, h: float, tau: float, alpha_x: float) -> np.ndarray:
+    """Phase (2 n + 1, 1) at 0, h/2, h, ...: even rows are samples, odd ones midpoints."""
+    return phase(np.arange(2 * n_steps + 1) * (0.5 * h), tau, alpha_x)[:, None]
+
+
 class DMP:
     r"""A discrete dynamic movement primitive with D DOFs (Ude eq. 5-8, Pastor eq. 1-9).
 
@@ -222,14 +227,13 @@ class DMP:
                                    for name in ("y", "yd", "ydd")))
         return self._linear_rollout(state, t, h, integrator)
 
-    def _linear_rollout(self, state: DMPState, t: np.ndarray, h: float,
-                        integrator: str) -> Trajectory:
+    def _linear_rollout(self, state: DMPState, t: np.ndarray, h: float, integrator: str,
+                        f: np.ndarray | None = None) -> Trajectory:
+        """Open loop by the linear recurrence; ``f`` is the forcing term on the
+        half-step grid of :func:`half_step_phase` when the caller has it already."""
         tau, goal, start = state.tau, state.goal, state.start
-        n_steps = t.shape[0] - 1
-        # Phase and drive on the half-step grid: even points are samples, odd ones
-        # the RK4 midpoints.
-        x = phase(np.arange(2 * n_steps + 1) * (0.5 * h), tau, self.alpha_x)[:, None]
-        b = self._drive(x, goal, start, tau)
+        x = half_step_phase(t.shape[0] - 1, h, tau, self.alpha_x)
+        b = self._drive(x, goal, start, tau, f)
         nodes = (b[0:-1:2], b[1::2], b[2::2])
         s = linear_rollout(integrator, np.stack((state.y, state.yd)), h,
                            -self.stiffness / tau ** 2, -self.damping / tau, nodes)

@@ -1,0 +1,108 @@
+r"""The orientation transformation system, integrated in the goal's log-map chart.
+
+Ude et al.'s quaternion DMP (their 2014 orientation paper, the form Pastor's
+section IV-A leaves to post-normalization) replaces :math:`g - y` by
+:math:`2 \log(g \bar{q})` and integrates :math:`\dot{q} = \tfrac12 \omega q` on the
+sphere.  Writing the orientation as :math:`q = \exp(r / 2)\, g` with the rotation vector
+:math:`r = 2 \log(q \bar{g})` makes the goal error exactly :math:`-r`, so with
+:math:`\eta = \tau \omega`
+
+.. math::
+
+    \tau^2 \dot{\omega} = -K r - D \tau \omega + s(x), \qquad
+    \dot{r} = J_l(r)^{-1} \omega,
+
+where :math:`s(x)` is the formulation's input with :math:`e_0 = -r_0`.  This is exact
+(not a linearization) for rotations less than :math:`\pi` from the goal, the log map's
+domain; the only nonlinearity left is the kinematics :math:`J_l^{-1}`.  Quaternions are
+recovered as :math:`\exp(r/2) g`, so they are unit by construction.
+
+The state (r, omega) is six floats and the steps are sequential, so the integrators are
+written out in scalar float arithmetic here: NumPy's per-call cost on 3-vectors would
+make an RK4 step about ten times slower (3 us here against some 30 us).  They are the formulas of
+:mod:`._integrators` (a test checks they give the same numbers).
+"""
+
+from __future__ import annotations
+
+import math
+
+from ._integrators import ABM_HISTORY
+
+State = tuple[float, float, float, float, float, float]
+Vector = tuple[float, float, float]
+
+_SMALL_SQUARED = 1e-8
+
+
+def derivative(r0: float, r1: float, r2: float, w0: float, w1: float, w2: float,
+               b: Vector, k: float, d: float) -> State:
+    """(r', omega') at (r, omega) with drive ``b`` = s(x) / tau^2 (floats: see above)."""
+    t2 = r0 * r0 + r1 * r1 + r2 * r2
+    if t2 < _SMALL_SQUARED:
+        c = 1.0 / 12.0 + t2 / 720.0
+    else:
+        angle = math.sqrt(t2)
+        c = 1.0 / t2 - (1.0 + math.cos(angle)) / (2.0 * angle * math.sin(angle))
+    a0 = r1 * w2 - r2 * w1
+    a1 = r2 * w0 - r0 * w2
+    a2 = r0 * w1 - r1 * w0
+    return (w0 - 0.5 * a0 + c * (r1 * a2 - r2 * a1),
+            w1 - 0.5 * a1 + c * (r2 * a0 - r0 * a2),
+            w2 - 0.5 * a2 + c * (r0 * a1 - r1 * a0),
+            b[0] + k * r0 + d * w0,
+            b[1] + k * r1 + d * w1,
+            b[2] + k * r2 + d * w2)
+
+
+def _rk4(s: State, h: float, k: float, d: float, bm: Vector, b1: Vector,
+         k1: State) -> State:
+    r0, r1, r2, w0, w1, w2 = s
+    p0, p1, p2, q0, q1, q2 = k1
+    g = 0.5 * h
+    u0, u1, u2, v0, v1, v2 = derivative(r0 + g * p0, r1 + g * p1, r2 + g * p2,
+                                        w0 + g * q0, w1 + g * q1, w2 + g * q2, bm, k, d)
+    U0, U1, U2, V0, V1, V2 = derivative(r0 + g * u0, r1 + g * u1, r2 + g * u2,
+                                        w0 + g * v0, w1 + g * v1, w2 + g * v2, bm, k, d)
+    P0, P1, P2, Q0, Q1, Q2 = derivative(r0 + h * U0, r1 + h * U1, r2 + h * U2,
+                                        w0 + h * V0, w1 + h * V1, w2 + h * V2, b1, k, d)
+    c = h / 6.0
+    return (r0 + c * (p0 + 2.0 * u0 + 2.0 * U0 + P0), r1 + c * (p1 + 2.0 * u1 + 2.0 * U1 + P1),
+            r2 + c * (p2 + 2.0 * u2 + 2.0 * U2 + P2), w0 + c * (q0 + 2.0 * v0 + 2.0 * V0 + Q0),
+            w1 + c * (q1 + 2.0 * v1 + 2.0 * V1 + Q1), w2 + c * (q2 + 2.0 * v2 + 2.0 * V2 + Q2))
+
+
+def tick(integrator: str, s: State, h: float, k: float, d: float, b0: Vector, bm: Vector,
+         b1: Vector, history: tuple[State, ...]) -> tuple[State, tuple[State, ...]]:
+    """One step of ``integrator``; drives at the tick's start, middle and end.
+
+    Same contract as :func:`._integrators.advance`.
+    """
+    f_now = derivative(*s, b0, k, d)
+    if integrator == "euler":
+        return tuple([si + h * fi for si, fi in zip(s, f_now)]), ()  # type: ignore
+    if integrator == "rk4":
+        return _rk4(s, h, k, d, bm, b1, f_now), ()
+    if len(history) < ABM_HISTORY:
+        s_next = _rk4(s, h, k, d, bm, b1, f_now)
+    else:
+        f1, f2, f3 = history[:ABM_HISTORY]
+        c = h / 24.0
+        predicted = [s[i] + c * (55.0 * f_now[i] - 59.0 * f1[i] + 37.0 * f2[i] - 9.0 * f3[i])
+                     for i in range(6)]
+        f_end = derivative(*predicted, b1, k, d)
+        s_next = tuple([s[i] + c * (9.0 * f_end[i] + 19.0 * f_now[i] - 5.0 * f1[i] + f2[i])
+                        for i in range(6)])  # type: ignore[assignment]
+    return s_next, ((f_now,) + history)[:ABM_HISTORY]
+
+
+def rollout(integrator: str, s0: State, h: float, k: float, d: float,
+            b_start: list[Vector], b_middle: list[Vector], b_end: list[Vector]) -> list[State]:
+    """States of ``len(b_start)`` steps from ``s0``; the same numbers as :func:`tick`."""
+    states = [s0]
+    history: tuple[State, ...] = ()
+    s = s0
+    for b0, bm, b1 in zip(b_start, b_middle, b_end):
+        s, history = tick(integrator, s, h, k, d, b0, bm, b1, history)
+        states.append(s)
+    return states
