@@ -53,9 +53,9 @@ def read_yaml(path: Path, named_by: YNode | None = None, what: str = "file") -> 
     except OSError as error:
         reason = "not found" if isinstance(error, FileNotFoundError) else \
             (error.strerror or type(error).__name__).lower()
-        message = f"{what} {path}: {reason}"
-        raise (named_by.error(message) if named_by is not None
-               else InputError(message, file=str(path))) from None
+        if named_by is not None:
+            raise named_by.error(f"{what} {path}: {reason}") from None
+        raise InputError(f"{what}: {reason}", file=str(path)) from None
     file = str(path)
     try:
         text = data.decode("utf-8")
