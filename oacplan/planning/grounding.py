@@ -30,17 +30,13 @@ from oacplan.planning.task import Operator, Task, bits
 class _Index:
     """Facts by predicate and by (predicate, position, object), for the joins."""
 
-    def __init__(self, atoms) -> None:
+    def __init__(self, facts) -> None:
         self.by_pred: dict[str, list[tuple[str, ...]]] = defaultdict(list)
         self.by_arg: dict[tuple[str, int, str], list[tuple[str, ...]]] = defaultdict(list)
-        for atom in sorted(atoms, key=_atom_key):
-            self.by_pred[atom.predicate].append(atom.args)
-            for pos, arg in enumerate(atom.args):
-                self.by_arg[atom.predicate, pos, arg].append(atom.args)
-
-
-def _atom_key(atom: Atom) -> tuple:
-    return atom.predicate, atom.args
+        for pred, args in sorted(facts):
+            self.by_pred[pred].append(args)
+            for pos, arg in enumerate(args):
+                self.by_arg[pred, pos, arg].append(args)
 
 
 def objects_by_type(domain: Domain, problem: Problem) -> dict[str, list[str]]:
@@ -130,26 +126,35 @@ def _bindings(schema: ActionSchema, index: _Index, fits: dict[str, set[str]],
     yield from match(0, {})
 
 
+def _template(atoms, names: list[str]) -> list[tuple[str, tuple]]:
+    """Atoms as (predicate, spec): spec holds parameter positions (int) or constants."""
+    position = {name: i for i, name in enumerate(names)}
+    return [(a.predicate, tuple(position[x] if is_variable(x) else x for x in a.args))
+            for a in atoms]
+
+
+def _instantiate(template, args: tuple[str, ...]) -> tuple[tuple[str, tuple], ...]:
+    return tuple((pred, tuple(args[x] if x.__class__ is int else x for x in spec))
+                 for pred, spec in template)
+
+
 def relaxed_reachability(domain: Domain, problem: Problem):
-    """The delete-relaxed fixpoint: (reachable facts, {schema index: bindings})."""
+    """The delete-relaxed fixpoint: (reachable facts as (predicate, args) tuples,
+    {schema index: parameter tuples})."""
     objects_of = objects_by_type(domain, problem)
     fits = {t: set(objs) for t, objs in objects_of.items()}
-    reached: set[Atom] = set(problem.init)
+    reached = {(a.predicate, a.args) for a in problem.init}
+    adds = [_template(a.add, [p.name for p in a.parameters]) for a in domain.actions]
     while True:
         index = _Index(reached)
         found: dict[int, list[tuple[str, ...]]] = {}
-        new: set[Atom] = set()
+        size = len(reached)
         for k, schema in enumerate(domain.actions):
             found[k] = list(_bindings(schema, index, fits, objects_of))
             for args in found[k]:
-                binding = dict(zip((p.name for p in schema.parameters), args))
-                for atom in schema.add:
-                    ground = atom.substitute(binding)
-                    if ground not in reached:
-                        new.add(Atom(ground.predicate, ground.args))
-        if not new:
+                reached.update(_instantiate(adds[k], args))
+        if len(reached) == size:
             return reached, found
-        reached |= new
 
 
 def ground(domain: Domain, problem: Problem) -> Task:
@@ -160,23 +165,22 @@ def ground(domain: Domain, problem: Problem) -> Task:
     negative goal facts that are true initially and never deleted.
     """
     reached, found = relaxed_reachability(domain, problem)
-    init = {Atom(a.predicate, a.args) for a in problem.init}
+    init = {(a.predicate, a.args) for a in problem.init}
 
-    candidates = []  # (schema, args, pre, neg, add, delete) as ground atoms
-    deleted: set[Atom] = set()
+    candidates = []  # (schema, args, pre, neg, add, delete) as ground facts
+    deleted: set = set()
     for k, schema in enumerate(domain.actions):
         names = [p.name for p in schema.parameters]
+        parts = [_template(part, names) for part in
+                 (schema.precondition, schema.negative_precondition, schema.add,
+                  schema.delete)]
         for args in found[k]:
-            binding = dict(zip(names, args))
-            sub = [tuple(Atom(g.predicate, g.args) for g in (a.substitute(binding)
-                                                              for a in part))
-                   for part in (schema.precondition, schema.negative_precondition,
-                                schema.add, schema.delete)]
+            sub = [_instantiate(part, args) for part in parts]
             candidates.append((schema, args, *sub))
             deleted.update(sub[3])
-    constant = {a for a in init if a not in deleted}
+    constant = init - deleted
 
-    facts_needed: set[Atom] = set()
+    facts_needed: set = set()
     kept = []
     for schema, args, pre, neg, add, delete in candidates:
         if any(a in constant for a in neg):
@@ -187,28 +191,33 @@ def ground(domain: Domain, problem: Problem) -> Task:
         kept.append((schema, args, pre, pre_fluent, neg, add, delete))
         facts_needed.update(pre_fluent, neg, add, delete)
 
-    goal = [Atom(a.predicate, a.args) for a in problem.goal]
-    negative_goal = [Atom(a.predicate, a.args) for a in problem.negative_goal]
+    goal = [(a.predicate, a.args) for a in problem.goal]
+    negative_goal = [(a.predicate, a.args) for a in problem.negative_goal]
     unreachable = [a for a in goal if a not in reached]
     unreachable += [a for a in negative_goal if a in constant]
     goal_fluent = [a for a in goal if a not in constant]
     neg_goal_fluent = [a for a in negative_goal if a in reached]
     facts_needed.update(goal_fluent, neg_goal_fluent)
-    facts_needed.update(a for a in init if a not in constant)
+    facts_needed.update(init - constant)
 
-    facts = sorted(facts_needed, key=_atom_key)
+    facts = sorted(facts_needed)
     number = {a: i for i, a in enumerate(facts)}
     operators = []
     for schema, args, pre, pre_fluent, neg, add, delete in kept:
-        conditions = tuple(str(a) for a in pre) + tuple(f"(not {a})" for a in neg)
+        conditions = tuple(_show(a) for a in pre) + tuple(f"(not {_show(a)})" for a in neg)
         operators.append(Operator(
             name="(" + " ".join((schema.name, *args)) + ")", schema=schema.name, args=args,
-            pre=tuple(sorted(number[a] for a in set(pre_fluent))),
-            neg=tuple(sorted(number[a] for a in set(neg))),
-            add=tuple(sorted(number[a] for a in set(add))),
-            delete=tuple(sorted(number[a] for a in set(delete))),
+            pre=tuple(sorted({number[a] for a in pre_fluent})),
+            neg=tuple(sorted({number[a] for a in neg})),
+            add=tuple(sorted({number[a] for a in add})),
+            delete=tuple(sorted({number[a] for a in delete})),
             cost=schema.cost, conditions=conditions))
-    return Task(problem.name, facts, bits(number[a] for a in init if a in number),
+    return Task(problem.name, [Atom(*a) for a in facts],
+                bits(number[a] for a in init if a in number),
                 tuple(number[a] for a in goal_fluent),
                 tuple(number[a] for a in neg_goal_fluent), operators,
-                unreachable=tuple(unreachable))
+                unreachable=tuple(Atom(*a) for a in unreachable))
+
+
+def _show(fact: tuple[str, tuple[str, ...]]) -> str:
+    return "(" + " ".join((fact[0], *fact[1])) + ")"

@@ -14,13 +14,12 @@ supporter), and sums the costs of the distinct operators in it; the operators of
 relaxed plan applicable in ``s`` are its *preferred operators*.
 
 The fixpoint is computed by a generalised Dijkstra search over facts: an operator fires
-when the last of its pre-conditions is popped, and the search stops once every goal fact
-has been popped.
+when the last of its pre-conditions is settled, and the search stops once every goal
+fact has been settled.
 """
 
 from __future__ import annotations
 
-import heapq
 import math
 
 from oacplan.planning.task import Task, members
@@ -47,48 +46,53 @@ class _Relaxed:
         self.goal_mask = task.goal_mask
 
     def explore(self, state: int, use_max: bool):
-        """Fact costs and best supporters (None for facts in ``state``/unreached)."""
-        n = self.n_facts
-        cost = [INF] * n
-        supporter: list[int | None] = [None] * n
-        done = [False] * n
+        """Fact costs and best supporters (None for facts in ``state``/unreached).
+
+        A bucket queue stands in for the priority queue: costs are non-negative
+        integers, so the facts are settled bucket by bucket in cost order.
+        """
+        cost = [INF] * self.n_facts
+        supporter: list[int | None] = [None] * self.n_facts
         unsat = self.n_pre[:]
-        acc = self.cost[:]  # c(o) + (+) over the pre-conditions popped so far
-        add, users = self.add, self.users
-        heap = []
-        for f in members(state):
+        acc = self.cost[:]  # hadd: c(o) + sum of the pre-condition costs settled so far
+        op_cost, add, users = self.cost, self.add, self.users
+        true = members(state)
+        for f in true:
             cost[f] = 0
-            heap.append((0, f))
+        buckets: list[list[int]] = [true]
         for o in self.no_pre:
             v = acc[o]
             for g in add[o]:
                 if v < cost[g]:
                     cost[g], supporter[g] = v, o
-                    heap.append((v, g))
-        heapq.heapify(heap)
+                    while len(buckets) <= v:
+                        buckets.append([])
+                    buckets[v].append(g)
         left = len(self.goal) - bin(state & self.goal_mask).count("1")
         goal_bits = self.goal_mask
-        pop, push = heapq.heappop, heapq.heappush
-        while heap and left:
-            c, f = pop(heap)
-            if done[f]:
-                continue
-            done[f] = True
-            if goal_bits >> f & 1 and c > 0:
-                left -= 1
-            for o in users[f]:
-                if use_max:
-                    # Popped in non-decreasing order: the last pre-condition is the max.
-                    v = self.cost[o] + c
-                else:
-                    v = acc[o] + c
-                    acc[o] = v
-                unsat[o] -= 1
-                if unsat[o] == 0:
-                    for g in add[o]:
-                        if v < cost[g]:
-                            cost[g], supporter[g] = v, o
-                            push(heap, (v, g))
+        level = 0
+        while level < len(buckets) and left:
+            bucket = buckets[level]
+            for f in bucket:  # zero-cost operators may append to this bucket
+                if cost[f] != level:
+                    continue  # settled earlier at a lower cost
+                if goal_bits >> f & 1 and level:
+                    left -= 1
+                for o in users[f]:
+                    if use_max:
+                        v = op_cost[o] + level  # the last pre-condition settled is the max
+                    else:
+                        v = acc[o] + level
+                        acc[o] = v
+                    unsat[o] -= 1
+                    if not unsat[o]:
+                        for g in add[o]:
+                            if v < cost[g]:
+                                cost[g], supporter[g] = v, o
+                                while len(buckets) <= v:
+                                    buckets.append([])
+                                buckets[v].append(g)
+            level += 1
         return cost, supporter
 
 

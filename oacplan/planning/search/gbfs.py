@@ -8,7 +8,9 @@ the queue, so the many successors never taken cost nothing.  Successors reached 
 preferred operator (one of the relaxed plan's operators applicable in the state, Hoffmann
 & Nebel 2001 "helpful actions") go into a second queue as well; the two queues take turns,
 and each time ``h`` improves the preferred queue gets 1000 extra turns (FD's boost).
-Ties go first in first out.  Neither variant is optimal; the plan is what it finds first.
+Ties in the parent's ``h`` go to the operator adding more open goal facts, then first in
+first out: on a plateau the successor that achieves a goal (pour into a cup) is
+evaluated before its siblings that only move (carry the bottle on).  Neither variant is optimal; the plan is what it finds first.
 """
 
 from __future__ import annotations
@@ -65,6 +67,7 @@ def _eager(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
 
 def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
     ops = task.operators
+    goal_mask = task.goal_mask
     parent: dict = {}
     queues: tuple[list, list] = ([], [])  # (all successors, preferred successors)
     turns = [0, 0]  # the queue with fewer turns taken goes next
@@ -92,10 +95,13 @@ def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
                     best_h = h
                     turns[1] -= BOOST
                 preferred = set(relaxed_plan)
+                open_goals = goal_mask & ~state
                 for succ_op in task.applicable(state):
                     generated += 1
                     counter += 1
-                    entry = (h, counter, state, succ_op)
+                    # Ties in the parent's h go first to operators that achieve goals.
+                    achieved = bin(ops[succ_op].add_mask & open_goals).count("1")
+                    entry = (h, -achieved, counter, state, succ_op)
                     push(queues[0], entry)
                     if succ_op in preferred:
                         push(queues[1], entry)
@@ -105,7 +111,7 @@ def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
                 return exhausted(expanded)
             k = min(choices, key=turns.__getitem__)
             turns[k] += 1
-            _, _, parent_state, o = pop(queues[k])
+            _, _, _, parent_state, o = pop(queues[k])
             if ops[o].apply(parent_state) not in parent:
                 pending = (parent_state, o)
                 break

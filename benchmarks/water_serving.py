@@ -1,0 +1,87 @@
+"""Generate the water-serving task with N cups as PDDL (domain and problem text).
+
+One hand, a bottle standing at ``home``, N empty cups on a ``shelf`` (a region that
+holds any number of objects) and N empty serving ``spot``s, each holding one object.
+Goal: every cup filled and served (standing on a spot), the bottle back at home.
+Cups are filled at a spot by pouring from the bottle held over that spot, and the held
+bottle is carried from location to location:
+
+    per cup: grasp (shelf), serve (spot), carry bottle over the spot, pour   4 N
+    grasp the bottle, carry it home, place it                                  3
+
+so the optimal plan has 4N + 3 steps, and there are about 4 N^2 ground operators
+(carry: (N+2)^2, grasp/serve/pour: N (N+2) each).
+
+Layout ``occupied``: the first ``ceil(N/2)`` spots hold used cups that must first be
+cleared to the ``tray`` (2 more steps each: 4N + 3 + 2 ceil(N/2)).
+"""
+
+from __future__ import annotations
+
+DOMAIN = """(define (domain water-serving)
+  (:requirements :strips :typing :negative-preconditions :equality)
+  (:types graspable location - object
+          cup bottle - graspable
+          spot region - location)
+  (:predicates (at ?o - graspable ?l - location) (holding ?o - graspable) (handempty)
+               (clear ?l - location) (over ?b - bottle ?l - location)
+               (filled ?c - cup) (served ?c - cup))
+  (:action grasp
+    :parameters (?c - cup ?l - location)
+    :precondition (and (handempty) (at ?c ?l))
+    :effect (and (holding ?c) (clear ?l) (not (handempty)) (not (at ?c ?l))
+                 (not (served ?c))))
+  (:action serve
+    :parameters (?c - cup ?s - spot)
+    :precondition (and (holding ?c) (clear ?s))
+    :effect (and (at ?c ?s) (served ?c) (handempty) (not (holding ?c)) (not (clear ?s))))
+  (:action stow
+    :parameters (?c - cup ?r - region)
+    :precondition (holding ?c)
+    :effect (and (at ?c ?r) (handempty) (not (holding ?c))))
+  (:action grasp-bottle
+    :parameters (?b - bottle ?l - location)
+    :precondition (and (handempty) (at ?b ?l))
+    :effect (and (holding ?b) (over ?b ?l) (clear ?l) (not (handempty)) (not (at ?b ?l))))
+  (:action carry
+    :parameters (?b - bottle ?from ?to - location)
+    :precondition (and (holding ?b) (over ?b ?from) (not (= ?from ?to)))
+    :effect (and (over ?b ?to) (not (over ?b ?from))))
+  (:action pour
+    :parameters (?b - bottle ?c - cup ?s - spot)
+    :precondition (and (holding ?b) (over ?b ?s) (at ?c ?s) (not (filled ?c)))
+    :effect (filled ?c))
+  (:action place-bottle
+    :parameters (?b - bottle ?l - location)
+    :precondition (and (holding ?b) (over ?b ?l) (clear ?l))
+    :effect (and (at ?b ?l) (handempty) (not (holding ?b)) (not (over ?b ?l))
+                 (not (clear ?l))))
+)
+"""
+
+
+def problem(n: int, layout: str = "free") -> str:
+    """The problem text for ``n`` cups; ``layout`` is ``"free"`` or ``"occupied"``."""
+    if n < 1:
+        raise ValueError(f"n: expected at least 1 cup, got {n}")
+    if layout not in ("free", "occupied"):
+        raise ValueError(f"layout: expected 'free' or 'occupied', got {layout!r}")
+    cups = [f"cup{i}" for i in range(1, n + 1)]
+    spots = [f"spot{i}" for i in range(1, n + 1)]
+    used = [f"used{i}" for i in range(1, (n + 1) // 2 + 1)] if layout == "occupied" else []
+    init = ["(handempty)", "(at bottle home)"]
+    init += [f"(at {c} shelf)" for c in cups]
+    init += [f"(at {u} {s})" for u, s in zip(used, spots)]
+    init += [f"(clear {s})" for s in spots[len(used):]]
+    goal = [f"(filled {c})" for c in cups] + [f"(served {c})" for c in cups]
+    goal += [f"(at {u} tray)" for u in used] + ["(at bottle home)"]
+    return (f"(define (problem water-{layout}-{n})\n  (:domain water-serving)\n"
+            f"  (:objects bottle - bottle {' '.join(cups + used)} - cup home - location\n"
+            f"            shelf tray - region {' '.join(spots)} - spot)\n"
+            f"  (:init {' '.join(init)})\n"
+            f"  (:goal (and {' '.join(goal)})))\n")
+
+
+def optimal_length(n: int, layout: str = "free") -> int:
+    """4N + 3, plus 2 per used cup in the occupied layout (see the module docstring)."""
+    return 4 * n + 3 + (2 * ((n + 1) // 2) if layout == "occupied" else 0)
