@@ -66,8 +66,8 @@ def _container_pieces(diameter: float, height: float, wall: float, segments: int
 
 
 def build_body(client: int, name: str, kind: Kind, size, colour, mass: float,
-               xy, yaw: float) -> Body:
-    """Create the body standing on the table (z = 0) at ``xy`` with ``yaw``."""
+               xy, yaw: float, z: float = 0.0) -> Body:
+    """Create the body standing at ``xy`` on a surface at height ``z`` with ``yaw``."""
     shape = kind.shape
     if shape == "container":
         diameter, height = size
@@ -112,7 +112,7 @@ def build_body(client: int, name: str, kind: Kind, size, colour, mass: float,
                                                 rgbaColor=list(colour), physicsClientId=client)
     body = pybullet.createMultiBody(
         baseMass=mass, baseCollisionShapeIndex=collision, baseVisualShapeIndex=visual,
-        basePosition=[float(xy[0]), float(xy[1]), com],
+        basePosition=[float(xy[0]), float(xy[1]), z + com],
         baseOrientation=to_pybullet(from_axis_angle([0, 0, 1], yaw)), physicsClientId=client)
     pybullet.changeDynamics(body, -1, lateralFriction=kind.friction, spinningFriction=0.001,
                             rollingFriction=0.0001 if shape == "sphere" else 0.0,

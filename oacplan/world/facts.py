@@ -1,17 +1,18 @@
 """Checks of OAC facts against the simulated world (ground truth, not perception).
 
-The planner's atoms, read off the physics: the monitor calls :func:`observe` after each
-step to compare the world with the step's expected effects, and to build a new initial
-state when they differ.
+The planner's atoms (the library's vocabulary, ``library/library.yaml``), read off the
+physics: the monitor calls :func:`observe` after each step to compare the world with the
+step's expected effects, and to build a new initial state when they differ.
 
 - ``holding X``: both fingers touch X.
 - ``hand_empty``: no finger touches any object.
-- ``at X L``: X stands upright, not held, its bottom centre within L's radius of L's
-  position and no higher than :data:`ON_TABLE` above the table (on the table or on a
-  coaster lying there).
-- ``filled C``: at least ``share`` of all water particles rest inside container C.
 - ``on X Y``: X touches Y, stands upright, not held, its bottom centre above Y's top
   face (within Y's radius horizontally and :data:`STACK_TOLERANCE` vertically).
+- ``at X P``: for a place P that is an object (a coaster), ``on X P``; for a scene
+  location, X stands upright on the table (bottom no higher than :data:`ON_TABLE`, on
+  no other object), not held, its bottom centre within P's radius of P's position.
+- ``clear P``: nothing stands at P.
+- ``filled C``: at least ``share`` of all water particles rest inside container C.
 """
 
 from __future__ import annotations
@@ -53,13 +54,21 @@ def upright(world, name: str) -> bool:
     return float(to_matrix(pose.orientation)[2, 2]) >= np.cos(UPRIGHT)
 
 
-def at(world, name: str, location: str) -> bool:
-    """Object ``name`` stands at the scene location ``location``."""
-    spot = world.layout.locations[location]
+def at(world, name: str, place: str) -> bool:
+    """Object ``name`` stands at ``place``: a scene location or a support object."""
+    if place in world.bodies:
+        return on(world, name, place)
+    spot = world.layout.locations[place]
     pose = Perception(world).true_pose(name)
     near = np.linalg.norm(pose.position[:2] - spot.position[:2]) <= spot.radius
     low = pose.position[2] - spot.position[2] <= ON_TABLE
-    return bool(near and low and upright(world, name) and not holding(world, name))
+    return bool(near and low and upright(world, name) and not holding(world, name)
+                and not any(on(world, name, other) for other in world.bodies if other != name))
+
+
+def clear(world, place: str) -> bool:
+    """Nothing stands at ``place`` (a scene location or a support object)."""
+    return not any(at(world, other, place) for other in world.bodies if other != place)
 
 
 def filled(world, name: str, share: float) -> bool:
@@ -85,23 +94,31 @@ def on(world, name: str, support: str) -> bool:
                 and _touches(world, world.bodies[name].id, base.id))
 
 
-def observe(world, share: float = 0.5) -> set[tuple[str, ...]]:
+def observe(world, share: float = 0.5, supports=None) -> set[tuple[str, ...]]:
     """Every fact above that holds now, as atoms ``(predicate, *arguments)``.
 
-    ``filled`` is checked for containers only (bodies of shape ``container``), ``on`` for
-    every ordered pair of objects, ``at`` for every object and location.
+    Parameters
+    ----------
+    share : float
+        The share of the water that makes a container ``filled``.
+    supports : iterable of str, optional
+        Objects things can stand on (places besides the scene's locations); by default
+        the objects that are not containers, balls or boxes (coasters).
+
+    ``holding``, ``hand_empty``; ``at`` and ``clear`` for every place; ``filled`` for
+    containers.  ``on`` is reported as ``at`` with the support as place, the library's
+    word for it.
     """
-    facts: set[tuple[str, ...]] = set()
     names = list(world.bodies)
-    held = [n for n in names if holding(world, n)]
-    facts.update(("holding", n) for n in held)
+    if supports is None:
+        supports = [n for n in names if world.bodies[n].shape == "cylinder"]
+    places = list(world.layout.locations) + list(supports)
+    facts: set[tuple[str, ...]] = {("holding", n) for n in names if holding(world, n)}
     if hand_empty(world):
         facts.add(("hand_empty",))
-    for n in names:
-        if n in held:
-            continue
-        facts.update(("at", n, loc) for loc in world.layout.locations if at(world, n, loc))
-        facts.update(("on", n, m) for m in names if m != n and on(world, n, m))
+    standing = {(n, p) for n in names for p in places if n != p and at(world, n, p)}
+    facts.update(("at", n, p) for n, p in standing)
+    facts.update(("clear", p) for p in places if not any(q == p for _, q in standing))
     facts.update(("filled", n) for n in names
                  if world.bodies[n].shape == "container" and filled(world, n, share))
     return facts

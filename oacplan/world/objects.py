@@ -37,8 +37,8 @@ class ObjectSpec:
     kind : str
         The asset: ``sim/objects/KIND.yaml``.
     position : (x, y) or str
-        Centre of the object's bottom on the table (m, base frame), or a location name
-        of the scene.
+        Centre of the object's bottom on the table (m, base frame), a location name of
+        the scene, or the name of an object listed before it to stand on (a coaster).
     yaw : float
         Rotation about the vertical (rad).
     size, colour, mass : optional

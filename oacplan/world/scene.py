@@ -97,6 +97,7 @@ class Placed:
     spec: ObjectSpec
     kind: Kind
     xy: tuple[float, float]
+    z: float                  # height of the surface it stands on
     size: tuple[float, ...]
     colour: tuple[float, ...]
     mass: float
@@ -108,8 +109,19 @@ def grip_width(shape: str, size) -> float:
     return min(size[:2]) if shape == "box" else size[0]
 
 
-def place(spec: ObjectSpec, layout: Layout, objects_dir: Path = OBJECTS_DIR) -> Placed:
-    """Check one spec against its asset and the layout; :class:`InputError` if it is bad."""
+def top_of(placed: Placed) -> float:
+    """Height of a placed object's top face above the table."""
+    return placed.z + placed.size[0 if placed.kind.shape == "sphere" else -1]
+
+
+def place(spec: ObjectSpec, layout: Layout, objects_dir: Path = OBJECTS_DIR,
+          below: dict[str, Placed] | None = None) -> Placed:
+    """Check one spec against its asset and the layout; :class:`InputError` if it is bad.
+
+    ``below`` holds the objects placed so far: a spec whose position names one of them
+    stands on top of it (a cup on a coaster).
+    """
+    below = below or {}
     field = f"objects.{spec.name}"
     if not isinstance(spec.name, str) or not spec.name:
         raise InputError(f"expected a non-empty object name, got {spec.name!r}", field="objects")
@@ -118,10 +130,15 @@ def place(spec: ObjectSpec, layout: Layout, objects_dir: Path = OBJECTS_DIR) -> 
     except InputError as error:
         error.field = f"{field}.kind" if error.field == "kind" else error.field
         raise InputError(error.message, file=error.file, field=error.field) from None
-    if isinstance(spec.position, str):
+    z = 0.0
+    if isinstance(spec.position, str) and spec.position in below:
+        support = below[spec.position]
+        xy, z = support.xy, top_of(support)
+    elif isinstance(spec.position, str):
         if spec.position not in layout.locations:
             raise InputError(f"unknown location {spec.position!r} (expected one of "
-                             f"{', '.join(layout.locations)})", field=f"{field}.position",
+                             f"{', '.join(layout.locations)}, or an object listed before "
+                             f"it)", field=f"{field}.position",
                              file=layout.file)
         xy = tuple(layout.locations[spec.position].position[:2])
     else:
@@ -155,7 +172,7 @@ def place(spec: ObjectSpec, layout: Layout, objects_dir: Path = OBJECTS_DIR) -> 
     if particles:
         water = load_kind("water", objects_dir)
         fill_positions(spec.name, size, kind.wall, particles, water.size[0], xy, 0.0)
-    return Placed(spec, kind, xy, tuple(size), colour, mass, particles)
+    return Placed(spec, kind, xy, z, tuple(size), colour, mass, particles)
 
 
 class World:
@@ -191,7 +208,10 @@ class World:
         if duplicates:
             raise InputError(f"object names must be unique: {', '.join(duplicates)}",
                              field="objects")
-        placed = [place(o, self.layout, objects_dir) for o in objects]
+        ready: dict[str, Placed] = {}
+        for spec in objects:
+            ready[spec.name] = place(spec, self.layout, objects_dir, ready)
+        placed = list(ready.values())
         water = load_kind("water", objects_dir) if any(p.particles for p in placed) else None
         # Everything is checked: only now start the simulator.
         self.client = pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT)
@@ -209,11 +229,11 @@ class World:
         self.water: dict[str, list[int]] = {}
         for p in placed:
             body = build_body(self.client, p.spec.name, p.kind, p.size, p.colour, p.mass, p.xy,
-                              float(p.spec.yaw))
+                              float(p.spec.yaw), p.z)
             self.bodies[p.spec.name] = body
             if p.particles:
                 points = fill_positions(p.spec.name, p.size, p.kind.wall, p.particles,
-                                        water.size[0], p.xy, float(p.spec.yaw))
+                                        water.size[0], p.xy, float(p.spec.yaw)) + [0, 0, p.z]
                 self.water[p.spec.name] = build_particles(self.client, water, points)
         self.settle()
 

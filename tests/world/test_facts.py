@@ -4,7 +4,7 @@ import pybullet
 import pytest
 
 from oacplan.world import ObjectSpec, World
-from oacplan.world.facts import at, observe, on
+from oacplan.world.facts import at, clear, observe, on
 from oacplan.world.frames import from_axis_angle, to_pybullet
 
 pytestmark = pytest.mark.sim
@@ -15,9 +15,12 @@ def test_initial_state_is_exactly_the_placed_facts():
              ObjectSpec("cup1", "cup", "spot_a"), ObjectSpec("cup2", "cup", "spot_b"),
              ObjectSpec("coaster", "coaster", "spot_d")]
     with World(specs) as world:
+        occupied = {"home", "spot_a", "spot_b", "spot_d"}
+        free = set(world.layout.locations) - occupied
         assert observe(world) == {("hand_empty",), ("at", "bottle", "home"),
                                   ("at", "cup1", "spot_a"), ("at", "cup2", "spot_b"),
-                                  ("at", "coaster", "spot_d"), ("filled", "bottle")}
+                                  ("at", "coaster", "spot_d"), ("filled", "bottle"),
+                                  ("clear", "coaster")} | {("clear", p) for p in free}
 
 
 def test_a_fallen_or_moved_cup_is_no_longer_at_its_spot():
@@ -40,4 +43,17 @@ def test_a_fallen_or_moved_cup_is_no_longer_at_its_spot():
             physicsClientId=world.client)
         assert not on(world, "cup", "coaster")
         world.step(240)
-        assert on(world, "cup", "coaster") and at(world, "cup", "spot_b")
+        assert on(world, "cup", "coaster") and at(world, "cup", "coaster")
+        # standing on the coaster, it is at the coaster, not at the coaster's spot
+        assert not at(world, "cup", "spot_b") and at(world, "coaster", "spot_b")
+        assert not clear(world, "coaster") and clear(world, "spot_a")
+
+
+def test_an_object_placed_on_another_stands_on_it():
+    specs = [ObjectSpec("coaster", "coaster", "spot_d"), ObjectSpec("cup", "cup", "coaster"),
+             ObjectSpec("bottle", "bottle", "home", particles=5)]
+    with World(specs) as world:
+        world.step(120)
+        facts = observe(world)
+        assert {("at", "cup", "coaster"), ("at", "coaster", "spot_d")} <= facts
+        assert ("at", "cup", "spot_d") not in facts and ("clear", "coaster") not in facts

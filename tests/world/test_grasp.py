@@ -72,7 +72,8 @@ def test_place_on_coaster_and_release():
             Waypoint(above, orientation, 0.075, 0.5),                 # release
             Waypoint(above + [0, 0.12, 0], orientation, 0.075, 1.0)]))  # back out along -d
         assert hand_empty(world) and not holding(world, "cup")
-        assert on(world, "cup", "coaster") and at(world, "cup", "spot_d")
+        assert on(world, "cup", "coaster") and at(world, "cup", "coaster")
+        assert not at(world, "cup", "spot_d") and at(world, "coaster", "spot_d")
         assert not on(world, "coaster", "cup")
         cup = pybullet.getBasePositionAndOrientation(world.bodies["cup"].id,
                                                      physicsClientId=world.client)
