@@ -1,0 +1,129 @@
+r"""Locally weighted regression of forcing weights from per-example normal equations.
+
+Ude eq. 11 finds the weights of a new movement at the query :math:`\mathbf{q}` as
+
+.. math::
+
+    \mathbf{w}(\mathbf{q}) = \arg\min_{\mathbf{w}} \sum_{k=1}^M
+        \|\mathbf{X}_k \mathbf{w} - \mathbf{f}_k\|^2 K_k, \qquad
+    K_k = K(d(\mathbf{q}, \mathbf{q}_k) / h),
+
+whose normal equations
+
+.. math::
+
+    \Big(\sum_k K_k \mathbf{A}_k\Big) \mathbf{w} = \sum_k K_k \mathbf{b}_k, \qquad
+    \mathbf{A}_k = \mathbf{X}_k^T \mathbf{X}_k, \quad \mathbf{b}_k = \mathbf{X}_k^T \mathbf{f}_k,
+
+only need two small arrays per example that do not depend on the query: they are computed
+once, and a query is a weighted sum of them and one :math:`N \times N` solve shared by all
+DOFs (the columns of :math:`\mathbf{b}_k`).
+
+The paper's model is locally *constant* in query space.  Local polynomial models
+(Atkeson, Moore, Schaal 1997) remove its bias between and at the border of the examples:
+fitting :math:`\mathbf{w}_k \approx \mathbf{w} + \mathbf{B}\,\Delta\mathbf{q}_k (+
+\text{quadratic terms})` by kernel-weighted least squares gives, at the query, a linear
+combination :math:`\mathbf{w}(\mathbf{q}) = \sum_k l_k \hat{\mathbf{w}}_k` of the
+examples' own solutions :math:`\hat{\mathbf{w}}_k = \mathbf{A}_k^{-1}\mathbf{b}_k` with the
+*equivalent kernel* :math:`l_k` (:func:`equivalent_kernel`; :math:`\sum_k l_k = 1`,
+:math:`\sum_k l_k \Delta\mathbf{q}_k = 0`, some :math:`l_k < 0`).  We use :math:`l_k` in
+place of :math:`K_k` in the normal equations above: when the examples share
+:math:`\mathbf{X}_k` (equal durations) this is exactly the local polynomial fit of
+eq. 11's criterion, and otherwise it keeps eq. 11's weighting of each example by its own
+:math:`\mathbf{A}_k`, at the cost of the constant model.  (On Ude's reaching task it gives
+the same errors as the full :math:`N(n+1)`-square system of the linear model, which costs
+a hundred times more.)
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg.lapack import dposv
+
+from ._learning import REGULARIZATION
+
+#: Polynomial order of the local model in query space, by name.
+ORDERS = {"constant": 0, "linear": 1, "quadratic": 2}
+#: Ridge on the non-constant coefficients of the local polynomial, relative to the
+#: constant one (offsets are in kernel units, at most 1): with too few or degenerate
+#: examples in the support the model falls back smoothly towards the constant one
+#: instead of extrapolating (ridge regression, Atkeson, Moore, Schaal 1997, section 8).
+SLOPE_RIDGE = 1e-3
+
+
+def equivalent_kernel(kernel: np.ndarray, offsets: np.ndarray, order: int) -> np.ndarray:
+    r"""Weights :math:`l_k` of the local polynomial fit's value at the query.
+
+    Parameters
+    ----------
+    kernel : array, shape (S,)
+        Kernel weights :math:`K_k > 0` of the examples in the support.
+    offsets : array, shape (S, n)
+        :math:`\Delta\mathbf{q}_k = D(\mathbf{q}_k - \mathbf{q}) / h`.
+    order : {0, 1, 2}
+        Polynomial order.
+
+    Returns
+    -------
+    array, shape (S,)
+        :math:`l = W Z (Z^T W Z + \Lambda)^{-1} e_1`, with :math:`Z` the monomials of the
+        offsets (rows :math:`(1, \Delta q, \Delta q_i \Delta q_j)`), :math:`W =
+        \operatorname{diag}(K)` and :math:`\Lambda` the slope ridge.  Order 0 gives
+        :math:`K` itself.
+    """
+    if order == 0:
+        return kernel
+    columns = [np.ones(len(kernel)), *offsets.T]
+    if order == 2:
+        n = offsets.shape[1]
+        columns += [offsets[:, i] * offsets[:, j] for i in range(n) for j in range(i, n)]
+    z = np.stack(columns, axis=1)
+    kz = kernel[:, np.newaxis] * z
+    moments = z.T @ kz
+    ridge = SLOPE_RIDGE * moments[0, 0]
+    moments.flat[len(moments) + 1::len(moments) + 1] += ridge
+    unit = np.zeros(len(moments))
+    unit[0] = moments[0, 0]          # scaled so that l has the magnitude of K
+    return kz @ np.linalg.solve(moments, unit)
+
+
+def blend(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray) -> np.ndarray | None:
+    r"""Solve :math:`(\sum_k l_k \mathbf{A}_k)\,\mathbf{w} = \sum_k l_k \mathbf{b}_k`.
+
+    Parameters
+    ----------
+    weights : array, shape (S,)
+        :math:`l_k` (kernel or equivalent-kernel weights).
+    gram : array, shape (S, N, N)
+        :math:`\mathbf{A}_k`.
+    moment : array, shape (S, N, D)
+        :math:`\mathbf{b}_k`, one column per DOF.
+
+    Returns
+    -------
+    array, shape (N, D), or None
+        The forcing weights; None when the blended matrix is not positive definite
+        (possible only with negative :math:`l_k`), so the caller can fall back to the
+        kernel weights.
+    """
+    lhs = np.tensordot(weights, gram, axes=1)
+    rhs = np.tensordot(weights, moment, axes=1)
+    n_basis = lhs.shape[0]
+    # The same relative ridge as learning one demonstration (._learning).
+    lhs.flat[::n_basis + 1] += REGULARIZATION * max(np.trace(lhs) / n_basis,
+                                                    np.finfo(float).tiny)
+    _, solution, info = dposv(lhs, rhs, overwrite_a=True, overwrite_b=True)
+    return solution if info == 0 else None
+
+
+def residual(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray,
+             energy: np.ndarray) -> float:
+    r"""Squared fitting error of one example, :math:`\|\mathbf{X}_k \mathbf{w} - \mathbf{f}_k\|^2`,
+    summed over DOFs, from its normal-equation terms and :math:`c_k = \|\mathbf{f}_k\|^2`:
+
+    .. math::
+
+        \mathbf{w}^T \mathbf{A}_k \mathbf{w} - 2\, \mathbf{w}^T \mathbf{b}_k + c_k.
+    """
+    return float(np.sum(weights * (gram @ weights)) - 2.0 * np.sum(weights * moment)
+                 + np.sum(energy))
