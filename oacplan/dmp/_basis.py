@@ -45,17 +45,40 @@ def basis_widths(centres: np.ndarray) -> np.ndarray:
 def basis_matrix(x: np.ndarray, centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
     r"""Basis matrix :math:`\Phi` (T, N) at phases ``x`` (T,) (Ude eq. 5 and 10).
 
-    The Gaussians are normalized by subtracting the largest exponent before ``exp``,
-    which leaves the ratio unchanged and keeps it finite far outside the centres.
+    The Gaussians are normalized after subtracting each row's largest exponent, which
+    leaves the ratio unchanged and keeps it finite where all of them underflow (phases
+    far below the last centre with many narrow basis functions).
     """
-    x = np.asarray(x, dtype=float).reshape(-1, 1)
-    exponent = -widths * (x - centres) ** 2
+    x = np.asarray(x, dtype=float).reshape(-1)
+    exponent = _exponents(x, centres, widths)
     exponent -= exponent.max(axis=1, keepdims=True)
     psi = np.exp(exponent)
-    return psi * (x / psi.sum(axis=1, keepdims=True))
+    return psi * (x / psi.sum(axis=1))[:, None]
 
 
 def forcing(x: np.ndarray, weights: np.ndarray, centres: np.ndarray,
             widths: np.ndarray) -> np.ndarray:
-    """Forcing term :math:`f(x) = \\Phi(x) w` (T, D) for weights (N, D)."""
-    return basis_matrix(x, centres, widths) @ weights
+    r"""Forcing term :math:`f(x) = \Phi(x) w` (T, D) for weights (N, D).
+
+    Computed as :math:`x\, (\Psi w) / (\Psi \mathbf{1})` with one matrix product for
+    numerator and denominator, without forming :math:`\Phi` (half the cost in a
+    rollout); rows whose Gaussians all underflow are redone with the shifted exponents
+    of :func:`basis_matrix`.
+    """
+    x = np.asarray(x, dtype=float).reshape(-1)
+    exponent = _exponents(x, centres, widths)
+    extended = np.hstack((weights, np.ones((weights.shape[0], 1))))
+    sums = np.exp(exponent) @ extended
+    small = ~(sums[:, -1] > 1e-200)
+    if np.any(small):
+        shifted = exponent[small] - exponent[small].max(axis=1, keepdims=True)
+        sums[small] = np.exp(shifted) @ extended
+    return sums[:, :-1] * (x / sums[:, -1])[:, None]
+
+
+def _exponents(x: np.ndarray, centres: np.ndarray, widths: np.ndarray) -> np.ndarray:
+    """:math:`-h_i (x_j - c_i)^2` (T, N), in place on one array."""
+    exponent = x[:, None] - centres
+    exponent *= exponent
+    exponent *= -widths
+    return exponent

@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _orientation, _quaternion as quat
-from ._basis import basis_matrix
+from ._basis import basis_matrix, forcing
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
 from ._coupling import CouplingTerm
 from ._dmp import DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times
@@ -18,7 +18,7 @@ from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, check_goal_sc
                            drive, forcing_targets)
 from ._integrators import DEFAULT_INTEGRATOR, INTEGRATORS
 from ._io import load, save
-from ._learning import solve_weights
+from ._learning import derivatives, solve_weights
 from ._state import DMPState
 from ._trajectory import CartesianTrajectory
 from ._validation import as_samples, as_times, as_vector, choice, positive
@@ -139,7 +139,7 @@ class CartesianDMP:
         Quaternion signs may flip between samples (q and -q): they are made continuous
         first.  Angular velocities come from the rotation vectors
         :math:`r_j = 2\\log(q_j \\bar{g})` as :math:`\\omega = J_l(r)\\, \\dot{r}`, with the
-        same differences as positions (non-uniform times allowed).
+        spline derivatives as positions (non-uniform times allowed).
         """
         t = as_times(t, "t")
         position = as_samples(position, t.shape[0], "position", 3)
@@ -150,8 +150,8 @@ class CartesianDMP:
                            damping=damping, alpha_x=alpha_x, alpha_g=alpha_g)
         goal = q[-1]
         r = quat.log_rotation(quat.multiply(q, quat.conjugate(goal)))
-        omega = quat.left_jacobian(r, np.gradient(r, t, axis=0, edge_order=2))
-        omega_d = np.gradient(omega, t, axis=0, edge_order=2)
+        omega = quat.left_jacobian(r, derivatives(t, r)[0])
+        omega_d = derivatives(t, omega)[0]
         check_goal_scaling(linear.formulation, -r[0], "quaternion")
         x = phase(t - t[0], linear.tau, linear.alpha_x)
         phi = basis_matrix(x, linear.centres, linear.widths)
@@ -210,7 +210,7 @@ class CartesianDMP:
         """s(x) / tau^2 (T, 3) for the orientation (goal error -r is in the spring)."""
         lin = self.linear
         if f is None:
-            f = basis_matrix(x[:, 0], lin.centres, lin.widths) @ self.orientation_weights
+            f = forcing(x[:, 0], self.orientation_weights, lin.centres, lin.widths)
         return drive(lin.formulation, f, e0, x, lin.stiffness) / tau ** 2
 
     def _angular_acceleration(self, r: np.ndarray, omega: np.ndarray, b: np.ndarray,
@@ -313,8 +313,8 @@ class CartesianDMP:
                                [s.angular_acceleration for s in states])
         lin = self.linear
         x = half_step_phase(t.shape[0] - 1, h, tau, lin.alpha_x)
-        f = basis_matrix(x[:, 0], lin.centres, lin.widths) @ np.hstack(
-            (lin.weights, self.orientation_weights))
+        f = forcing(x[:, 0], np.hstack((lin.weights, self.orientation_weights)),
+                    lin.centres, lin.widths)
         joint = lin._linear_rollout(state.linear, t, h, integrator, f[:, :lin.n_dims])
         g = state.goal_quaternion
         r0 = self._chart(state.quaternion, g)

@@ -56,9 +56,8 @@ def demonstration_terms(t: ArrayLike, y: ArrayLike, yd: ArrayLike | None = None,
                         ) -> DemonstrationTerms:
     """Least-squares terms of one demonstration ``y`` (T, D) at times ``t`` (T,).
 
-    Velocities and accelerations not given are computed from the positions with
-    second-order differences that allow non-uniform timestamps
-    (:func:`._learning.derivatives`).
+    Velocities and accelerations not given are computed from the positions by a cubic
+    spline, which allows non-uniform timestamps (:func:`._learning.derivatives`).
     """
     t = as_times(t, "t")
     y = as_samples(y, t.shape[0], "y")

@@ -8,7 +8,7 @@ from collections.abc import Sequence
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._basis import basis_centres, basis_matrix, basis_widths
+from ._basis import basis_centres, basis_widths, forcing
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
 from ._coupling import CouplingTerm, coupling_acceleration
 from ._demonstration import demonstration_terms
@@ -118,7 +118,7 @@ class DMP:
             Positions; start and goal are the first and last sample.
         yd, ydd : array (T, D), optional
             Velocities and accelerations; computed from ``y`` when not given
-            (second-order differences, non-uniform spacing allowed).
+            (cubic-spline derivatives, non-uniform spacing allowed).
         """
         choice(formulation, FORMULATIONS, "formulation")
         stiffness = positive(stiffness, "stiffness")
@@ -133,7 +133,7 @@ class DMP:
 
     def forcing(self, x: ArrayLike) -> np.ndarray:
         """Forcing term f(x) (T, D) at phases ``x`` (T,) (Ude eq. 5)."""
-        return basis_matrix(x, self.centres, self.widths) @ self.weights
+        return forcing(x, self.weights, self.centres, self.widths)
 
     def _drive(self, x: np.ndarray, goal: np.ndarray, start: np.ndarray, tau: float,
                f: np.ndarray | None = None) -> np.ndarray:

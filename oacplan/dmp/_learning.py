@@ -16,6 +16,7 @@ exposed on their own.
 from __future__ import annotations
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
 #: Ridge relative to the mean diagonal of :math:`\Phi^T \Phi`.
 REGULARIZATION = 1e-10
@@ -24,13 +25,14 @@ REGULARIZATION = 1e-10
 def derivatives(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Velocity and acceleration (T, D) of samples ``y`` (T, D) at times ``t`` (T,).
 
-    Second-order accurate central differences for non-uniform spacing
-    (:func:`numpy.gradient` with the sample coordinates, one-sided second-order at the
-    ends); the acceleration is the same difference applied to the velocity.
+    First and second derivative of the cubic spline through the samples (not-a-knot
+    ends, any spacing of ``t``): exact for cubics, and at the ends far more accurate
+    than differencing twice (:func:`numpy.gradient` applied twice reproduces a
+    minimum-jerk demonstration's final acceleration with an error of 6e-2 at 1 kHz,
+    the spline with 2e-4), which is what sets the end-point error of a rollout.
     """
-    yd = np.gradient(y, t, axis=0, edge_order=2)
-    ydd = np.gradient(yd, t, axis=0, edge_order=2)
-    return yd, ydd
+    spline = CubicSpline(t, y, axis=0)
+    return spline(t, 1), spline(t, 2)
 
 
 def normal_equations(phi: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -83,5 +83,5 @@ def linear_recurrence(m: np.ndarray, u: np.ndarray, x0: np.ndarray,
     count = n_steps - size + 1
     for j in range(size):
         q = sum(c[size - k] * powers[k - 1 - j] for k in range(j + 1, size + 1))
-        excitation += np.einsum("ij,njd->nid", q[rows], u[j:j + count])
+        excitation += q[rows] @ u[j:j + count]
     return lfilter([1.0], c, drive, axis=0)

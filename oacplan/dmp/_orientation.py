@@ -37,19 +37,26 @@ _SMALL_SQUARED = 1e-8
 
 def derivative(r0: float, r1: float, r2: float, w0: float, w1: float, w2: float,
                b: Vector, k: float, d: float) -> State:
-    """(r', omega') at (r, omega) with drive ``b`` = s(x) / tau^2 (floats: see above)."""
+    r"""(r', omega') at (r, omega) with drive ``b`` = s(x) / tau^2 (floats: see above).
+
+    :math:`J_l^{-1}(r)\, \omega = a\, \omega - \tfrac12 r \times \omega
+    + c\, (r \cdot \omega)\, r` with :math:`a = (\theta/2) \cot(\theta/2)` and
+    :math:`c = (1 - a) / \theta^2` (the identity
+    :math:`r \times (r \times \omega) = r (r \cdot \omega) - \theta^2 \omega` turns
+    :func:`._quaternion.left_jacobian_inverse` into this; series below 1e-4 rad).
+    """
     t2 = r0 * r0 + r1 * r1 + r2 * r2
     if t2 < _SMALL_SQUARED:
         c = 1.0 / 12.0 + t2 / 720.0
+        a = 1.0 - c * t2
     else:
-        angle = math.sqrt(t2)
-        c = 1.0 / t2 - (1.0 + math.cos(angle)) / (2.0 * angle * math.sin(angle))
-    a0 = r1 * w2 - r2 * w1
-    a1 = r2 * w0 - r0 * w2
-    a2 = r0 * w1 - r1 * w0
-    return (w0 - 0.5 * a0 + c * (r1 * a2 - r2 * a1),
-            w1 - 0.5 * a1 + c * (r2 * a0 - r0 * a2),
-            w2 - 0.5 * a2 + c * (r0 * a1 - r1 * a0),
+        half = 0.5 * math.sqrt(t2)
+        a = half / math.tan(half)
+        c = (1.0 - a) / t2
+    e = c * (r0 * w0 + r1 * w1 + r2 * w2)
+    return (a * w0 - 0.5 * (r1 * w2 - r2 * w1) + e * r0,
+            a * w1 - 0.5 * (r2 * w0 - r0 * w2) + e * r1,
+            a * w2 - 0.5 * (r0 * w1 - r1 * w0) + e * r2,
             b[0] + k * r0 + d * w0,
             b[1] + k * r1 + d * w1,
             b[2] + k * r2 + d * w2)
@@ -67,9 +74,9 @@ def _rk4(s: State, h: float, k: float, d: float, bm: Vector, b1: Vector,
     P0, P1, P2, Q0, Q1, Q2 = derivative(r0 + h * U0, r1 + h * U1, r2 + h * U2,
                                         w0 + h * V0, w1 + h * V1, w2 + h * V2, b1, k, d)
     c = h / 6.0
-    return (r0 + c * (p0 + 2.0 * u0 + 2.0 * U0 + P0), r1 + c * (p1 + 2.0 * u1 + 2.0 * U1 + P1),
-            r2 + c * (p2 + 2.0 * u2 + 2.0 * U2 + P2), w0 + c * (q0 + 2.0 * v0 + 2.0 * V0 + Q0),
-            w1 + c * (q1 + 2.0 * v1 + 2.0 * V1 + Q1), w2 + c * (q2 + 2.0 * v2 + 2.0 * V2 + Q2))
+    return (r0 + c * (p0 + 2.0 * (u0 + U0) + P0), r1 + c * (p1 + 2.0 * (u1 + U1) + P1),
+            r2 + c * (p2 + 2.0 * (u2 + U2) + P2), w0 + c * (q0 + 2.0 * (v0 + V0) + Q0),
+            w1 + c * (q1 + 2.0 * (v1 + V1) + Q1), w2 + c * (q2 + 2.0 * (v2 + V2) + Q2))
 
 
 def tick(integrator: str, s: State, h: float, k: float, d: float, b0: Vector, bm: Vector,
@@ -100,8 +107,14 @@ def rollout(integrator: str, s0: State, h: float, k: float, d: float,
             b_start: list[Vector], b_middle: list[Vector], b_end: list[Vector]) -> list[State]:
     """States of ``len(b_start)`` steps from ``s0``; the same numbers as :func:`tick`."""
     states = [s0]
-    history: tuple[State, ...] = ()
     s = s0
+    if integrator == "rk4":
+        # The hot loop of a Cartesian rollout: tick() without its dispatch.
+        for b0, bm, b1 in zip(b_start, b_middle, b_end):
+            s = _rk4(s, h, k, d, bm, b1, derivative(*s, b0, k, d))
+            states.append(s)
+        return states
+    history: tuple[State, ...] = ()
     for b0, bm, b1 in zip(b_start, b_middle, b_end):
         s, history = tick(integrator, s, h, k, d, b0, bm, b1, history)
         states.append(s)

@@ -1,0 +1,115 @@
+"""DMP learning and open-loop rollout speed, side by side with movement_primitives.
+
+A 7-D joint DMP and a Cartesian DMP (position + quaternion), each learned from one
+demonstration of 1000 samples at dt = 1 ms with 50 basis functions and rolled out at
+dt = 1 ms with RK4 (the peer: its default Cython RK4 for positions and its Cython
+quaternion step), in the same process.  Times are medians of repeated runs; errors are
+measured against the demonstration.
+
+    python benchmarks/dmp_speed.py
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import numpy as np
+
+from oacplan.dmp import DMP, CartesianDMP
+from oacplan.dmp import _quaternion as quat
+
+N_SAMPLES, DT, N_BASIS = 1000, 0.001, 50
+
+
+def median_time(function, repeats: int) -> float:
+    """Median wall time (s) of ``repeats`` calls, after one warm-up call."""
+    function()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        function()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def demonstrations():
+    """A 7-D joint demo and a Cartesian demo: minimum jerk plus curved detours."""
+    t = np.arange(N_SAMPLES) * DT
+    s = t / t[-1]
+    mj = 10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5
+    bump = np.sin(np.pi * mj)
+    joint = np.stack([0.3 * i * mj + 0.2 * np.sin(i + 1.0) * bump for i in range(-3, 4)], 1)
+    position = np.stack([0.4 + 0.2 * mj, 0.15 * bump, 0.3 - 0.1 * mj], 1)
+    rotation = np.stack([0.6 * mj, 1.1 * mj, -0.5 * bump], 1)
+    quaternion = quat.multiply(quat.exp_rotation(rotation), np.array([0.0, 1.0, 0.0, 0.0]))
+    return t, joint, position, quaternion
+
+
+def angle_between(q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
+    """Rotation angle (rad) between unit quaternions (..., 4)."""
+    dot = np.clip(np.abs(np.sum(q1 * q2, axis=-1)), 0.0, 1.0)
+    return 2.0 * np.arccos(dot)
+
+
+def main() -> None:
+    from movement_primitives.dmp import DMP as PeerDMP
+    from movement_primitives.dmp import CartesianDMP as PeerCartesianDMP
+
+    t, joint, position, quaternion = demonstrations()
+    tau = float(t[-1])
+    steps = N_SAMPLES - 1
+    rows = []
+
+    # 7-D joint DMP
+    ours = DMP.learn(t, joint, n_basis=N_BASIS)
+    peer = PeerDMP(n_dims=7, execution_time=tau, dt=DT, n_weights_per_dim=N_BASIS)
+    peer.imitate(t, joint)
+    learn_ours = median_time(lambda: DMP.learn(t, joint, n_basis=N_BASIS), 20)
+    learn_peer = median_time(lambda: peer.imitate(t, joint), 5)
+    roll_ours = median_time(lambda: ours.rollout(dt=DT), 20)
+    roll_peer = median_time(lambda: peer.open_loop(), 5)
+    traj = ours.rollout(dt=DT)
+    _, peer_y = peer.open_loop()
+    rows += [("joint 7-D learn (ms)", learn_ours * 1e3, learn_peer * 1e3),
+             ("joint 7-D rollout (us/step)", roll_ours / steps * 1e6, roll_peer / steps * 1e6),
+             ("joint 7-D end-point error (rad)", np.abs(traj.y[-1] - joint[-1]).max(),
+              np.abs(peer_y[-1] - joint[-1]).max()),
+             ("joint 7-D max reproduction error (rad)",
+              np.abs(traj.y[:N_SAMPLES] - joint).max(), np.abs(peer_y[:N_SAMPLES] - joint).max())]
+
+    # Cartesian DMP
+    pose = np.hstack((position, quaternion))
+    ours_c = CartesianDMP.learn(t, position, quaternion, n_basis=N_BASIS)
+    peer_c = PeerCartesianDMP(execution_time=tau, dt=DT, n_weights_per_dim=N_BASIS)
+    peer_c.imitate(t, pose)
+    learn_ours = median_time(lambda: CartesianDMP.learn(t, position, quaternion,
+                                                        n_basis=N_BASIS), 20)
+    learn_peer = median_time(lambda: peer_c.imitate(t, pose), 3)
+    roll_ours = median_time(lambda: ours_c.rollout(dt=DT), 20)
+    roll_peer = median_time(lambda: peer_c.open_loop(), 3)
+    ctraj = ours_c.rollout(dt=DT)
+    _, peer_pose = peer_c.open_loop()
+    peer_q = peer_pose[:, 3:] / np.linalg.norm(peer_pose[:, 3:], axis=1, keepdims=True)
+    rows += [("Cartesian learn (ms)", learn_ours * 1e3, learn_peer * 1e3),
+             ("Cartesian rollout (us/step)", roll_ours / steps * 1e6, roll_peer / steps * 1e6),
+             ("Cartesian end-point position error (m)",
+              np.abs(ctraj.position[-1] - position[-1]).max(),
+              np.abs(peer_pose[-1, :3] - position[-1]).max()),
+             ("Cartesian end-point orientation error (rad)",
+              float(angle_between(ctraj.quaternion[-1], quaternion[-1])),
+              float(angle_between(peer_q[-1], quaternion[-1]))),
+             ("Cartesian max orientation reproduction error (rad)",
+              float(angle_between(ctraj.quaternion[:N_SAMPLES], quaternion).max()),
+              float(angle_between(peer_q[:N_SAMPLES], quaternion).max()))]
+
+    print(f"{N_SAMPLES} samples, dt = {DT * 1e3:g} ms, {N_BASIS} basis functions, RK4")
+    print(f"{'measure':<50} {'oacplan':>12} {'movement_primitives':>20} {'ratio':>8}")
+    for name, value_ours, value_peer in rows:
+        ratio = value_peer / value_ours if value_ours > 0 else float("inf")
+        print(f"{name:<50} {value_ours:>12.4g} {value_peer:>20.4g} {ratio:>7.1f}x")
+    print("ratio = movement_primitives / oacplan (> 1: oacplan faster or more accurate)")
+
+
+if __name__ == "__main__":
+    main()
