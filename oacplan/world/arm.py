@@ -28,6 +28,7 @@ MAX_OPENING = 0.08           # m, both fingers fully open
 FINGER_FORCE = 20.0          # N per finger (URDF effort limit)
 # A comfortable posture with the hand pointing down over the table in front of the robot;
 # also the null-space posture the controller pulls towards.
+_DRIVEN = ARM_JOINTS + FINGER_JOINTS
 HOME = np.array([0.0, -0.35, 0.0, -2.3, 0.0, 1.95, 0.785])
 
 
@@ -68,6 +69,7 @@ class Panda:
         self.upper = np.array([i[9] for i in infos])
         self.max_velocity = np.array([i[11] for i in infos])
         self.max_force = np.array([i[10] for i in infos])
+        self._forces = [*self.max_force, FINGER_FORCE, FINGER_FORCE]
         gear = pybullet.createConstraint(
             self.body, FINGER_JOINTS[0], self.body, FINGER_JOINTS[1], pybullet.JOINT_GEAR,
             [1, 0, 0], [0, 0, 0], [0, 0, 0], physicsClientId=client)
@@ -124,11 +126,10 @@ class Panda:
         target narrower than the object squeezes it with that force.
         """
         kp, kd = gains
-        pybullet.setJointMotorControlArray(
-            self.body, ARM_JOINTS, pybullet.POSITION_CONTROL, targetPositions=list(q_ref),
-            targetVelocities=list(qd_ref), forces=list(self.max_force),
-            positionGains=[kp] * 7, velocityGains=[kd] * 7, physicsClientId=self.client)
         half = float(np.clip(opening, 0.0, MAX_OPENING)) / 2.0
+        # One call for arm and fingers: the fingers get the same PD form, no velocity target.
         pybullet.setJointMotorControlArray(
-            self.body, FINGER_JOINTS, pybullet.POSITION_CONTROL, targetPositions=[half, half],
-            forces=[FINGER_FORCE, FINGER_FORCE], physicsClientId=self.client)
+            self.body, _DRIVEN, pybullet.POSITION_CONTROL,
+            targetPositions=[*q_ref, half, half], targetVelocities=[*qd_ref, 0.0, 0.0],
+            forces=self._forces, positionGains=[kp] * 7 + [0.3, 0.3],
+            velocityGains=[kd] * 7 + [1.0, 1.0], physicsClientId=self.client)

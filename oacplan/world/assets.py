@@ -20,6 +20,9 @@ from oacplan.world.frames import from_axis_angle, to_pybullet
 from oacplan.world.objects import Kind
 
 
+LIFT = 0.0005      # m between a container's wall segments and its bottom face
+
+
 @dataclass(frozen=True)
 class Body:
     """A built object: its PyBullet id and the geometry the rest of the package reads.
@@ -55,12 +58,15 @@ def _container_pieces(diameter: float, height: float, wall: float, segments: int
     width = 2.0 * radius * math.tan(math.pi / segments)
     pieces = [(dict(shapeType=pybullet.GEOM_CYLINDER, radius=radius, length=wall),
                [0.0, 0.0, wall / 2.0], [0, 0, 0, 1])]
+    # The walls end LIFT above the bottom face: standing flat, only the disc touches the
+    # table (half the contacts, half the physics' cost); tilted by more than a degree the
+    # walls' edges touch too and keep a cylinder-on-cylinder contact from rocking over.
     for k in range(segments):
         angle = 2.0 * math.pi * k / segments
         r = radius - wall / 2.0
         pieces.append((dict(shapeType=pybullet.GEOM_BOX,
-                            halfExtents=[wall / 2.0, width / 2.0, height / 2.0]),
-                       [r * math.cos(angle), r * math.sin(angle), height / 2.0],
+                            halfExtents=[wall / 2.0, width / 2.0, (height - LIFT) / 2.0]),
+                       [r * math.cos(angle), r * math.sin(angle), (height + LIFT) / 2.0],
                        to_pybullet(from_axis_angle([0, 0, 1], angle))))
     return pieces
 

@@ -95,10 +95,13 @@ class TaskSpaceController:
         xd = np.concatenate([v + g.position * (np.asarray(position, dtype=float) - state.position),
                              w + g.orientation * error_vector(orientation, state.orientation)])
         jac = self.arm.jacobian(state.q)
-        jjt = jac @ jac.T + (g.damping ** 2) * np.eye(6)
-        pinv = jac.T @ np.linalg.solve(jjt, np.eye(6))
-        null = np.eye(7) - pinv @ jac
-        qd = pinv @ xd + null @ (g.nullspace * (self.posture - state.q))
+        # J# b = J^T (J J^T + lambda^2 I)^-1 b for both the task velocity and the null-space
+        # projection (I - J# J) z = z - J# (J z): one 6x6 solve with two right-hand sides.
+        z = g.nullspace * (self.posture - state.q)
+        damped = jac @ jac.T
+        damped[np.diag_indices(6)] += g.damping ** 2
+        both = jac.T @ np.linalg.solve(damped, np.column_stack([xd, jac @ z]))
+        qd = both[:, 0] + z - both[:, 1]
         # Scale the whole vector (not per joint) so the hand keeps its direction.
         ratio = np.max(np.abs(qd) / self.arm.max_velocity)
         return qd / ratio if ratio > 1.0 else qd
