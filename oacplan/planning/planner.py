@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from oacplan.planning.grounding import ground
 from oacplan.planning.heuristics import (BlindHeuristic, FFHeuristic, HMaxHeuristic,
                                          LmCutHeuristic)
+from oacplan.planning.heuristics.relaxation import unreachable_goals
 from oacplan.planning.schema import Domain, Problem, validate
 from oacplan.planning.search import Limits, astar, breadth_first, greedy_best_first
 from oacplan.planning.search.result import LIMIT, SOLVED
@@ -121,8 +122,11 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
     start = time.perf_counter()
     validate(domain, problem)
     task = ground(domain, problem)
-    if task.unreachable:
-        facts = " ".join(str(a) for a in task.unreachable)
+    # Grounding ignored negative pre-conditions; operators whose negative conditions
+    # can never hold are gone now, so the ground relaxation may prove more unreachable.
+    unreachable = task.unreachable or [task.facts[g] for g in unreachable_goals(task)]
+    if unreachable:
+        facts = " ".join(str(a) for a in unreachable)
         raise NoPlan("unsolvable", "unsolvable: goal facts unreachable even when deletes "
                      f"are ignored (relaxed reachability): {facts}")
     classes: list[list[str]] = []

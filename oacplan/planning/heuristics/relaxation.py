@@ -145,3 +145,9 @@ class FFHeuristic:
                     seen.add(p)
                     stack.append(p)
         return sum(relaxed.cost[o] for o in plan), plan
+
+
+def unreachable_goals(task: Task) -> list[int]:
+    """Goal facts that no relaxed plan from the initial state reaches."""
+    cost, _ = _Relaxed(task).explore(task.init, True)
+    return [g for g in task.goal if cost[g] == INF]

@@ -2,7 +2,7 @@
 
 from oacplan.planning.pddl.reader import parse_domain, parse_problem, read, read_domain, \
     read_problem
-from oacplan.planning.pddl.writer import domain_text, problem_text, write
+from oacplan.planning.pddl.writer import domain_text, problem_text
 
 __all__ = ["domain_text", "parse_domain", "parse_problem", "problem_text", "read",
-           "read_domain", "read_problem", "write"]
+           "read_domain", "read_problem"]

@@ -1,12 +1,10 @@
-"""Write a :class:`Domain` and :class:`Problem` as PDDL (domain.pddl, problem.pddl).
+"""Print a :class:`Domain` and :class:`Problem` as PDDL (domain and problem text).
 
 The output is the fragment the reader accepts, so ``read(write(task))`` gives the same
 task back (tested); requirements are declared as far as the task uses them.
 """
 
 from __future__ import annotations
-
-from pathlib import Path
 
 from oacplan.planning.schema import ROOT_TYPE, ActionSchema, Domain, Parameter, Problem
 
@@ -71,14 +69,3 @@ def problem_text(problem: Problem) -> str:
     out.append(f"  (:goal {_conjunction(goal)})\n")
     out.append(")\n")
     return "".join(out)
-
-
-def write(domain: Domain, problem: Problem, directory) -> tuple[Path, Path]:
-    """Write ``domain.pddl`` and ``problem.pddl`` into ``directory`` (created)."""
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    domain_path, problem_path = directory / "domain.pddl", directory / "problem.pddl"
-    domain_text_, problem_text_ = domain_text(domain), problem_text(problem)
-    domain_path.write_text(domain_text_)
-    problem_path.write_text(problem_text_)
-    return domain_path, problem_path

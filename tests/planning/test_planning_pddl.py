@@ -1,0 +1,129 @@
+"""PDDL reader and writer: errors at line:column, round trips."""
+
+from __future__ import annotations
+
+import pytest
+from conftest import IPC
+
+from benchmarks import water_serving
+from oacplan.errors import InputError
+from oacplan.planning.pddl import (domain_text, parse_domain, parse_problem, problem_text,
+                                   read)
+
+DOMAIN = """(define (domain d)
+  (:requirements :strips :typing :negative-preconditions :equality)
+  (:types cup - graspable graspable place - object)
+  (:constants table - place)
+  (:predicates (at ?c - graspable ?p - place) (free ?p - place) (full ?c - cup))
+  (:action move
+    :parameters (?c - cup ?from ?to - place)
+    :precondition (and (at ?c ?from) (free ?to) (not (full ?c)) (not (= ?from ?to)))
+    :effect (and (at ?c ?to) (free ?from) (not (at ?c ?from)) (not (free ?to)))))
+"""
+PROBLEM = """(define (problem p) (:domain d)
+  (:objects cup1 - cup a b - place)
+  (:init (at cup1 a) (free b) (free table))
+  (:goal (and (at cup1 b) (not (full cup1)))))
+"""
+
+
+def error_of(domain_text_: str, problem_text_: str | None = None) -> InputError:
+    with pytest.raises(InputError) as caught:
+        domain = parse_domain(domain_text_, "d.pddl")
+        if problem_text_ is not None:
+            parse_problem(problem_text_, domain, "p.pddl")
+    return caught.value
+
+
+def test_reads_typing_negation_equality():
+    domain = parse_domain(DOMAIN)
+    problem = parse_problem(PROBLEM, domain)
+    move = domain.actions[0]
+    assert domain.types == {"object": None, "cup": "graspable", "graspable": "object",
+                            "place": "object"}
+    assert [str(a) for a in move.negative_precondition] == ["(full ?c)"]
+    assert move.inequalities == (("?from", "?to"),)
+    assert [str(a) for a in problem.negative_goal] == ["(full cup1)"]
+    assert domain.constants == {"table": "place"}
+
+
+def position(text: str, marker: str, occurrence: int = 1) -> tuple[int, int]:
+    """1-based line and column of the ``occurrence``-th ``marker`` in ``text``."""
+    at = -1
+    for _ in range(occurrence):
+        at = text.index(marker, at + 1)
+    line = text.count("\n", 0, at) + 1
+    return line, at - (text.rfind("\n", 0, at) + 1) + 1
+
+
+@pytest.mark.parametrize("text, marker, words", [
+    (DOMAIN.replace("(:types", "(:typess"), ":typess", "not supported"),
+    (DOMAIN.replace(":equality", ":adl"), ":adl", ":adl is not supported"),
+    (DOMAIN.replace("cup - graspable graspable", "cup - graspable"), "graspable",
+     "parent type 'graspable'"),
+    (DOMAIN.replace("?from ?to - place)", "?from ?to - (either place cup))"), "(either",
+     "'either'"),
+    (DOMAIN.replace("(free ?to) (not", "(fre ?to) (not"), "(fre ", "unknown predicate"),
+    (DOMAIN.replace("(free ?to) (not", "(free ?to ?c) (not"), "(free ?to ?c)",
+     "2 arguments"),
+    (DOMAIN.replace("(at ?c ?to) (free", "(at ?x ?to) (free"), "(at ?x", "?x"),
+    (DOMAIN.replace("(not (full ?c))", "(or (full ?c))"), "(or", "'or' is not supported"),
+    (DOMAIN.replace("(free ?from) (not", "(free (?from)) (not"), "(?from))",
+     "expected an argument"),
+    (DOMAIN[:-2], "(define", "never closed"),
+    (DOMAIN + ")", "\n)", "unexpected text after"),
+    (")" + DOMAIN, ")", "without a matching"),
+    (DOMAIN.replace("(:types cup - graspable graspable place - object)",
+                    "(:types cup - cup)"), "cup - cup", "cycle"),
+    (DOMAIN.replace("(:types cup - graspable graspable place - object)",
+                    "(:types cup cup)"), "cup)", "declared twice"),
+    (DOMAIN.replace("?from ?to - place", "?from ?from - place"), "?from - place",
+     "declared twice"),
+])
+def test_domain_errors_name_line_and_column(text, marker, words):
+    error = error_of(text)
+    line, column = position(text, marker)
+    if marker == "\n)":
+        line, column = line + 1, 1
+    assert (error.file, error.line, error.column) == ("d.pddl", line, column), str(error)
+    assert words in str(error)
+    assert str(error).startswith(f"d.pddl:{line}:{column}: ")
+
+
+@pytest.mark.parametrize("text, marker, words", [
+    (PROBLEM.replace("(:domain d)", "(:domain e)"), "(:domain", "(:domain d)"),
+    (PROBLEM.replace("cup1 - cup", "cup1 - mug"), "mug", "'mug' is not declared"),
+    (PROBLEM.replace("(at cup1 b)", "(at cup2 b)"), "(at cup2", "'cup2'"),
+    (PROBLEM.replace("(free b)", "(free cup1)"), "(free cup1)", "expects a place"),
+    (PROBLEM.replace("(:goal", "(:goal (at cup1 a)) (:goal"), "(:goal (and", "given twice"),
+])
+def test_problem_errors_name_line_and_column(text, marker, words):
+    error = error_of(DOMAIN, text)
+    assert (error.file, error.line, error.column) == ("p.pddl", *position(text, marker)), \
+        str(error)
+    assert words in str(error)
+
+
+def round_trip(domain, problem):
+    domain2 = parse_domain(domain_text(domain))
+    return domain2, parse_problem(problem_text(problem), domain2)
+
+
+@pytest.mark.parametrize("domain_name, task", [("gripper", "task03"), ("blocks", "task10")])
+def test_round_trip_of_ipc_tasks(domain_name, task):
+    domain, problem = read(IPC / domain_name / "domain.pddl", IPC / domain_name / f"{task}.pddl")
+    assert round_trip(domain, problem) == (domain, problem)
+
+
+def test_round_trip_with_constants_negation_equality():
+    domain = parse_domain(DOMAIN)
+    problem = parse_problem(PROBLEM, domain)
+    assert round_trip(domain, problem) == (domain, problem)
+    domain = parse_domain(water_serving.DOMAIN)
+    problem = parse_problem(water_serving.problem(3, "occupied"), domain)
+    assert round_trip(domain, problem) == (domain, problem)
+
+
+def test_unreadable_file_is_input_error(tmp_path):
+    with pytest.raises(InputError, match="cannot read"):
+        read(tmp_path / "missing.pddl", tmp_path / "p.pddl")
