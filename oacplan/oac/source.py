@@ -63,8 +63,9 @@ def read_yaml(path: Path, named_by: YNode | None = None, what: str = "file") -> 
         line = data.count(b"\n", 0, error.start) + 1
         column = error.start - (data.rfind(b"\n", 0, error.start) + 1) + 1
         raise InputError("expected UTF-8 text", file=file, line=line, column=column) from None
-    loader = _Composer(text)
+    loader = None
     try:
+        loader = _Composer(text)        # the reader checks the characters here
         node = loader.get_single_node()
     except yaml.MarkedYAMLError as error:
         mark = error.problem_mark or error.context_mark
@@ -85,7 +86,8 @@ def read_yaml(path: Path, named_by: YNode | None = None, what: str = "file") -> 
     except RecursionError:
         raise InputError("malformed YAML: nested too deeply", file=file) from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()
     if node is None:
         raise InputError("the file is empty: expected a mapping", file=file, line=1, column=1)
     return YNode(node, file, "")

@@ -1,0 +1,117 @@
+"""The shipped library and every shipped task load, compile as documented, deterministically."""
+
+from __future__ import annotations
+
+import pytest
+
+from oacplan.errors import InputError
+from oacplan.oac import load_library, load_task
+from oacplan.planning.pddl import domain_text, problem_text
+from oacplan.planning.schema import Atom, validate
+
+from oac_helpers import DOMAINS, LIBRARY, SCENE
+
+TASKS = sorted(DOMAINS.glob("*.yaml"))
+
+
+def test_library_has_the_five_primitives_and_their_variants():
+    library = load_library(LIBRARY)
+    assert list(library.primitives) == ["grasp", "place", "pour", "release", "retreat"]
+    mapping = {name: (v.primitive, v.name) for name, v in library.variants.items()}
+    assert mapping == {"grasp_bottle": ("grasp", "bottle"), "grasp_cup": ("grasp", "cup"),
+                       "place_bottle": ("place", "bottle"), "place_cup": ("place", "cup"),
+                       "pour": ("pour", None), "release": ("release", None),
+                       "retreat": ("retreat", None)}
+    # the folder and the file name the same library
+    assert load_library(LIBRARY / "library.yaml").variants.keys() == library.variants.keys()
+
+
+def test_roles_compile_to_common_ancestor_and_static_precondition():
+    library = load_library(LIBRARY)
+    pour = library.variants["pour"].schema
+    assert [(p.name, p.type) for p in pour.parameters] == [
+        ("?src", "bottle"), ("?cup", "cup"), ("?from", "object"), ("?to", "object")]
+    assert pour.precondition[:4] == (Atom("pourer", ("?src",)), Atom("receptacle", ("?cup",)),
+                                     Atom("support", ("?from",)), Atom("support", ("?to",)))
+    assert pour.negative_precondition == (Atom("filled", ("?cup",)),)
+    assert pour.inequalities == (("?src", "?cup"),)
+    # the variant narrows the type, keeps the conditions
+    grasp_cup = library.variants["grasp_cup"].schema
+    grasp_bottle = library.variants["grasp_bottle"].schema
+    assert grasp_cup.parameters[0].type == "cup" and grasp_bottle.parameters[0].type == "bottle"
+    assert grasp_cup.precondition == grasp_bottle.precondition
+    assert grasp_cup.add == grasp_bottle.add and grasp_cup.delete == grasp_bottle.delete
+
+
+def test_movements_are_parsed_and_resolved_against_the_primitive_file():
+    library = load_library(LIBRARY)
+    grasp_cup = library.variants["grasp_cup"].movement
+    assert grasp_cup.demo == (LIBRARY / "demos" / "grasp_cup.csv").resolve()
+    assert grasp_cup.duration == 2.0
+    position = grasp_cup.goal["position"]
+    assert (position.kind, position.variable, position.attribute) == \
+        ("pose", "?obj", "grasp_point")
+    assert grasp_cup.goal["gripper"].kind == "width"
+    assert library.variants["release"].movement.goal["gripper"].value == "open"
+    assert library.variants["grasp_bottle"].movement != grasp_cup
+
+
+def test_movement_file_check(workspace):
+    library = load_library(workspace.root / "library")
+    movement = library.variants["release"].movement
+    with pytest.raises(InputError, match=r"release\.yaml:\d+:\d+: movement: movement file"):
+        movement.check_files()
+    workspace.write("library/demos/release.csv", "t,x\n0,0\n")
+    movement.check_files()
+
+
+@pytest.mark.parametrize("path", TASKS, ids=lambda p: p.stem)
+def test_every_shipped_task_loads_and_validates(path):
+    task = load_task(path)
+    validate(task.domain, task.problem)
+    assert task.scene.file == SCENE.resolve()
+    assert task.problem.goal
+    assert list(task.problem.objects) == sorted(task.problem.objects)
+    for obj in task.objects.values():
+        assert obj.type in task.domain.types
+
+
+@pytest.mark.parametrize("path", TASKS, ids=lambda p: p.stem)
+def test_loading_is_deterministic(path):
+    first, second = load_task(path), load_task(path)
+    assert domain_text(first.domain) == domain_text(second.domain)
+    assert problem_text(first.problem) == problem_text(second.problem)
+
+
+def test_water_serving_initial_state():
+    task = load_task(DOMAINS / "water_serving.yaml")
+    init = {str(a) for a in task.problem.init}
+    assert {"(at bottle home)", "(at cup1 spot_a)", "(at cup2 spot_f)", "(at cup3 spot_e)",
+            "(filled bottle)", "(hand_empty)", "(pourer bottle)"} <= init
+    assert {a for a in init if a.startswith("(clear")} == \
+        {"(clear spot_b)", "(clear spot_c)", "(clear spot_d)"}
+    # the three cups are within pour reach of home (0.304, 0.269, 0.250 m <= 0.32 m)
+    assert {"(pour_reach home spot_a)", "(pour_reach home spot_f)",
+            "(pour_reach home spot_e)"} <= init
+    assert "(filled cup1)" not in init
+    assert task.objects["cup1"].position == (0.50, 0.00)
+    assert task.objects["bottle"].properties == {"contains": "water"}
+
+
+def test_cup_on_a_coaster_stands_where_the_coaster_stands():
+    task = load_task(DOMAINS / "clear_coaster.yaml")
+    init = {str(a) for a in task.problem.init}
+    assert {"(at blue_cup green_coaster)", "(at green_coaster spot_b)"} <= init
+    assert "(clear green_coaster)" not in init and "(clear spot_b)" not in init
+    assert task.objects["blue_cup"].position == task.objects["green_coaster"].position \
+        == (0.50, 0.15)
+    # the ball between the cups stands at no named place
+    assert task.objects["blue_ball"].at is None
+    assert not any(a.predicate == "at" and a.args[0] == "blue_ball" for a in task.problem.init)
+
+
+def test_task_variant_maps_a_plan_step_back_to_its_primitive():
+    task = load_task(DOMAINS / "pick_and_place.yaml")
+    variant = task.variant("grasp_cup")
+    assert (variant.primitive, variant.name) == ("grasp", "cup")
+    assert variant.movement.goal["orientation"].value == "approach"
