@@ -66,4 +66,4 @@ def astar(task: Task, heuristic: Callable[[int], float], limits: Limits | None =
                 parent[succ] = (state, o)
                 counter += 1
                 push(heap, (g_succ + h, h, counter, g_succ, succ))
-    return exhausted(expanded)
+    return exhausted(expanded, "states (one per symmetry orbit)" if canonical else "states")
