@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from oacplan.oac.source import YNode, resolve
@@ -69,6 +69,7 @@ class Movement:
     query: Binding | None = None
     dmp: Path | None = None
     mark: Mark = Mark()
+    file_marks: dict[Path, Mark] = field(default_factory=dict, compare=False, repr=False)
 
     @property
     def variables(self) -> set[str]:
@@ -81,11 +82,10 @@ class Movement:
         Not done on load: planning needs no demonstration, and the demonstrations are
         recorded after the library is written.
         """
-        files = [(self.demo, self.mark), (self.dmp, self.mark),
-                 *((e.file, e.mark) for e in self.examples)]
-        for path, mark in files:
+        for path in (self.demo, self.dmp, *(e.file for e in self.examples)):
             if path is not None and not path.is_file():
-                raise mark.error(f"movement file {path}: not found", "movement")
+                raise self.file_marks[path].error(f"movement file {path}: not found",
+                                                  "movement")
 
 
 def read_movement(node: YNode, parameters: dict[str, YNode]) -> Movement:
@@ -181,4 +181,7 @@ def read_movement(node: YNode, parameters: dict[str, YNode]) -> Movement:
         if query is None or query.attribute == "orientation":
             raise entries["query"].error("expected pose(?x).ATTRIBUTE, a point of the world "
                                          "to query the examples with")
-    return Movement(goal, duration, demo, tuple(examples), query, dmp, node.mark)
+    marks = {resolve(entries[key], "file"): entries[key].mark for key in ("demo", "dmp")
+             if key in entries}
+    marks.update({e.file: e.mark for e in examples})
+    return Movement(goal, duration, demo, tuple(examples), query, dmp, node.mark, marks)

@@ -144,7 +144,8 @@ class YNode:
         value = self.scalar()
         if value is None:
             return "nothing"
-        return f"{type(value).__name__} {value!r}"
+        text = repr(value)
+        return f"{type(value).__name__} {text if len(text) <= 40 else text[:37] + '...'}"
 
     def scalar(self):
         """The Python value of a scalar node (str, int, float, bool, None)."""
@@ -168,6 +169,7 @@ class YNode:
         """
         if not isinstance(self.node, yaml.MappingNode):
             raise self.error(f"expected a mapping, got {self.describe()}")
+        self._plain_tag("map")
         allowed = None if allowed is None else tuple(allowed)
         entries: dict[str, YNode] = {}
         for key_node, value_node in self.node.value:
@@ -189,9 +191,15 @@ class YNode:
                 raise self.error(f"missing key '{name}'")
         return entries
 
+    def _plain_tag(self, kind: str) -> None:
+        if self.node.tag != f"tag:yaml.org,2002:{kind}":
+            raise self.error(f"unsupported tag {self.node.tag}: expected a plain "
+                             f"{'mapping' if kind == 'map' else 'list'}")
+
     def sequence(self) -> list[YNode]:
         if not isinstance(self.node, yaml.SequenceNode):
             raise self.error(f"expected a list, got {self.describe()}")
+        self._plain_tag("seq")
         return [self.child(n, f"{self.field}[{i}]") for i, n in enumerate(self.node.value)]
 
     def string(self, what: str = "a string") -> str:
@@ -214,11 +222,16 @@ class YNode:
         if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value \
                 or value in (float("inf"), float("-inf")):
             raise self.error(f"expected a number, got {self.describe()}")
+        try:
+            value = float(value)
+        except OverflowError:
+            raise self.error(f"expected a number of sensible size, got {self.describe()}") \
+                from None
         if positive and value <= 0:
             raise self.error(f"expected a number > 0, got {value}")
         if minimum is not None and value < minimum:
             raise self.error(f"expected a number >= {minimum}, got {value}")
-        return float(value)
+        return value
 
     def integer(self, minimum: int | None = None) -> int:
         value = self.scalar()

@@ -9,7 +9,7 @@ from oacplan.oac import load_library, load_task
 from oacplan.planning.pddl import domain_text, problem_text
 from oacplan.planning.schema import Atom, validate
 
-from oac_helpers import DOMAINS, LIBRARY, SCENE
+from oac_helpers import DOMAINS, LIBRARY, SCENE, where
 
 TASKS = sorted(DOMAINS.glob("*.yaml"))
 
@@ -59,7 +59,10 @@ def test_movements_are_parsed_and_resolved_against_the_primitive_file():
 def test_movement_file_check(workspace):
     library = load_library(workspace.root / "library")
     movement = library.variants["release"].movement
-    with pytest.raises(InputError, match=r"release\.yaml:\d+:\d+: movement: movement file"):
+    text = (workspace.root / "library/primitives/release.yaml").read_text()
+    line, column = where(text, "../demos/release.csv")
+    with pytest.raises(InputError, match=rf"release\.yaml:{line}:{column}: movement: "
+                                         "movement file .*release.csv: not found"):
         movement.check_files()
     workspace.write("library/demos/release.csv", "t,x\n0,0\n")
     movement.check_files()
