@@ -118,3 +118,30 @@ def test_task_variant_maps_a_plan_step_back_to_its_primitive():
     variant = task.variant("grasp_cup")
     assert (variant.primitive, variant.name) == ("grasp", "cup")
     assert variant.movement.goal["orientation"].value == "approach"
+
+
+def test_movement_from_examples_with_query_points(workspace):
+    workspace.edit("library/primitives/release.yaml", "  demo: ../demos/release.csv\n",
+                   "  demos:\n"
+                   "    - {file: ../demos/release_1.csv, query: [0.5, 0.0]}\n"
+                   "    - {file: ../demos/release_2.csv, query: [0.5, 0.2]}\n"
+                   "  query: pose(?place).position\n")
+    movement = load_library(workspace.root / "library").variants["release"].movement
+    assert [e.query for e in movement.examples] == [(0.5, 0.0), (0.5, 0.2)]
+    assert movement.examples[1].file == (workspace.root / "library/demos/release_2.csv")
+    assert (movement.query.kind, movement.query.variable) == ("pose", "?place")
+    assert movement.demo is None
+
+
+def test_query_points_of_one_dimension(workspace):
+    path, text = workspace.edit(
+        "library/primitives/release.yaml", "  demo: ../demos/release.csv\n",
+        "  demos:\n"
+        "    - {file: a.csv, query: [0.5, 0.0]}\n"
+        "    - {file: b.csv, query: [0.5]}\n"
+        "  query: pose(?place).position\n")
+    with pytest.raises(InputError) as info:
+        load_library(workspace.root / "library")
+    line, column = where(text, "[0.5]")
+    assert str(info.value).startswith(f"{path}:{line}:{column}: movement.demos[1].query: "
+                                      "expected 2 numbers like the first example")
