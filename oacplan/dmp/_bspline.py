@@ -154,8 +154,9 @@ class TensorBSpline:
         n_basis : sequence of int, optional
             Basis functions per dimension.  By default the number of distinct sites when
             the data form a grid (then the fit interpolates), else
-            ``floor((M / 4) ** (1/n))`` (about four points per coefficient), at least
-            ``degree + 1`` and at most the distinct sites.
+            ``floor((M / 4) ** (1/n))`` (about four points per coefficient), at least 2
+            and at most the distinct sites; the degree is lowered where a dimension has
+            fewer than ``degree + 1`` functions.
         """
         points = np.asarray(points, dtype=float)
         values = np.asarray(values, dtype=float)
@@ -167,8 +168,10 @@ class TensorBSpline:
                 n_basis = distinct
             else:
                 per_dim = int(np.floor((n_points / 4.0) ** (1.0 / n_dims) + 1e-9))
-                n_basis = [min(c, max(k + 1, per_dim)) for c, k in zip(distinct, degrees)]
-        n_basis = [max(int(b), k + 1) for b, k in zip(n_basis, degrees)]
+                n_basis = [min(c, max(2, per_dim)) for c in distinct]
+        n_basis = [max(int(b), 1) for b in n_basis]
+        # Fewer functions than degree + 1 in a dimension: lower the degree there.
+        degrees = [min(k, b - 1) for k, b in zip(degrees, n_basis)]
         knots = [clamped_knots(points[:, d], n_basis[d], degrees[d]) for d in range(n_dims)]
         spline = cls(knots, degrees, np.zeros((int(np.prod(n_basis)), values.shape[1])))
         design = spline.design_matrix(points)

@@ -69,7 +69,7 @@ class KernelSupport:
         return index[keep], kernel[keep]
 
     def offsets(self, query: np.ndarray, points: np.ndarray) -> np.ndarray:
-        """Offsets :math:`D(\mathbf{q}_k - \mathbf{q}) / h` (S, n) of ``points`` from the
+        r"""Offsets :math:`D(\mathbf{q}_k - \mathbf{q}) / h` (S, n) of ``points`` from the
         query, in kernel units (the support is the unit ball)."""
         return (points - query) * self._factor
 

@@ -44,11 +44,15 @@ from ._learning import REGULARIZATION
 
 #: Polynomial order of the local model in query space, by name.
 ORDERS = {"constant": 0, "linear": 1, "quadratic": 2}
-#: Ridge on the non-constant coefficients of the local polynomial, relative to the
-#: constant one (offsets are in kernel units, at most 1): with too few or degenerate
-#: examples in the support the model falls back smoothly towards the constant one
-#: instead of extrapolating (ridge regression, Atkeson, Moore, Schaal 1997, section 8).
+#: Ridge on the non-constant coefficients of the local polynomial (ridge regression,
+#: Atkeson, Moore, Schaal 1997): each diagonal moment is raised by this fraction of
+#: itself, so nearly collinear examples in the support cannot make the fit extrapolate
+#: wildly, plus a floor relative to the constant one (offsets are in kernel units, at
+#: most 1) so that a coefficient the examples do not determine at all (e.g. a single
+#: example, or examples on a line in a 2-D query space) is zero: the model then falls
+#: back to a lower order instead of failing.
 SLOPE_RIDGE = 1e-3
+SLOPE_FLOOR = 1e-9
 
 
 def equivalent_kernel(kernel: np.ndarray, offsets: np.ndarray, order: int) -> np.ndarray:
@@ -68,8 +72,8 @@ def equivalent_kernel(kernel: np.ndarray, offsets: np.ndarray, order: int) -> np
     array, shape (S,)
         :math:`l = W Z (Z^T W Z + \Lambda)^{-1} e_1`, with :math:`Z` the monomials of the
         offsets (rows :math:`(1, \Delta q, \Delta q_i \Delta q_j)`), :math:`W =
-        \operatorname{diag}(K)` and :math:`\Lambda` the slope ridge.  Order 0 gives
-        :math:`K` itself.
+        \operatorname{diag}(K)` and :math:`\Lambda` the slope ridge, scaled so that
+        :math:`\sum_k l_k = \sum_k K_k`.  Order 0 gives :math:`K` itself.
     """
     if order == 0:
         return kernel
@@ -80,8 +84,9 @@ def equivalent_kernel(kernel: np.ndarray, offsets: np.ndarray, order: int) -> np
     z = np.stack(columns, axis=1)
     kz = kernel[:, np.newaxis] * z
     moments = z.T @ kz
-    ridge = SLOPE_RIDGE * moments[0, 0]
-    moments.flat[len(moments) + 1::len(moments) + 1] += ridge
+    slopes = np.arange(1, len(moments))
+    moments[slopes, slopes] = (moments[slopes, slopes] * (1.0 + SLOPE_RIDGE)
+                               + SLOPE_FLOOR * moments[0, 0])
     unit = np.zeros(len(moments))
     unit[0] = moments[0, 0]          # scaled so that l has the magnitude of K
     return kz @ np.linalg.solve(moments, unit)

@@ -48,7 +48,7 @@ def test_smooth_function_error_is_fourth_order_on_the_grid():
 
     probe = np.random.default_rng(2).uniform([0.2, -0.5], [0.6, 0.3], (300, 2))
     errors = []
-    for n in (9, 17, 33):
+    for n in (5, 9, 17):
         x, y = np.meshgrid(np.linspace(0.2, 0.6, n), np.linspace(-0.5, 0.3, 2 * n - 1),
                            indexing="ij")
         points = np.stack([x.ravel(), y.ravel()], axis=1)

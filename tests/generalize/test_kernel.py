@@ -1,0 +1,76 @@
+"""Tricube kernel (Ude eq. 16), weighted metric (eq. 17), support search and the
+equivalent kernel of local polynomial regression."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from oacplan.dmp._generalize_kernel import KernelSupport, tricube, weighted_distance
+from oacplan.dmp._generalize_lwr import equivalent_kernel
+
+
+def test_tricube_values_support_and_smoothness():
+    assert tricube(0.0) == 1.0
+    np.testing.assert_allclose(tricube([0.5, -0.5]), (1 - 0.125) ** 3)
+    np.testing.assert_array_equal(tricube([1.0, -1.0, 1.5, 10.0]), 0.0)
+    d = np.linspace(0.0, 1.0, 1001)
+    assert np.all(np.diff(tricube(d)) < 0.0)                    # strictly decreasing
+    # First and second derivatives vanish at the border of the support (eq. 16: "a
+    # continuous first and second derivative"): K ~ (3 (1 - d))^3 near d = 1.
+    h = 1e-3
+    assert tricube(1.0 - h) == pytest.approx((1 - (1 - h) ** 3) ** 3)
+    assert tricube(1.0 - h) / h ** 2 < 0.03
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.lists(st.floats(-10, 10), min_size=9, max_size=9),
+       st.lists(st.floats(0.1, 10), min_size=3, max_size=3))
+def test_weighted_distance_is_a_metric(values, scale):
+    a, b, c = np.array(values).reshape(3, 3)
+    scale = np.array(scale)
+    assert weighted_distance(a, a, scale) == 0.0
+    assert weighted_distance(a, b, scale) == pytest.approx(weighted_distance(b, a, scale))
+    assert (weighted_distance(a, c, scale)
+            <= weighted_distance(a, b, scale) + weighted_distance(b, c, scale) + 1e-9)
+    # D = diag(a_i): scaling a coordinate's weight is scaling that coordinate.
+    assert weighted_distance(a, b, scale) == pytest.approx(
+        np.linalg.norm((a - b) * scale))
+
+
+def test_support_finds_exactly_the_examples_inside_the_kernel():
+    rng = np.random.default_rng(4)
+    points = rng.uniform(-1, 1, (500, 3))
+    scale = np.array([1.0, 2.0, 0.5])
+    support = KernelSupport(points, scale, width=0.3)
+    for query in rng.uniform(-1, 1, (20, 3)):
+        index, kernel = support.weights(query)
+        d = weighted_distance(query, points, scale) / 0.3
+        expected = np.flatnonzero(d < 1.0)
+        np.testing.assert_array_equal(np.sort(index), expected)
+        np.testing.assert_allclose(kernel, tricube(d[index]), rtol=1e-12)
+        near, dist = support.nearest(query, 3)
+        np.testing.assert_array_equal(near, np.argsort(d)[:3])
+        np.testing.assert_allclose(dist, np.sort(d)[:3] * 0.3)
+    index, _ = support.weights(points[7], exclude=7)
+    assert 7 not in index
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_equivalent_kernel_reproduces_polynomials_of_its_order(order):
+    # sum_k l_k p(q_k) = p(q) for every polynomial of the model's order (up to the small
+    # slope ridge): what removes the constant model's bias.
+    rng = np.random.default_rng(5)
+    offsets = rng.uniform(-0.7, 0.7, (30, 2))
+    kernel = tricube(np.linalg.norm(offsets, axis=1))
+    weights = equivalent_kernel(kernel, offsets, order) / kernel.sum()
+    assert weights.sum() == pytest.approx(1.0, abs=1e-12)
+    np.testing.assert_allclose(weights @ offsets, 0.0, atol=2e-3)
+    if order == 2:
+        np.testing.assert_allclose(weights @ (offsets[:, 0] * offsets[:, 1]), 0.0, atol=2e-3)
+        np.testing.assert_allclose(weights @ offsets ** 2, 0.0, atol=2e-3)
+    constant = kernel / kernel.sum()
+    assert np.abs(constant @ offsets).max() > 1e-2        # the constant model is biased
+    np.testing.assert_array_equal(equivalent_kernel(kernel, offsets, 0), kernel)
