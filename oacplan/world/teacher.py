@@ -1,0 +1,240 @@
+"""The demonstrations' teacher: a seeded, human-like operator recorded in the simulator.
+
+Pastor et al. record a human on the Sarcos master arm at 480 Hz.  Here a scripted teacher
+moves the simulated Panda through minimum-jerk segments between via poses
+(:mod:`oacplan.world.scripted`), with the natural variation of a person -- every via
+point jittered by ``N(0, (5 mm)^2)`` per axis, every segment's duration scaled by
+``U(0.9, 1.1)`` -- and the TCP pose and finger opening are recorded from the simulator
+at 480 Hz.  Each demonstration is checked physically at its end (the grasped object is
+held, the placed one stands at its place, the cup is filled...), so a demonstration that
+did not do its job is never written.
+
+Run ``python -m oacplan.world.teacher library/demos --seed 0`` to (re)write every
+demonstration of the shipped library; the same seed writes the same files.
+
+CSV columns: ``t, x, y, z, qw, qx, qy, qz, gripper`` (s, m, unit quaternion, m).
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from oacplan.world.facts import at, filled, hand_empty, holding
+from oacplan.world.objects import ObjectSpec
+from oacplan.world.perception import Perception
+from oacplan.world.scene import World
+from oacplan.world.scripted import Script, Waypoint, grasp, grasp_waypoints, pour_waypoints, run
+from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+
+RATE = 480                      # Hz, as the Sarcos recordings
+HEADER = "t,x,y,z,qw,qx,qy,qz,gripper"
+JITTER = 0.005                  # m, via point variation
+TEMPO = (0.9, 1.1)              # segment duration scale
+# Where the teacher works: the bottle's home, the cup spots of the demonstrations, and
+# the approach directions that keep the forearm clear of the other objects.
+CUP_APPROACH = np.array([0.0, -1.0, 0.0])
+BOTTLE_APPROACH = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
+
+
+@dataclass(frozen=True)
+class Demo:
+    """One recorded demonstration: samples at :data:`RATE`, and its query point."""
+
+    name: str
+    t: np.ndarray
+    position: np.ndarray       # (T, 3)
+    orientation: np.ndarray    # (T, 4) w, x, y, z, sign-continuous
+    gripper: np.ndarray        # (T,)
+    query: tuple[float, ...] = ()
+
+
+def write_csv(path, demo: Demo) -> None:
+    """Write ``demo`` as CSV with :data:`HEADER`."""
+    data = np.column_stack([demo.t, demo.position, demo.orientation, demo.gripper])
+    np.savetxt(path, data, delimiter=",", header=HEADER, comments="", fmt="%.6f")
+
+
+def read_csv(path) -> Demo:
+    """Read a demonstration CSV back (``ValueError`` naming the file if malformed)."""
+    path = Path(path)
+    with open(path, encoding="utf-8") as handle:
+        header = handle.readline().strip()
+    if header != HEADER:
+        raise ValueError(f"{path}: expected the header {HEADER!r}, got {header!r}")
+    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    if data.shape[1] != 9 or len(data) < 2:
+        raise ValueError(f"{path}: expected at least 2 rows of 9 columns, got {data.shape}")
+    return Demo(path.stem, data[:, 0], data[:, 1:4], data[:, 4:8], data[:, 8])
+
+
+class Teacher:
+    """Scripted demonstrations with seeded variation, recorded in a fresh world each.
+
+    Parameters
+    ----------
+    seed : int
+        Seed of the variation; the same seed records the same demonstrations.
+    """
+
+    def __init__(self, seed: int = 0):
+        self.rng = np.random.default_rng(seed)
+
+    def _vary(self, waypoints: list[Waypoint], keep_last: bool = True) -> list[Waypoint]:
+        """Jitter via points and durations; the final pose (the goal) stays exact."""
+        varied = []
+        for i, w in enumerate(waypoints):
+            exact = keep_last and i == len(waypoints) - 1
+            offset = np.zeros(3) if exact else self.rng.normal(0.0, JITTER, 3)
+            varied.append(Waypoint(w.position + offset, w.orientation, w.opening,
+                                   w.duration * self.rng.uniform(*TEMPO)))
+        return varied
+
+    @staticmethod
+    def _record(world, waypoints: list[Waypoint], name: str, query=()) -> Demo:
+        p, q = world.arm.tcp_pose()
+        script = Script(p, q, world.arm.opening(), waypoints)
+        samples = []
+
+        def sample(w, _):
+            s = w.arm.state()
+            samples.append((w.time, *s.position, *s.orientation, s.opening))
+        sample(world, None)
+        run(world, script, on_tick=sample)
+        data = np.array(samples)
+        data[:, 0] -= data[0, 0]
+        quats = data[:, 4:8]
+        for k in range(1, len(quats)):          # q and -q are one rotation: keep continuous
+            if quats[k] @ quats[k - 1] < 0.0:
+                quats[k] = -quats[k]
+        return Demo(name, data[:, 0], data[:, 1:4], quats, data[:, 8], tuple(query))
+
+    @staticmethod
+    def _world(specs) -> World:
+        return World(specs, dt=1.0 / RATE)
+
+    def grasp(self, kind: str, xy, approach, name: str) -> Demo:
+        """Reach for a ``kind`` standing at ``xy``, close on it, lift it clear."""
+        with self._world([ObjectSpec("obj", kind, tuple(xy))]) as world:
+            g = grasp_point(world.bodies["obj"], Perception(world).pose("obj").position)
+            p0, q0 = world.arm.tcp_pose()
+            path = Script(p0, q0, 0.08, grasp_waypoints(g, q0, approach, 0.08)[:3])
+            velocities = [path(t).velocity for t in np.arange(0.0, path.duration, world.dt)]
+            orientation = orientation_from_approach(approach_direction(velocities))
+            waypoints = grasp_waypoints(g, orientation, approach, 0.08)
+            # the goal of a grasp is the grasp point: vary the way there, not the point
+            varied = self._vary(waypoints[:2], keep_last=False) + waypoints[2:]
+            demo = self._record(world, varied, name, query=tuple(xy))
+            _check(holding(world, "obj"), f"{name}: the {kind} is not held")
+            return demo
+
+    def place(self, kind: str, start, goal, approach, name: str) -> Demo:
+        """Carry a held ``kind`` from ``start`` to ``goal`` and set it down (still held)."""
+        with self._world([ObjectSpec("obj", kind, tuple(start))]) as world:
+            orientation = grasp(world, "obj", approach)
+            body = world.bodies["obj"]
+            down = grasp_point(body, [goal[0], goal[1], 0.0]) + [0.0, 0.0, 0.003]
+            waypoints = self._vary([Waypoint(down + [0.0, 0.0, 0.12], orientation, 0.0, 1.5),
+                                    Waypoint(down, orientation, 0.0, 1.0)])
+            demo = self._record(world, waypoints, name, query=tuple(goal))
+            world.settle(0.2)
+            _check(holding(world, "obj") and _standing_at(world, "obj", goal),
+                   f"{name}: the {kind} does not stand at {tuple(goal)}")
+            return demo
+
+    def release(self, name: str) -> Demo:
+        """Open the hand around a standing cup and back away up and out."""
+        xy = (0.5, 0.0)
+        with self._world([ObjectSpec("obj", "cup", xy)]) as world:
+            orientation = grasp(world, "obj", CUP_APPROACH, lift=0.003)
+            p, _ = world.arm.tcp_pose()
+            out = p - 0.10 * CUP_APPROACH + [0.0, 0.0, 0.06]
+            waypoints = self._vary([Waypoint(p, orientation, 0.08, 0.4),
+                                    Waypoint(out, orientation, 0.08, 0.8)])
+            demo = self._record(world, waypoints, name)
+            _check(hand_empty(world) and _standing_at(world, "obj", xy),
+                   f"{name}: the cup was not let go standing")
+            return demo
+
+    def pour(self, name: str, bottle=(0.55, -0.30), cup=(0.50, 0.0)) -> Demo:
+        """From the bottle lifted at home: to the cup, tilt until it runs, tilt back."""
+        specs = [ObjectSpec("bottle", "bottle", tuple(bottle), particles=30),
+                 ObjectSpec("cup", "cup", tuple(cup))]
+        with self._world(specs) as world:
+            orientation = grasp(world, "bottle", BOTTLE_APPROACH)
+            carry, tilt, hold = pour_waypoints(orientation, [cup[0], cup[1], 0.0])
+            back = Waypoint(carry.position, carry.orientation, 0.0, 1.5)
+            waypoints = self._vary([carry], keep_last=False) + [tilt, hold, back]
+            demo = self._record(world, waypoints, name, query=tuple(cup))
+            _check(filled(world, "cup", 0.8), f"{name}: the cup was not filled")
+            return demo
+
+    def retreat(self, name: str, bottle=(0.55, -0.30), cup=(0.50, 0.0)) -> Demo:
+        """From the pouring posture beside the cup: back home, set the bottle down."""
+        with self._world([ObjectSpec("bottle", "bottle", tuple(bottle))]) as world:
+            orientation = grasp(world, "bottle", BOTTLE_APPROACH)
+            carry, _, _ = pour_waypoints(orientation, [cup[0], cup[1], 0.0])
+            p, q = world.arm.tcp_pose()
+            run(world, Script(p, q, 0.0, [carry]))
+            down = grasp_point(world.bodies["bottle"], [bottle[0], bottle[1], 0.0]) + [0, 0, 0.003]
+            waypoints = self._vary([Waypoint(down + [0.0, 0.0, 0.12], orientation, 0.0, 1.5),
+                                    Waypoint(down, orientation, 0.0, 1.0)])
+            demo = self._record(world, waypoints, name)
+            world.settle(0.2)
+            _check(_standing_at(world, "bottle", bottle), f"{name}: the bottle is not home")
+            return demo
+
+
+def _standing_at(world, name: str, xy, radius: float = 0.02) -> bool:
+    pose = Perception(world).true_pose(name)
+    return bool(np.linalg.norm(pose.position[:2] - np.asarray(xy)) <= radius
+                and pose.position[2] < 0.01)
+
+
+def _check(ok: bool, message: str) -> None:
+    if not ok:
+        raise RuntimeError(f"teacher: {message}")
+
+
+# The grid of cup positions for the generalized grasp (Ude section 3: examples with
+# their query points).
+GRASP_GRID = [(x, y) for x in (0.42, 0.50, 0.58) for y in (-0.08, 0.0, 0.08)]
+
+
+def record_library(directory, seed: int = 0) -> list[Demo]:
+    """Record and write every demonstration of the shipped library into ``directory``."""
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    teacher = Teacher(seed)
+    demos = [teacher.grasp("cup", (0.50, 0.0), CUP_APPROACH, "grasp_cup"),
+             teacher.grasp("bottle", (0.55, -0.30), BOTTLE_APPROACH, "grasp_bottle"),
+             teacher.place("cup", (0.50, 0.0), (0.50, 0.15), CUP_APPROACH, "place_cup"),
+             teacher.place("bottle", (0.55, -0.30), (0.45, -0.25), BOTTLE_APPROACH,
+                           "place_bottle"),
+             teacher.release("release"),
+             teacher.pour("pour"),
+             teacher.retreat("retreat")]
+    demos += [teacher.grasp("cup", xy, CUP_APPROACH, f"grasp_cup_{i}")
+              for i, xy in enumerate(GRASP_GRID)]
+    for demo in demos:
+        write_csv(directory / f"{demo.name}.csv", demo)
+    return demos
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m oacplan.world.teacher",
+                                     description="Record the library's demonstrations.")
+    parser.add_argument("directory", help="where the CSV files go (library/demos)")
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    for demo in record_library(args.directory, args.seed):
+        query = f"  query {list(demo.query)}" if demo.query else ""
+        print(f"{demo.name}.csv  {len(demo.t)} samples  {demo.t[-1]:.2f} s{query}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

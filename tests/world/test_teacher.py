@@ -1,0 +1,48 @@
+"""The teacher's demonstrations: seeded, physically checked, learnable by the DMP core."""
+
+import numpy as np
+import pytest
+
+from oacplan.dmp import CartesianDMP
+from oacplan.world.teacher import RATE, Teacher, read_csv, write_csv
+
+pytestmark = pytest.mark.sim
+
+
+@pytest.fixture(scope="module")
+def release():
+    return Teacher(seed=3).release("release")
+
+
+def test_same_seed_same_demonstration(release):
+    again = Teacher(seed=3).release("release")
+    assert np.array_equal(release.position, again.position)
+    other = Teacher(seed=4).release("release")
+    assert not np.array_equal(release.position, other.position)
+
+
+def test_recorded_at_480_hz_with_unit_quaternions_and_the_gripper(release):
+    np.testing.assert_allclose(np.diff(release.t), 1.0 / RATE, atol=1e-9)
+    np.testing.assert_allclose(np.linalg.norm(release.orientation, axis=1), 1.0, atol=1e-9)
+    assert np.all(np.sum(release.orientation[1:] * release.orientation[:-1], axis=1) > 0)
+    assert release.gripper[0] < 0.06 and release.gripper[-1] > 0.075    # it opened
+
+
+def test_csv_round_trip_and_bad_files(release, tmp_path):
+    path = tmp_path / "release.csv"
+    write_csv(path, release)
+    back = read_csv(path)
+    np.testing.assert_allclose(back.position, release.position, atol=1e-6)
+    np.testing.assert_allclose(back.gripper, release.gripper, atol=1e-6)
+    (tmp_path / "bad.csv").write_text("t,x,y\n0,1,2\n")
+    with pytest.raises(ValueError, match="bad.csv: expected the header"):
+        read_csv(tmp_path / "bad.csv")
+
+
+def test_a_dmp_learned_from_the_demonstration_reproduces_it(release):
+    dmp = CartesianDMP.learn(release.t, release.position, release.orientation,
+                             release.gripper[:, None])
+    path = dmp.rollout(dt=1.0 / RATE)
+    n = min(len(path.t), len(release.t))
+    error = np.linalg.norm(path.position[:n] - release.position[:n], axis=1)
+    assert error.max() < 2e-3
