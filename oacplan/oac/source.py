@@ -119,13 +119,12 @@ class YNode:
         m = self.node.start_mark
         return Mark(self.file, m.line + 1, m.column + 1)
 
-    def error(self, message: str, offset: int = 0) -> InputError:
-        """An error at this node (``offset`` characters into a scalar's text)."""
+    def error(self, message: str, offset: int | None = None) -> InputError:
+        """An error at this node, or ``offset`` characters into a scalar's text."""
         mark = self.mark
-        if offset and self.quoted:
-            offset += 1
+        shift = 0 if offset is None else offset + (1 if self.quoted else 0)
         return InputError(message, file=self.file, line=mark.line,
-                          column=mark.column + offset, field=self.field or None)
+                          column=mark.column + shift, field=self.field or None)
 
     @property
     def quoted(self) -> bool:

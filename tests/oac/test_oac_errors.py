@@ -271,3 +271,9 @@ def test_init_fact_must_be_ground(workspace):
     path, text = task(workspace, "goal:", "init:\n  - (filled ?x)\ngoal:")
     line, column = where(text, "?x")
     expect(failure(path), path, line, column, "init[0]", "got the variable ?x")
+
+
+def test_column_inside_a_quoted_fact(workspace):
+    path, text = task(workspace, "- (filled cup1)", "- '(filled  cup7)'")
+    line, column = where(text, "cup7")
+    expect(failure(path), path, line, column, "goal[0]", "'cup7' is not a declared object")

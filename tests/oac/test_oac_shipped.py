@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import shutil
+
 import pytest
 
 from oacplan.errors import InputError
@@ -57,6 +59,7 @@ def test_movements_are_parsed_and_resolved_against_the_primitive_file():
 
 
 def test_movement_file_check(workspace):
+    shutil.rmtree(workspace.root / "library" / "demos", ignore_errors=True)
     library = load_library(workspace.root / "library")
     movement = library.variants["release"].movement
     text = (workspace.root / "library/primitives/release.yaml").read_text()
@@ -66,6 +69,11 @@ def test_movement_file_check(workspace):
         movement.check_files()
     workspace.write("library/demos/release.csv", "t,x\n0,0\n")
     movement.check_files()
+
+
+def test_every_shipped_movement_has_its_files():
+    for variant in load_library(LIBRARY).variants.values():
+        variant.movement.check_files()
 
 
 @pytest.mark.parametrize("path", TASKS, ids=lambda p: p.stem)
