@@ -28,7 +28,7 @@ from pathlib import Path
 from oacplan.oac.facts import Condition, parse_condition
 from oacplan.oac.movement import Movement, read_movement
 from oacplan.oac.source import YNode, read_yaml
-from oacplan.oac.vocabulary import Vocabulary, _parameter_name
+from oacplan.oac.vocabulary import Vocabulary, parameter_name
 from oacplan.planning.schema import ActionSchema, Atom, Mark, Parameter, is_variable
 
 KEYS = ("name", "description", "parameters", "pre", "add", "delete", "cost", "movement",
@@ -75,7 +75,7 @@ def read_primitive(path: Path, vocabulary: Vocabulary, named_by: YNode | None = 
     parameter_nodes = {} if entries["parameters"].is_null() else entries["parameters"].mapping()
     parameters = {}
     for var, type_node in parameter_nodes.items():
-        _parameter_name(type_node.key)
+        parameter_name(type_node.key)
         parameters[var] = vocabulary.check_type(type_node)
 
     def conditions(key: str, negation: bool, equality: bool, what: str) -> tuple[Condition, ...]:

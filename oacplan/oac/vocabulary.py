@@ -128,7 +128,7 @@ def read_vocabulary(types: YNode | None, roles: YNode | None,
         parameters, signature = [], []
         if not params_node.is_null():
             for var, type_node in params_node.mapping().items():
-                _parameter_name(type_node.key)
+                parameter_name(type_node.key)
                 declared = vocabulary.check_type(type_node)
                 signature.append(declared)
                 parameters.append(Parameter("?" + var, vocabulary.strips_type(declared),
@@ -142,7 +142,7 @@ def read_vocabulary(types: YNode | None, roles: YNode | None,
     return vocabulary
 
 
-def _parameter_name(key: YNode) -> str:
+def parameter_name(key: YNode) -> str:
     name = key.scalar()
     if isinstance(name, str) and name.startswith("?"):
         raise key.error(f"write parameter names without '?': {name[1:]}")
