@@ -1,0 +1,478 @@
+r"""Sequencing DMPs without stopping between them (Pastor section III-C, Fig. 5).
+
+A chain of DMP instances, each with its goal and temporal scaling; segment k + 1 starts
+when segment k reaches its switching time or phase, before it has finished, from the
+predecessor's position and velocity (:math:`x_\mathrm{pred} \to x_\mathrm{succ}`,
+:math:`v_\mathrm{pred} \to v_\mathrm{succ}`).
+
+Position and velocity are not enough for a continuous acceleration.  At its first
+instant (phase :math:`x = 1`, :math:`y = y_0`) the successor's transformation system
+gives
+
+.. math::
+
+    \tau^2 \ddot{y}(0) = K (g - y_0) - D \tau \dot{y}_\mathrm{pred} + s(1),
+
+which for Pastor eq. 6 is :math:`-D \tau \dot{y}_\mathrm{pred} + K f(1)`: the goal and
+start terms cancel there (that is why eq. 6 has the start term), but the damping of the
+handed-over velocity is not cancelled, and the predecessor's own acceleration is not
+taken over.  With :math:`D = 2\sqrt{K} = 25` this is an acceleration jump of tens of
+m/s^2 for a hand-over at 1 m/s.  The successor therefore also takes over the
+acceleration: its forcing weights are offset by one constant :math:`\delta` per DOF,
+
+.. math::
+
+    w_i \to w_i + \delta \quad\Longrightarrow\quad f(x) \to f(x) + \delta x
+
+(the normalized basis of Ude eq. 5 sums to one), chosen so that
+:math:`\ddot{y}_\mathrm{succ}(0) = \ddot{y}_\mathrm{pred}(t_s)`.  The added term
+:math:`\delta x` has the form of Pastor's start term :math:`K (g - y_0) x`: it vanishes
+with the phase, so the successor still converges to its goal (Pastor's guarantee for
+bounded weights) and it leaves no trace of the hand-over by the end of the segment.
+Because it is a weight offset, the successor is an ordinary DMP: its open-loop rollout
+is the core's vectorized one, and goal changes, coupling terms and phase stopping act
+on it as on any DMP.  The input :math:`s` is linear in :math:`f`, so
+:math:`\delta = \tau^2 (\ddot{y}_\mathrm{pred} - \ddot{y}_0) / (\partial s / \partial f)`
+with :math:`\partial s / \partial f = K` (``"pastor"``), :math:`1` (``"ude"``),
+:math:`g - y_0` (``"schaal"``; where that is zero the forcing term cannot act and the
+DOF keeps the mismatch).  The orientation of a :class:`CartesianDMP` is handed over
+the same way with its angular velocity and acceleration (in the successor's goal chart).
+With coupling terms the *total* acceleration is matched: the term's value at the
+switching state with the successor's tau is subtracted.
+
+No goal filtering is needed at a switch: the successor is a new instance whose goal is
+its own from its first tick (eq. 6's goal and start terms cancel at :math:`x = 1`
+whatever the goal), and the offset absorbs the rest.  Goals changed during a segment go
+through the core's goal filter.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from ._cartesian import CartesianDMP, CartesianState
+from ._coupling import CouplingTerm, coupling_acceleration
+from ._dmp import DMP
+from ._formulation import drive
+from ._integrators import DEFAULT_INTEGRATOR
+from ._state import DMPState
+from ._trajectory import CartesianTrajectory, Trajectory
+from ._validation import positive
+
+#: Keyword names of a segment's goal, per kind of DMP (the names of the core's rollouts).
+_GOAL_NAMES = {DMP: ("goal",), CartesianDMP: ("goal_position", "goal_quaternion",
+                                              "goal_gripper")}
+_TIME_TOLERANCE = 1e-9
+
+
+@dataclass
+class Segment:
+    """One DMP instance of a chain.
+
+    Attributes
+    ----------
+    dmp : DMP or CartesianDMP
+    goal : dict
+        Goal keywords of the DMP's ``initial_state`` (``goal`` for a :class:`DMP`;
+        ``goal_position``, ``goal_quaternion``, ``goal_gripper`` for a
+        :class:`CartesianDMP`); missing ones are the demonstration's goal.
+    tau : float or None
+        Temporal scaling (default: the DMP's).
+    switch_time : float or None
+        Time after the segment's start at which the next one starts.
+    switch_phase : float or None
+        Phase at or below which the next one starts (differs from a time under phase
+        stopping).  Without either the next segment starts at ``t = tau``.
+    """
+
+    dmp: DMP | CartesianDMP
+    goal: dict = field(default_factory=dict)
+    tau: float | None = None
+    switch_time: float | None = None
+    switch_phase: float | None = None
+
+    @property
+    def duration(self) -> float:
+        """Temporal scaling in use."""
+        return self.dmp.tau if self.tau is None else self.tau
+
+    def switch_steps(self, dt: float) -> int:
+        """Ticks of length ``dt`` until the switch in open loop (the first tick at which
+        the time or phase condition holds)."""
+        if self.switch_phase is not None:
+            alpha = _linear(self.dmp).alpha_x
+            time = self.duration * math.log(1.0 / self.switch_phase) / alpha
+        else:
+            time = self.duration if self.switch_time is None else self.switch_time
+        return max(1, math.ceil(time / dt - _TIME_TOLERANCE))
+
+    def switch_due(self, state: DMPState | CartesianState) -> bool:
+        """Whether the next segment starts after the tick that gave ``state``."""
+        linear = _linear_state(state)
+        if self.switch_phase is not None:
+            return linear.phase <= self.switch_phase * (1.0 + _TIME_TOLERANCE)
+        time = self.duration if self.switch_time is None else self.switch_time
+        return linear.t >= time - _TIME_TOLERANCE * max(1.0, time)
+
+
+@dataclass(frozen=True)
+class SequenceState:
+    """State of a chain between control ticks.
+
+    Attributes
+    ----------
+    index : int
+        The active segment.
+    dmp : DMP or CartesianDMP
+        The active segment's DMP with its hand-over offset (see the module docstring).
+    state : DMPState or CartesianState
+        The active DMP's state (``state.t`` is the time since the segment started).
+    t : float
+        Time since the chain started.
+    switch_times : tuple of float
+        Chain times at which segments 1, 2, ... started so far.
+    """
+
+    index: int
+    dmp: DMP | CartesianDMP
+    state: DMPState | CartesianState
+    t: float
+    switch_times: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True)
+class SequenceRollout:
+    """An open-loop rollout of a chain: the trajectory and where segments start.
+
+    ``switches[k]`` is the sample index at which segment k + 1 starts (its first sample
+    is the predecessor's state at the switching time).
+    """
+
+    trajectory: Trajectory | CartesianTrajectory
+    switches: np.ndarray
+
+    @property
+    def switch_times(self) -> np.ndarray:
+        return self.trajectory.t[self.switches]
+
+
+class Sequencer:
+    """A chain of DMP instances run as one movement with velocity and acceleration
+    hand-off (Pastor section III-C).
+
+    All segments are joint :class:`DMP` s with the same number of DOFs, or all are
+    :class:`CartesianDMP` s with the same number of gripper DOFs.
+
+    Examples
+    --------
+    >>> seq = Sequencer()
+    >>> seq.append(dmp, goal=[1.0, 0.0], switch_time=0.8)   # doctest: +SKIP
+    >>> seq.append(dmp, goal=[1.0, 1.0])                    # doctest: +SKIP
+    >>> out = seq.rollout(dt=0.002, start=[0.0, 0.0])       # doctest: +SKIP
+    >>> state = seq.initial_state(start=[0.0, 0.0])         # doctest: +SKIP
+    >>> state = seq.step(state, 0.002, coupling=terms)      # doctest: +SKIP
+    """
+
+    def __init__(self) -> None:
+        self.segments: list[Segment] = []
+
+    def __len__(self) -> int:
+        return len(self.segments)
+
+    def append(self, dmp: DMP | CartesianDMP, *, tau: float | None = None,
+               switch_time: float | None = None, switch_phase: float | None = None,
+               **goal: ArrayLike | None) -> int:
+        """Add a segment at the end; returns its index.
+
+        ``goal`` keywords are those of the DMP's rollout (``goal=`` for a :class:`DMP`;
+        ``goal_position=``, ``goal_quaternion=``, ``goal_gripper=`` for a
+        :class:`CartesianDMP`).  ``switch_time`` (s, > 0) or ``switch_phase`` (in (0, 1))
+        sets when the next segment starts; it is ignored on the last segment.
+        """
+        kind = _kind(dmp)
+        if self.segments:
+            first = self.segments[0].dmp
+            if _kind(first) is not kind or _linear(first).n_dims != _linear(dmp).n_dims:
+                raise ValueError(f"dmp: expected a {_kind_name(first)} like the chain's "
+                                 f"first segment, got a {_kind_name(dmp)}")
+        if tau is not None:
+            tau = positive(tau, "tau")
+        if switch_time is not None and switch_phase is not None:
+            raise ValueError("switch_time, switch_phase: expected at most one of them")
+        if switch_time is not None:
+            switch_time = positive(switch_time, "switch_time")
+        if switch_phase is not None and not 0.0 < float(switch_phase) < 1.0:
+            raise ValueError(f"switch_phase: expected a phase in (0, 1), got {switch_phase}")
+        segment = Segment(dmp, {}, tau, switch_time,
+                          None if switch_phase is None else float(switch_phase))
+        self.segments.append(segment)
+        self.set_goal(len(self.segments) - 1, **goal)
+        return len(self.segments) - 1
+
+    def set_goal(self, index: int, **goal: ArrayLike | None) -> None:
+        """Replace goal keywords of segment ``index`` (for the active segment, pass the
+        goal to :meth:`step` instead: it goes through the goal filter)."""
+        segment = self.segments[index]
+        names = _GOAL_NAMES[_kind(segment.dmp)]
+        unknown = sorted(set(goal) - set(names))
+        if unknown:
+            raise ValueError(f"{unknown[0]}: not a goal of a {_kind_name(segment.dmp)}; "
+                             f"expected {', '.join(names)}")
+        # The DMP checks shapes; do it now, not at the switch in the middle of a movement.
+        _initial(segment.dmp, segment.tau, {**segment.goal, **goal}, {})
+        segment.goal.update({k: v for k, v in goal.items() if v is not None})
+
+    # -- closed loop ---------------------------------------------------------------
+
+    def initial_state(self, *, start_acceleration: ArrayLike | None = None,
+                      start_angular_acceleration: ArrayLike | None = None,
+                      **start: ArrayLike | None) -> SequenceState:
+        """State at the chain's start.
+
+        ``start`` keywords are those of the first DMP's ``initial_state`` (``start``,
+        ``start_velocity`` for a :class:`DMP`; ``start_position``, ``start_quaternion``,
+        ``start_gripper``, ``start_velocity``, ``start_angular_velocity``,
+        ``start_gripper_velocity`` for a :class:`CartesianDMP`).  With
+        ``start_acceleration`` (and ``start_angular_acceleration``) the first segment
+        also takes over a measured acceleration, like any successor.
+        """
+        if not self.segments:
+            raise ValueError("segments: the chain is empty; append a segment first")
+        first = self.segments[0]
+        state = _initial(first.dmp, first.tau, first.goal, start)
+        if start_acceleration is None and start_angular_acceleration is None:
+            return SequenceState(0, first.dmp, state, 0.0)
+        target = _Target.of_state(state, start_acceleration, start_angular_acceleration)
+        dmp, state = _take_over(first, target, None)
+        return SequenceState(0, dmp, state, 0.0)
+
+    def step(self, state: SequenceState, dt: float, **kwargs) -> SequenceState:
+        """Advance one control tick of length ``dt``.
+
+        ``kwargs`` go to the active DMP's ``step`` (goal keywords, ``coupling``,
+        ``integrator``, ``actual`` / ``actual_position``, ``phase_stop_gain``).  When the
+        tick ends at the active segment's switching time or phase, the returned state is
+        the successor's first one, with the predecessor's position, velocity and
+        acceleration (coupling included).
+        """
+        new = state.dmp.step(state.state, dt, **kwargs)
+        t = state.t + float(dt)
+        segment = self.segments[state.index]
+        if state.index + 1 == len(self.segments) or not segment.switch_due(new):
+            return SequenceState(state.index, state.dmp, new, t, state.switch_times)
+        successor = self.segments[state.index + 1]
+        coupling = kwargs.get("coupling")
+        dmp, first = _take_over(successor, _Target.of_state(new), coupling)
+        return SequenceState(state.index + 1, dmp, first, t, state.switch_times + (t,))
+
+    def finished(self, state: SequenceState) -> bool:
+        """Whether the last segment has run for its tau."""
+        last = self.segments[-1]
+        return (state.index + 1 == len(self.segments)
+                and _linear_state(state.state).t >= last.duration - _TIME_TOLERANCE)
+
+    # -- open loop -----------------------------------------------------------------
+
+    def rollout(self, dt: float = 0.002, *, duration: float | None = None,
+                integrator: str = DEFAULT_INTEGRATOR,
+                coupling: Sequence[CouplingTerm] | None = None,
+                **start: ArrayLike | None) -> SequenceRollout:
+        """Open-loop trajectory of the whole chain at 0, dt, 2 dt, ... up to ``duration``.
+
+        ``duration`` defaults to the last segment's start plus its tau.  Each segment is
+        one call of its DMP's (vectorized) rollout; the numbers are those of
+        :meth:`step` called in a loop.  ``start`` keywords as in :meth:`initial_state`.
+        """
+        h = positive(dt, "dt")
+        dmp = self.initial_state(**start).dmp      # checks the chain and the start
+        start = {k: v for k, v in start.items()
+                 if k not in ("start_acceleration", "start_angular_acceleration")}
+        steps = [segment.switch_steps(h) for segment in self.segments[:-1]]
+        total = (sum(steps) + round(self.segments[-1].duration / h + _TIME_TOLERANCE)
+                 if duration is None else
+                 math.floor(positive(duration, "duration") / h + _TIME_TOLERANCE))
+        pieces, switches, done = [], [], 0
+        for k, segment in enumerate(self.segments):
+            if k > 0:
+                dmp, _ = _take_over(segment, target, coupling)
+                start = target.start
+            n = total - done if k == len(steps) else min(steps[k], total - done)
+            piece = _rollout(dmp, segment, start, h, n, integrator, coupling)
+            if done + n == total:
+                pieces.append(piece)
+                break
+            pieces.append(_slice(piece, n))
+            done += n
+            switches.append(done)
+            target = _Target.of_sample(piece, n, dmp, segment, start, h, integrator)
+        return SequenceRollout(_concatenate(pieces, h), np.array(switches, dtype=int))
+
+
+# -- the two kinds of DMP ----------------------------------------------------------
+
+
+def _kind(dmp) -> type:
+    if isinstance(dmp, CartesianDMP):
+        return CartesianDMP
+    if isinstance(dmp, DMP):
+        return DMP
+    raise ValueError(f"dmp: expected a DMP or CartesianDMP, got {type(dmp).__name__}")
+
+
+def _kind_name(dmp) -> str:
+    kind = _kind(dmp)
+    return f"{kind.__name__} with {_linear(dmp).n_dims} linear DOFs"
+
+
+def _linear(dmp: DMP | CartesianDMP) -> DMP:
+    return dmp.linear if isinstance(dmp, CartesianDMP) else dmp
+
+
+def _linear_state(state: DMPState | CartesianState) -> DMPState:
+    return state.linear if isinstance(state, CartesianState) else state
+
+
+def _initial(dmp, tau, goal: dict, start: dict) -> DMPState | CartesianState:
+    return dmp.initial_state(tau=tau, **goal, **start)
+
+
+def _start_of(state: DMPState | CartesianState) -> dict:
+    """Start keywords of ``initial_state`` that continue from ``state``."""
+    if isinstance(state, CartesianState):
+        lin = state.linear
+        return {"start_position": lin.y[:3], "start_quaternion": state.quaternion,
+                "start_gripper": lin.y[3:], "start_velocity": lin.yd[:3],
+                "start_angular_velocity": state.angular_velocity,
+                "start_gripper_velocity": lin.yd[3:]}
+    return {"start": state.y, "start_velocity": state.yd}
+
+
+@dataclass(frozen=True)
+class _Target:
+    """What a successor takes over: start keywords and the accelerations to match."""
+
+    start: dict
+    acceleration: np.ndarray
+    angular_acceleration: np.ndarray | None
+
+    @staticmethod
+    def of_state(state, acceleration=None, angular_acceleration=None) -> _Target:
+        lin = _linear_state(state)
+        linear = lin.ydd if acceleration is None else _vector(acceleration, lin.ydd,
+                                                              "start_acceleration")
+        if isinstance(state, CartesianState):
+            angular = (state.angular_acceleration if angular_acceleration is None else
+                       _vector(angular_acceleration, state.angular_acceleration,
+                               "start_angular_acceleration"))
+            return _Target(_start_of(state), linear, angular)
+        if angular_acceleration is not None:
+            raise ValueError("start_angular_acceleration: only for a CartesianDMP chain")
+        return _Target(_start_of(state), linear, None)
+
+    @staticmethod
+    def of_sample(piece, i: int, dmp, segment, start: dict, h, integrator) -> _Target:
+        """The state at sample ``i`` of a segment's rollout."""
+        if isinstance(piece, CartesianTrajectory):
+            state = {"start_position": piece.position[i], "start_quaternion": piece.quaternion[i],
+                     "start_gripper": piece.gripper[i], "start_velocity": piece.velocity[i],
+                     "start_angular_velocity": piece.angular_velocity[i],
+                     "start_gripper_velocity": piece.gripper_velocity[i]}
+            # CartesianTrajectory has no gripper acceleration: the linear part's rollout
+            # (the same recurrence, so the same numbers) gives it.
+            acceleration = piece.acceleration[i]
+            if dmp.n_gripper:
+                gripper = _linear_rollout_of(dmp, segment, start, h, i, integrator).ydd[i, 3:]
+                acceleration = np.concatenate((acceleration, gripper))
+            return _Target(state, acceleration, piece.angular_acceleration[i])
+        return _Target({"start": piece.y[i], "start_velocity": piece.yd[i]}, piece.ydd[i],
+                       None)
+
+
+def _vector(value, like: np.ndarray, name: str) -> np.ndarray:
+    value = np.array(value, dtype=float).reshape(-1)
+    if value.shape != like.shape or not np.all(np.isfinite(value)):
+        raise ValueError(f"{name}: expected a finite vector of length {like.shape[0]}, "
+                         f"got shape {value.shape}")
+    return value
+
+
+def _offset(formulation: str, stiffness: float, e0: np.ndarray, tau: float,
+            mismatch: np.ndarray) -> np.ndarray:
+    """Weight offset delta (D,) that changes the acceleration at phase 1 by ``mismatch``.
+
+    :math:`\\ddot{y}` depends on the forcing value through :math:`s(x) / \\tau^2`, linear
+    in :math:`f`; its slope is taken from the formulation itself (:func:`drive`).
+    """
+    one = np.ones((1, 1))
+    slope = (drive(formulation, np.ones((1, e0.shape[0])), e0, one, stiffness)
+             - drive(formulation, np.zeros((1, e0.shape[0])), e0, one, stiffness))[0]
+    slope = slope / tau ** 2
+    usable = np.abs(slope) > 1e-12
+    return np.where(usable, mismatch / np.where(usable, slope, 1.0), 0.0)
+
+
+def _take_over(segment: Segment, target: _Target, coupling) -> tuple[DMP | CartesianDMP, DMPState | CartesianState]:
+    """The segment's DMP with the weight offset that matches ``target``, and its first
+    state."""
+    dmp = segment.dmp
+    first = _initial(dmp, segment.tau, segment.goal, target.start)
+    lin = _linear_state(first)
+    extra = _coupling_at(coupling, dmp, lin)
+    base = _linear(dmp)
+    delta = _offset(base.formulation, base.stiffness, lin.goal - lin.start, lin.tau,
+                    target.acceleration - extra - lin.ydd)
+    parameters = dmp.parameters()
+    parameters["weights"] = parameters["weights"] + delta
+    if isinstance(dmp, CartesianDMP):
+        e0 = -CartesianDMP._chart(first.start_quaternion, first.goal_quaternion)
+        rotation = _offset(base.formulation, base.stiffness, e0, lin.tau,
+                           target.angular_acceleration - first.angular_acceleration)
+        parameters["orientation_weights"] = parameters["orientation_weights"] + rotation
+    successor = type(dmp).from_parameters(parameters)
+    return successor, _initial(successor, segment.tau, segment.goal, target.start)
+
+
+def _coupling_at(coupling, dmp, lin: DMPState) -> np.ndarray:
+    """Acceleration of ``coupling`` at the successor's first state (its tau)."""
+    if not coupling:
+        return np.zeros_like(lin.ydd)
+    if isinstance(dmp, CartesianDMP):
+        term = coupling_acceleration(coupling, 3, lin.tau)
+        return np.concatenate((term(lin.y[:3], lin.yd[:3]), np.zeros(dmp.n_gripper)))
+    return coupling_acceleration(coupling, dmp.n_dims, lin.tau)(lin.y, lin.yd)
+
+
+def _rollout(dmp, segment: Segment, start: dict, h: float, n: int, integrator: str,
+             coupling) -> Trajectory | CartesianTrajectory:
+    return dmp.rollout(h, tau=segment.tau, duration=n * h, integrator=integrator,
+                       coupling=coupling, **segment.goal, **start)
+
+
+def _linear_rollout_of(dmp: CartesianDMP, segment: Segment, start: dict, h: float, n: int,
+                       integrator: str) -> Trajectory:
+    goal = segment.goal
+    joint_goal = dmp._joint(goal.get("goal_position"), goal.get("goal_gripper"),
+                            dmp.linear.goal, "goal_position", "goal_gripper")
+    joint_start = np.concatenate((start["start_position"], start["start_gripper"]))
+    velocity = np.concatenate((start["start_velocity"], start["start_gripper_velocity"]))
+    return dmp.linear.rollout(h, start=joint_start, goal=joint_goal, tau=segment.tau,
+                              duration=n * h, integrator=integrator,
+                              start_velocity=velocity)
+
+
+def _slice(piece, n: int):
+    """The first ``n`` samples of a trajectory."""
+    return type(piece)(*(getattr(piece, f)[:n] for f in piece.__dataclass_fields__))
+
+
+def _concatenate(pieces: list, h: float):
+    kind = type(pieces[0])
+    fields = {f: np.concatenate([getattr(p, f) for p in pieces])
+              for f in kind.__dataclass_fields__}
+    fields["t"] = np.arange(fields["t"].shape[0]) * h
+    return kind(**fields)
