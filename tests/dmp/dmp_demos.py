@@ -41,5 +41,11 @@ def rotating_pose(t: np.ndarray, angle: float = 2.0):
 
 
 def rotation_angle(q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
-    """Angle (rad) between the rotations of unit quaternions (..., 4)."""
-    return 2.0 * np.arccos(np.clip(np.abs(np.sum(q1 * q2, axis=-1)), 0.0, 1.0))
+    """Angle (rad) between the rotations of unit quaternions (..., 4).
+
+    Twice the angle between the 4-vectors after aligning signs, computed as
+    4 atan2(|a - b|, |a + b|), which stays accurate near 0 (unlike arccos of the dot).
+    """
+    sign = np.where(np.sum(q1 * q2, axis=-1) < 0.0, -1.0, 1.0)[..., None]
+    b = q2 * sign
+    return 4.0 * np.arctan2(np.linalg.norm(q1 - b, axis=-1), np.linalg.norm(q1 + b, axis=-1))
