@@ -50,7 +50,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -248,7 +248,7 @@ class Sequencer:
         if start_acceleration is None and start_angular_acceleration is None:
             return SequenceState(0, first.dmp, state, 0.0)
         target = _Target.of_state(state, start_acceleration, start_angular_acceleration)
-        dmp, state = _take_over(first, target, None)
+        dmp, state, _ = _take_over(first, target, None)
         return SequenceState(0, dmp, state, 0.0)
 
     def step(self, state: SequenceState, dt: float, **kwargs) -> SequenceState:
@@ -267,7 +267,7 @@ class Sequencer:
             return SequenceState(state.index, state.dmp, new, t, state.switch_times)
         successor = self.segments[state.index + 1]
         coupling = kwargs.get("coupling")
-        dmp, first = _take_over(successor, _Target.of_state(new), coupling)
+        dmp, first, _ = _take_over(successor, _Target.of_state(new), coupling)
         return SequenceState(state.index + 1, dmp, first, t, state.switch_times + (t,))
 
     def finished(self, state: SequenceState) -> bool:
@@ -289,20 +289,19 @@ class Sequencer:
         :meth:`step` called in a loop.  ``start`` keywords as in :meth:`initial_state`.
         """
         h = positive(dt, "dt")
-        dmp = self.initial_state(**start).dmp      # checks the chain and the start
-        start = {k: v for k, v in start.items()
-                 if k not in ("start_acceleration", "start_angular_acceleration")}
+        first = self.initial_state(**start)         # checks the chain and the start
+        dmp, start = first.dmp, _start_of(first.state)
         steps = [segment.switch_steps(h) for segment in self.segments[:-1]]
         total = (sum(steps) + round(self.segments[-1].duration / h + _TIME_TOLERANCE)
                  if duration is None else
                  math.floor(positive(duration, "duration") / h + _TIME_TOLERANCE))
-        pieces, switches, done = [], [], 0
+        pieces, switches, done, extra = [], [], 0, None
         for k, segment in enumerate(self.segments):
             if k > 0:
-                dmp, _ = _take_over(segment, target, coupling)
+                dmp, _, extra = _take_over(segment, target, coupling)
                 start = target.start
             n = total - done if k == len(steps) else min(steps[k], total - done)
-            piece = _rollout(dmp, segment, start, h, n, integrator, coupling)
+            piece = _rollout(dmp, segment, start, h, n, integrator, coupling, extra)
             if done + n == total:
                 pieces.append(piece)
                 break
@@ -416,9 +415,15 @@ def _offset(formulation: str, stiffness: float, e0: np.ndarray, tau: float,
     return np.where(usable, mismatch / np.where(usable, slope, 1.0), 0.0)
 
 
-def _take_over(segment: Segment, target: _Target, coupling) -> tuple[DMP | CartesianDMP, DMPState | CartesianState]:
-    """The segment's DMP with the weight offset that matches ``target``, and its first
-    state."""
+def _take_over(segment: Segment, target: _Target, coupling
+               ) -> tuple[DMP | CartesianDMP, DMPState | CartesianState, np.ndarray]:
+    """The segment's DMP with the weight offset that matches ``target``, its first
+    state, and the coupling acceleration included in that state's ``ydd``.
+
+    ``initial_state`` knows no coupling, so its ``ydd`` is the DMP's alone, while
+    ``step`` reports it with the coupling: the first state gets the coupling added, so
+    that it reports the acceleration the integrator starts with.
+    """
     dmp = segment.dmp
     first = _initial(dmp, segment.tau, segment.goal, target.start)
     lin = _linear_state(first)
@@ -434,12 +439,15 @@ def _take_over(segment: Segment, target: _Target, coupling) -> tuple[DMP | Carte
                            target.angular_acceleration - first.angular_acceleration)
         parameters["orientation_weights"] = parameters["orientation_weights"] + rotation
     successor = type(dmp).from_parameters(parameters)
-    return successor, _initial(successor, segment.tau, segment.goal, target.start)
+    state = _initial(successor, segment.tau, segment.goal, target.start)
+    total = replace(_linear_state(state), ydd=_linear_state(state).ydd + extra)
+    state = replace(state, linear=total) if isinstance(state, CartesianState) else total
+    return successor, state, extra
 
 
 def _coupling_at(coupling, dmp, lin: DMPState) -> np.ndarray:
     """Acceleration of ``coupling`` at the successor's first state (its tau)."""
-    if not coupling:
+    if coupling is None or (isinstance(coupling, Sequence) and not coupling):
         return np.zeros_like(lin.ydd)
     if isinstance(dmp, CartesianDMP):
         term = coupling_acceleration(coupling, 3, lin.tau)
@@ -448,9 +456,20 @@ def _coupling_at(coupling, dmp, lin: DMPState) -> np.ndarray:
 
 
 def _rollout(dmp, segment: Segment, start: dict, h: float, n: int, integrator: str,
-             coupling) -> Trajectory | CartesianTrajectory:
-    return dmp.rollout(h, tau=segment.tau, duration=n * h, integrator=integrator,
-                       coupling=coupling, **segment.goal, **start)
+             coupling, extra: np.ndarray | None) -> Trajectory | CartesianTrajectory:
+    """A segment's rollout; a successor's first acceleration gets the coupling ``extra``
+    (as in :func:`_take_over`)."""
+    piece = dmp.rollout(h, tau=segment.tau, duration=n * h, integrator=integrator,
+                        coupling=coupling, **segment.goal, **start)
+    if extra is None or not np.any(extra):
+        return piece
+    if isinstance(piece, CartesianTrajectory):
+        acceleration = piece.acceleration.copy()
+        acceleration[0] += extra[:3]
+        return replace(piece, acceleration=acceleration)
+    ydd = piece.ydd.copy()
+    ydd[0] += extra
+    return replace(piece, ydd=ydd)
 
 
 def _linear_rollout_of(dmp: CartesianDMP, segment: Segment, start: dict, h: float, n: int,

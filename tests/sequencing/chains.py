@@ -55,3 +55,25 @@ def hand_made_chain(dmp: DMP, goals, switch: float, velocity: bool):
             start = piece.y[n]
             start_velocity = piece.yd[n] if velocity else np.zeros(2)
     return np.concatenate(ys), np.concatenate(yds), np.concatenate(ydds), switches
+
+
+def cartesian_primitive():
+    """A Cartesian minimum-jerk primitive: a 0.3 m line, a 90 degree turn about z and a
+    gripper closing from 0.08 to 0.02 m, in TAU seconds."""
+    from oacplan.dmp import CartesianDMP
+    from oacplan.dmp import _quaternion as quat
+
+    t = np.arange(0.0, TAU + 1e-9, DT)
+    position = minimum_jerk(np.array([0.4, 0.0, 0.3]), np.array([0.7, 0.0, 0.3]), TAU, t)[0]
+    angle = minimum_jerk(np.zeros(1), np.array([np.pi / 2]), TAU, t)[0]
+    base = np.array([0.0, 1.0, 0.0, 0.0])                    # gripper pointing down
+    quaternion = quat.multiply(quat.exp_rotation(angle * np.array([0.0, 0.0, 1.0])), base)
+    gripper = minimum_jerk(np.array([0.08]), np.array([0.02]), TAU, t)[0]
+    return CartesianDMP.learn(t, position, quaternion, gripper, n_basis=50)
+
+
+def rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Rotation vectors (..., 3) taking unit quaternions ``a`` to ``b`` (b = exp(r/2) a)."""
+    from oacplan.dmp import _quaternion as quat
+
+    return quat.log_rotation(quat.multiply(b, quat.conjugate(a)))
