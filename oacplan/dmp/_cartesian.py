@@ -149,7 +149,7 @@ class CartesianDMP:
         linear = DMP.learn(t, joint, n_basis, formulation, stiffness=stiffness,
                            damping=damping, alpha_x=alpha_x, alpha_g=alpha_g)
         goal = q[-1]
-        r = quat.log_rotation(quat.multiply(q, quat.conjugate(goal)))
+        r = CartesianDMP._chart(q, goal)
         omega = quat.left_jacobian(r, derivatives(t, r)[0])
         omega_d = derivatives(t, omega)[0]
         check_goal_scaling(linear.formulation, -r[0], "quaternion")
@@ -178,10 +178,14 @@ class CartesianDMP:
         velocity = self._joint(start_velocity, start_gripper_velocity, np.zeros(lin.n_dims),
                                "start_velocity", "start_gripper_velocity")
         linear = lin.initial_state(start, goal, tau, velocity)
-        q0 = (self.start_quaternion if start_quaternion is None
-              else as_quaternion(start_quaternion, "start_quaternion"))
+        # Signs: a given goal takes the sign nearest the learned goal, a given start the
+        # one nearest the goal (the short way round); the learned start keeps the sign of
+        # the demonstration, so the demonstration's own way round is reproduced.
         g = (self.goal_quaternion if goal_quaternion is None
-             else as_quaternion(goal_quaternion, "goal_quaternion"))
+             else _aligned(as_quaternion(goal_quaternion, "goal_quaternion"),
+                           self.goal_quaternion))
+        q0 = (self.start_quaternion if start_quaternion is None
+              else _aligned(as_quaternion(start_quaternion, "start_quaternion"), g))
         omega = (np.zeros(3) if start_angular_velocity is None
                  else as_vector(start_angular_velocity, 3, "start_angular_velocity"))
         state = CartesianState(linear, q0, omega, np.zeros(3), q0, g, g)
@@ -202,8 +206,13 @@ class CartesianDMP:
 
     @staticmethod
     def _chart(q: np.ndarray, goal: np.ndarray) -> np.ndarray:
-        """Rotation vector r = 2 log(q conj(goal)) of ``q`` in the goal's chart."""
-        return quat.log_rotation(quat.multiply(q, quat.conjugate(goal)))
+        """Rotation vector r = 2 log(q conj(goal)) of ``q`` in the goal's chart.
+
+        The branch follows the signs of ``q`` and ``goal`` (angle up to 2 pi), so a
+        demonstration or movement that passes half a turn from the goal stays continuous;
+        :meth:`initial_state` picks the signs.
+        """
+        return quat.log_rotation(quat.multiply(q, quat.conjugate(goal)), shortest=False)
 
     def _orientation_drive(self, x: np.ndarray, e0: np.ndarray, tau: float,
                            f: np.ndarray | None = None) -> np.ndarray:
@@ -258,7 +267,7 @@ class CartesianDMP:
             *b.tolist(), history)
         r_new, omega = np.array(s[:3]), np.array(s[3:])
         q_target = (state.goal_quaternion_target if goal_quaternion is None
-                    else as_quaternion(goal_quaternion, "goal_quaternion"))
+                    else _aligned(as_quaternion(goal_quaternion, "goal_quaternion"), g))
         blend = 1.0 - math.exp(-self.linear.alpha_g * h / tau)
         new_goal = quat.multiply(quat.exp_rotation(blend * self._chart(q_target, g)), g)
         q = quat.multiply(quat.exp_rotation(r_new), g)
@@ -354,6 +363,11 @@ class CartesianDMP:
         orientation = [p.pop(k) for k in ("orientation_weights", "start_quaternion",
                                           "goal_quaternion")]
         return cls(DMP.from_parameters(p), *orientation)
+
+
+def _aligned(q: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """``q`` or ``-q``, whichever is nearer ``reference`` (the same rotation)."""
+    return q if float(q @ reference) >= 0.0 else -q
 
 
 def _trajectory(t, y, yd, ydd, q, omega, omega_d) -> CartesianTrajectory:

@@ -12,9 +12,12 @@ sphere.  Writing the orientation as :math:`q = \exp(r / 2)\, g` with the rotatio
     \tau^2 \dot{\omega} = -K r - D \tau \omega + s(x), \qquad
     \dot{r} = J_l(r)^{-1} \omega,
 
-where :math:`s(x)` is the formulation's input with :math:`e_0 = -r_0`.  This is exact
-(not a linearization) for rotations less than :math:`\pi` from the goal, the log map's
-domain; the only nonlinearity left is the kinematics :math:`J_l^{-1}`.  Quaternions are
+where :math:`s(x)` is the formulation's input with :math:`e_0 = -r_0`.  This is exact,
+not a linearization; the only nonlinearity left is the kinematics :math:`J_l^{-1}`.
+The chart follows the quaternions' signs (:func:`._quaternion.log_rotation` with
+``shortest=False``), so it holds for paths up to (not including) a full turn away from
+the goal, where :math:`J_l^{-1}` is singular; a demonstration that turns the long way
+round is reproduced the long way round.  Quaternions are
 recovered as :math:`\exp(r/2) g`, so they are unit by construction.
 
 The state (r, omega) is six floats and the steps are sequential, so the integrators are

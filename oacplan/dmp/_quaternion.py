@@ -1,7 +1,8 @@
 r"""Unit quaternions (w, x, y, z) and the rotation-vector log/exp maps, vectorized.
 
 ``log_rotation(q)`` is :math:`2 \log q`, the rotation vector (angle times axis) of
-``q``, with the angle in :math:`[0, \pi]`: ``q`` and ``-q`` give the same vector.
+``q``, with the angle in :math:`[0, \pi]`: ``q`` and ``-q`` give the same vector
+(or, on request, the branch that keeps a path continuous).
 ``exp_rotation(r)`` is its inverse, :math:`\exp(r / 2)`, with :math:`w \ge 0`.  Both use
 series near the zero angle, where the textbook formulas divide 0 by 0.
 """
@@ -29,9 +30,17 @@ def conjugate(q: np.ndarray) -> np.ndarray:
     return q * np.array([1.0, -1.0, -1.0, -1.0])
 
 
-def log_rotation(q: np.ndarray) -> np.ndarray:
-    r"""Rotation vector :math:`2 \log q` (..., 3) of unit quaternions (..., 4)."""
-    q = np.where(q[..., :1] < 0.0, -q, q)
+def log_rotation(q: np.ndarray, shortest: bool = True) -> np.ndarray:
+    r"""Rotation vector :math:`2 \log q` (..., 3) of unit quaternions (..., 4).
+
+    With ``shortest`` the angle is in :math:`[0, \pi]` and ``q``, ``-q`` give the same
+    vector.  Without it the sign of ``q`` is kept and the angle is in
+    :math:`[0, 2\pi)`: along a sign-continuous path of quaternions the vectors are then
+    continuous even where the rotation passes half a turn (``-q`` gives
+    :math:`r - 2\pi \hat{r}`).
+    """
+    if shortest:
+        q = np.where(q[..., :1] < 0.0, -q, q)
     w, v = q[..., 0], q[..., 1:]
     s = np.linalg.norm(v, axis=-1)
     angle = 2.0 * np.arctan2(s, w)

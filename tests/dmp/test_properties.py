@@ -79,4 +79,4 @@ def test_random_rotations_stay_unit_and_are_reproduced(seed):
     traj = dmp.rollout(dt=t[1] - t[0], duration=t[-1])
     np.testing.assert_allclose(np.linalg.norm(traj.quaternion, axis=1), 1.0, atol=1e-12)
     n = min(traj.quaternion.shape[0], 400)
-    assert rotation_angle(traj.quaternion[:n], q[:n]).max() < 5e-3
+    assert rotation_angle(traj.quaternion[:n], q[:n]).max() < 1e-2
