@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from oacplan.world.facts import at, filled, hand_empty, holding
+from oacplan.world.facts import filled, hand_empty, holding
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.perception import Perception
 from oacplan.world.scene import World
@@ -78,19 +78,25 @@ class Teacher:
     ----------
     seed : int
         Seed of the variation; the same seed records the same demonstrations.
+    jitter : float
+        Standard deviation (m) of the via points' variation.
+    tempo : (float, float)
+        Range of the segment durations' scale.
     """
 
-    def __init__(self, seed: int = 0):
+    def __init__(self, seed: int = 0, jitter: float = JITTER, tempo=TEMPO):
         self.rng = np.random.default_rng(seed)
+        self.jitter = float(jitter)
+        self.tempo = tuple(tempo)
 
     def _vary(self, waypoints: list[Waypoint], keep_last: bool = True) -> list[Waypoint]:
         """Jitter via points and durations; the final pose (the goal) stays exact."""
         varied = []
         for i, w in enumerate(waypoints):
             exact = keep_last and i == len(waypoints) - 1
-            offset = np.zeros(3) if exact else self.rng.normal(0.0, JITTER, 3)
+            offset = np.zeros(3) if exact else self.rng.normal(0.0, self.jitter, 3)
             varied.append(Waypoint(w.position + offset, w.orientation, w.opening,
-                                   w.duration * self.rng.uniform(*TEMPO)))
+                                   w.duration * self.rng.uniform(*self.tempo)))
         return varied
 
     @staticmethod
@@ -200,8 +206,19 @@ def _check(ok: bool, message: str) -> None:
 
 
 # The grid of cup positions for the generalized grasp (Ude section 3: examples with
-# their query points).
+# their query points).  Its teacher keeps a steady tempo (via points still jittered):
+# blending examples whose timing differs misaligns them in phase -- measured: 10-27 mm
+# off the grasp point between the examples with +-10 % tempo, 4-9 mm with a steady one,
+# 0.1-0.3 mm without any variation.  Ude: "appropriate only if example trajectories
+# smoothly transition as a function of query points".
 GRASP_GRID = [(x, y) for x in (0.42, 0.50, 0.58) for y in (-0.08, 0.0, 0.08)]
+
+
+def read_grid(directory) -> list[Demo]:
+    """The grasp_cup_K demonstrations of ``directory`` with their query points."""
+    demos = [read_csv(Path(directory) / f"grasp_cup_{i}.csv") for i in range(len(GRASP_GRID))]
+    return [Demo(d.name, d.t, d.position, d.orientation, d.gripper, tuple(q))
+            for d, q in zip(demos, GRASP_GRID)]
 
 
 def record_library(directory, seed: int = 0) -> list[Demo]:
@@ -217,7 +234,8 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
              teacher.release("release"),
              teacher.pour("pour"),
              teacher.retreat("retreat")]
-    demos += [teacher.grasp("cup", xy, CUP_APPROACH, f"grasp_cup_{i}")
+    steady = Teacher(seed + 1, tempo=(1.0, 1.0))
+    demos += [steady.grasp("cup", xy, CUP_APPROACH, f"grasp_cup_{i}")
               for i, xy in enumerate(GRASP_GRID)]
     for demo in demos:
         write_csv(directory / f"{demo.name}.csv", demo)

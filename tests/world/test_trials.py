@@ -1,0 +1,58 @@
+"""The shipped grasp demonstrations, generalized to new cup positions, grasp there."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from oacplan.world import ObjectSpec, World
+from oacplan.world.teacher import read_csv, read_grid
+from oacplan.world.trials import (follow, grasp_succeeded, pastor_grasp, reach_end,
+                                  ude_grasp, ude_library)
+
+DEMOS = Path(__file__).resolve().parents[2] / "library" / "demos"
+DT = 1.0 / 240.0
+
+
+@pytest.fixture(scope="module")
+def single():
+    return read_csv(DEMOS / "grasp_cup.csv")
+
+
+@pytest.fixture(scope="module")
+def library():
+    return ude_library(read_grid(DEMOS))
+
+
+def closing_point(samples):
+    """Where the hand is when the fingers start to close."""
+    return samples[0][reach_end(samples[4]) - 1]
+
+
+def test_each_kind_reproduces_its_own_demonstrations(single, library):
+    # Pastor: the demonstration's own goal gives the demonstration back
+    np.testing.assert_allclose(closing_point(pastor_grasp(single, (0, 0), DT)),
+                               [0.5, 0.0, 0.045], atol=1e-3)
+    # Ude: at an example's query point the regression returns that example
+    for demo in read_grid(DEMOS)[::4]:
+        point = closing_point(ude_grasp(library, single, demo.query, DT))
+        np.testing.assert_allclose(point, [*demo.query, 0.045], atol=1e-3)
+
+
+@pytest.mark.parametrize("xy", [(0.46, 0.04), (0.54, -0.05)])
+def test_both_kinds_close_near_a_new_grasp_point(single, library, xy):
+    target = np.array([xy[0], xy[1], 0.045])
+    for samples in (pastor_grasp(single, (xy[0] - 0.5, xy[1]), DT),
+                    ude_grasp(library, single, xy, DT)):
+        assert np.linalg.norm(closing_point(samples) - target) < 0.012
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("kind", ["pastor", "ude"])
+def test_generalized_grasp_lifts_the_cup_at_a_new_pose(single, library, kind):
+    xy = (0.54, 0.04)
+    with World([ObjectSpec("cup", "cup", xy)]) as world:
+        samples = (pastor_grasp(single, (xy[0] - 0.5, xy[1]), world.dt) if kind == "pastor"
+                   else ude_grasp(library, single, xy, world.dt))
+        follow(world, *samples)
+        assert grasp_succeeded(world, "cup")
