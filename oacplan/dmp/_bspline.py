@@ -198,10 +198,10 @@ class TensorBSpline:
         out = np.empty((len(points), self._grid.shape[-1]))
         for p, point in enumerate(points.tolist()):
             index = []
-            weights = np.ones(1)
+            weights = [1.0]
             for x, knots, degree in zip(point, self._knot_lists, self.degrees):
                 first, values = _span_values(x, knots, degree)
                 index.append(slice(first, first + degree + 1))
-                weights = np.multiply.outer(weights, values).ravel()
-            out[p] = weights @ self._grid[tuple(index)].reshape(len(weights), -1)
+                weights = [w * v for w in weights for v in values]   # C order
+            out[p] = np.dot(weights, self._grid[tuple(index)].reshape(len(weights), -1))
         return out

@@ -30,12 +30,14 @@ examples' own solutions :math:`\hat{\mathbf{w}}_k = \mathbf{A}_k^{-1}\mathbf{b}_
 place of :math:`K_k` in the normal equations above: when the examples share
 :math:`\mathbf{X}_k` (equal durations) this is exactly the local polynomial fit of
 eq. 11's criterion, and otherwise it keeps eq. 11's weighting of each example by its own
-:math:`\mathbf{A}_k`, at the cost of the constant model.  (On Ude's reaching task it gives
-the same errors as the full :math:`N(n+1)`-square system of the linear model, which costs
-a hundred times more.)
+:math:`\mathbf{A}_k`, at the cost of the constant model.  On Ude's reaching task (kernel
+width 0.15 m) it gave 0.178 degrees average joint error against 0.172 for the full
+:math:`N(n+1)`-square system of the linear model, whose solve takes 27 times the flops.
 """
 
 from __future__ import annotations
+
+from functools import lru_cache
 
 import numpy as np
 from scipy.linalg.lapack import dposv
@@ -53,6 +55,13 @@ ORDERS = {"constant": 0, "linear": 1, "quadratic": 2}
 #: back to a lower order instead of failing.
 SLOPE_RIDGE = 1e-3
 SLOPE_FLOOR = 1e-9
+
+
+@lru_cache(maxsize=8)
+def _upper(size: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Row, column and flat (C order) indices of the upper triangle of a square matrix."""
+    rows, columns = np.triu_indices(size)
+    return rows, columns, rows * size + columns
 
 
 def equivalent_kernel(kernel: np.ndarray, offsets: np.ndarray, order: int) -> np.ndarray:
@@ -73,15 +82,18 @@ def equivalent_kernel(kernel: np.ndarray, offsets: np.ndarray, order: int) -> np
         :math:`l = W Z (Z^T W Z + \Lambda)^{-1} e_1`, with :math:`Z` the monomials of the
         offsets (rows :math:`(1, \Delta q, \Delta q_i \Delta q_j)`), :math:`W =
         \operatorname{diag}(K)` and :math:`\Lambda` the slope ridge, scaled so that
-        :math:`\sum_k l_k = \sum_k K_k`.  Order 0 gives :math:`K` itself.
+        :math:`\sum_k l_k = \sum_k K_k`.  Order 0 (or a numerically singular moment
+        matrix) gives :math:`K` itself.
     """
     if order == 0:
         return kernel
-    columns = [np.ones(len(kernel)), *offsets.T]
+    n_support, n = offsets.shape
+    rows, columns, _ = _upper(n)
+    z = np.empty((n_support, 1 + n + (len(rows) if order == 2 else 0)))
+    z[:, 0] = 1.0
+    z[:, 1:1 + n] = offsets
     if order == 2:
-        n = offsets.shape[1]
-        columns += [offsets[:, i] * offsets[:, j] for i in range(n) for j in range(i, n)]
-    z = np.stack(columns, axis=1)
+        z[:, 1 + n:] = offsets[:, rows] * offsets[:, columns]
     kz = kernel[:, np.newaxis] * z
     moments = z.T @ kz
     slopes = np.arange(1, len(moments))
@@ -89,7 +101,15 @@ def equivalent_kernel(kernel: np.ndarray, offsets: np.ndarray, order: int) -> np
                                + SLOPE_FLOOR * moments[0, 0])
     unit = np.zeros(len(moments))
     unit[0] = moments[0, 0]          # scaled so that l has the magnitude of K
-    return kz @ np.linalg.solve(moments, unit)
+    _, solution, info = dposv(moments, unit, overwrite_a=True, overwrite_b=True)
+    return kz @ solution if info == 0 else kernel
+
+
+def pack(gram: np.ndarray) -> np.ndarray:
+    """The upper triangle (..., N (N + 1) / 2), row by row, of symmetric matrices
+    (..., N, N): half the memory a query has to read."""
+    rows, columns, _ = _upper(gram.shape[-1])
+    return gram[..., rows, columns]
 
 
 def blend(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray) -> np.ndarray | None:
@@ -99,8 +119,8 @@ def blend(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray) -> np.ndarr
     ----------
     weights : array, shape (S,)
         :math:`l_k` (kernel or equivalent-kernel weights).
-    gram : array, shape (S, N, N)
-        :math:`\mathbf{A}_k`.
+    gram : array, shape (S, N (N + 1) / 2)
+        :math:`\mathbf{A}_k`, packed by :func:`pack`.
     moment : array, shape (S, N, D)
         :math:`\mathbf{b}_k`, one column per DOF.
 
@@ -111,12 +131,16 @@ def blend(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray) -> np.ndarr
         (possible only with negative :math:`l_k`), so the caller can fall back to the
         kernel weights.
     """
-    lhs = np.tensordot(weights, gram, axes=1)
-    rhs = np.tensordot(weights, moment, axes=1)
-    n_basis = lhs.shape[0]
+    n_support, n_basis = moment.shape[:2]
+    # Sums as matrix-vector products over the flattened terms (one BLAS call each).
+    lhs = np.empty((n_basis, n_basis))
+    lhs.ravel()[_upper(n_basis)[2]] = weights @ gram
+    rhs = (weights @ moment.reshape(n_support, -1)).reshape(n_basis, -1)
+    diagonal = lhs.flat[::n_basis + 1]
     # The same relative ridge as learning one demonstration (._learning).
-    lhs.flat[::n_basis + 1] += REGULARIZATION * max(np.trace(lhs) / n_basis,
-                                                    np.finfo(float).tiny)
+    lhs.flat[::n_basis + 1] = diagonal + REGULARIZATION * max(diagonal.sum() / n_basis,
+                                                              np.finfo(float).tiny)
+    # LAPACK reads only the upper triangle (the lower one is left uninitialized).
     _, solution, info = dposv(lhs, rhs, overwrite_a=True, overwrite_b=True)
     return solution if info == 0 else None
 
@@ -124,11 +148,15 @@ def blend(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray) -> np.ndarr
 def residual(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray,
              energy: np.ndarray) -> float:
     r"""Squared fitting error of one example, :math:`\|\mathbf{X}_k \mathbf{w} - \mathbf{f}_k\|^2`,
-    summed over DOFs, from its normal-equation terms and :math:`c_k = \|\mathbf{f}_k\|^2`:
+    summed over DOFs, from its normal-equation terms (``gram`` packed) and
+    :math:`c_k = \|\mathbf{f}_k\|^2`:
 
     .. math::
 
         \mathbf{w}^T \mathbf{A}_k \mathbf{w} - 2\, \mathbf{w}^T \mathbf{b}_k + c_k.
     """
-    return float(np.sum(weights * (gram @ weights)) - 2.0 * np.sum(weights * moment)
-                 + np.sum(energy))
+    n_basis = weights.shape[0]
+    rows, columns, _ = _upper(n_basis)
+    products = (weights @ weights.T)[rows, columns]
+    products[rows != columns] *= 2.0                 # each off-diagonal pair twice
+    return float(products @ gram - 2.0 * np.sum(weights * moment) + np.sum(energy))

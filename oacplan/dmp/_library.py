@@ -20,6 +20,7 @@ Examples carry an optional cluster label: a query blends only examples of one cl
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Hashable, Sequence
 
 import numpy as np
@@ -32,11 +33,11 @@ from ._demonstration import demonstration_terms
 from ._dmp import DMP
 from ._formulation import DEFAULT_STIFFNESS, FORMULATIONS, critical_damping
 from ._generalize_kernel import KernelSupport
-from ._generalize_lwr import ORDERS, blend, equivalent_kernel, residual
+from ._generalize_lwr import ORDERS, blend, equivalent_kernel, pack, residual
 from ._validation import as_vector, choice, positive
 
 #: Kernel widths tried by leave-one-out cross-validation, as multiples of the smallest
-#: width at which every example has enough neighbours in its cluster to be predicted.
+#: width at which every example has a neighbour in its cluster.
 WIDTH_FACTORS = np.geomspace(1.0, 4.0, 13)
 
 
@@ -67,11 +68,14 @@ class ExampleLibrary:
     metric : array_like, optional
         The weights :math:`a_i > 0` of the distance (Ude eq. 17), one per query
         dimension; all ones by default (query coordinates in the same units).
-    model : {"linear", "constant"}
-        ``"constant"`` is the paper's criterion (eq. 11): one weight vector fits all the
-        examples near the query.  ``"linear"`` fits weights varying linearly in query
-        space around the query (Atkeson, Moore, Schaal 1997), which removes the constant
-        model's bias between and at the border of the examples.
+    model : {"quadratic", "linear", "constant"}
+        Order of the local model in query space.  ``"constant"`` is the paper's
+        criterion (eq. 11): one weight vector fits all the examples near the query.
+        ``"linear"`` and ``"quadratic"`` are local polynomial models (Atkeson, Moore,
+        Schaal 1997), solved through their equivalent kernel with the same N x N solve (see
+        :mod:`._generalize_lwr`); they remove the constant model's bias between and at
+        the border of the examples.  Quadratic is the default: on Ude's reaching and
+        throwing experiments it has the smallest errors (``oacplan reproduce``).
     alpha_x : float
         Canonical system constant (Ude eq. 6).
     stiffness : float
@@ -137,7 +141,7 @@ class ExampleLibrary:
             raise ValueError(f"y: expected {first['goal'].size} degrees of freedom like the "
                              f"library's examples, got {terms.goal.size}")
         self._examples.append(dict(query=q, tau=terms.tau, start=terms.start,
-                                   goal=terms.goal, gram=terms.gram, moment=terms.moment,
+                                   goal=terms.goal, gram=pack(terms.gram), moment=terms.moment,
                                    energy=(terms.f_target ** 2).sum(axis=0), cluster=cluster))
         self._prepared = None
         return len(self._examples) - 1
@@ -168,13 +172,16 @@ class ExampleLibrary:
             Weights from locally weighted regression (eq. 11), ``tau`` and goal from the
             B-spline maps (eq. 12-13); its default start is the start map's value.
         """
-        prepared = self._prepare()
+        prepared = self._prepared or self._prepare()
         q = self._as_query(query, prepared)
         weights, group = self._weights(q, cluster, prepared)
         tau, goal, start = self._maps(q, group)
-        return DMP(weights=weights, start=start, goal=goal, tau=tau,
-                   formulation=self.formulation, alpha_x=self.alpha_x,
-                   stiffness=self.stiffness, damping=self.damping)
+        # A copy of a DMP made by the validating constructor, with the query's values:
+        # the constructor's checks and basis set-up cost more than the rest of a query,
+        # and everything else (basis, gains, formulation) is the library's.
+        dmp = copy.copy(prepared["template"])
+        dmp.weights, dmp.start, dmp.goal, dmp.tau = weights, start, goal, tau
+        return dmp
 
     def cross_validate(self, widths: Sequence[float] | None = None
                        ) -> tuple[np.ndarray, np.ndarray]:
@@ -190,14 +197,18 @@ class ExampleLibrary:
         ----------
         widths : sequence of float, optional
             Candidates; by default :data:`WIDTH_FACTORS` times the smallest width at
-            which every example with enough neighbours in its cluster can be predicted.
+            which every example has a neighbour in its cluster (clusters of one example
+            are not scored).
 
         Returns
         -------
         widths, scores : arrays
             A width is scored ``inf`` when some example has no neighbour within it.
         """
-        data = self._stacked()
+        return self._cross_validate(self._stacked(), widths)
+
+    def _cross_validate(self, data: dict, widths: Sequence[float] | None
+                        ) -> tuple[np.ndarray, np.ndarray]:
         groups = [np.flatnonzero(data["codes"] == c) for c in range(len(data["labels"]))]
         scored = [g for g in groups if len(g) > 1]
         if not scored:
@@ -246,7 +257,9 @@ class ExampleLibrary:
     def _weights(self, q: np.ndarray, cluster: Hashable | None, prepared: dict
                  ) -> tuple[np.ndarray, _Cluster]:
         data = prepared["data"]
-        if cluster is None:
+        if cluster is None and len(data["labels"]) == 1:
+            label = data["labels"][0]
+        elif cluster is None:
             nearest, _ = prepared["all"].nearest(q, 1)
             label = data["labels"][data["codes"][nearest[0]]]
         elif cluster in prepared["clusters"]:
@@ -304,13 +317,17 @@ class ExampleLibrary:
         data = self._stacked()
         width = self._kernel_width
         if width is None:
-            widths, scores = self.cross_validate()
+            widths, scores = self._cross_validate(data, None)
             width = float(widths[int(np.argmin(scores))])
         clusters = {}
         for code, label in enumerate(data["labels"]):
             members = np.flatnonzero(data["codes"] == code)
             clusters[label] = _Cluster(members, data["query"][members], data["scale"], width,
                                        data["maps"][members], self.spline_degree)
-        self._prepared = dict(data=data, width=width, clusters=clusters,
+        n_dofs = data["moment"].shape[2]
+        template = DMP(np.zeros((self.n_basis, n_dofs)), np.zeros(n_dofs), np.zeros(n_dofs),
+                       1.0, formulation=self.formulation, alpha_x=self.alpha_x,
+                       stiffness=self.stiffness, damping=self.damping)
+        self._prepared = dict(data=data, width=width, clusters=clusters, template=template,
                               all=KernelSupport(data["query"], data["scale"], width))
         return self._prepared

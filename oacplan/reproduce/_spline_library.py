@@ -17,7 +17,7 @@ from scipy.interpolate import BSpline
 
 from oacplan.dmp._bspline import TensorBSpline
 from oacplan.dmp._generalize_kernel import KernelSupport
-from oacplan.dmp._generalize_lwr import ORDERS, blend, equivalent_kernel
+from oacplan.dmp._generalize_lwr import ORDERS, blend, equivalent_kernel, pack
 
 DEGREE = 3
 
@@ -59,7 +59,7 @@ class SplineLibrary:
             target = np.concatenate([y, total * yd])
         self._queries.append(np.asarray(query, dtype=float))
         self._durations.append(total)
-        self._gram.append(design.T @ design)
+        self._gram.append(pack(design.T @ design))
         self._moment.append(design.T @ target)
         self._prepared = None
 

@@ -157,3 +157,17 @@ def test_query_spaces_of_one_and_three_dimensions(n_dims):
                           n_basis=30, formulation="ude").rollout(0.005, goal=dmp.goal,
                                                                  tau=dmp.tau)
         assert np.abs(trajectory.y - truth).max() < 0.5 * np.abs(alone.y - truth).max()
+
+
+def test_generalized_dmp_is_the_dmp_its_constructor_makes(reach_library):
+    # generalize() copies a template DMP for speed; it must equal a DMP built by the
+    # validating constructor from the same parameters, attribute by attribute.
+    query = np.array([0.31, -0.22])
+    dmp = reach_library.generalize(query)
+    built = DMP(**dmp.parameters())
+    assert vars(dmp).keys() == vars(built).keys()
+    for name, value in vars(built).items():
+        np.testing.assert_array_equal(getattr(dmp, name), value, err_msg=name)
+    other = reach_library.generalize(np.array([0.5, 0.1]))
+    assert not np.shares_memory(other.weights, dmp.weights)
+    assert not np.array_equal(other.goal, dmp.goal)
