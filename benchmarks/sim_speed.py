@@ -9,7 +9,8 @@ Measures, on this machine, headless:
    our resolved-rate IK tick (target < 0.2 ms), next to PyBullet's own
    ``calculateInverseKinematics`` (the peer), and the physics step alone.
 3. Tracking error (mm, degrees) of the TCP along a minimum-jerk reach and a 110 degree
-   pouring rotation: our controller next to PyBullet's IK driving the same PD targets.
+   pouring rotation: our controller next to PyBullet's IK driving the same PD targets;
+   and ours along each shipped movement (the DMP learned from its demonstration).
 4. Grasp slip: how far a cup and the full bottle move in the hand over a 3 s hold.
 5. The shipped grasp generalized to a 4 x 4 grid of new cup positions, both kinds side
    by side: one demonstration with its goal moved (Pastor) and locally weighted
@@ -33,7 +34,7 @@ import pybullet
 
 from oacplan.dmp import CartesianDMP
 from oacplan.world import ObjectSpec, World
-from oacplan.world.arm import ARM_JOINTS, HOME, TCP_LINK
+from oacplan.world.arm import HOME, TCP_LINK
 from oacplan.world.frames import angle_between, from_axis_angle, multiply, to_pybullet
 from oacplan.world.grasp import orientation_from_approach
 from oacplan.world.particles import count_inside
@@ -106,6 +107,31 @@ def tracking(controller_factory, movement: str) -> tuple[float, float, float, fl
             r = script((k + 1) * DT)
             errors.append((np.linalg.norm(p - r.position) * 1e3,
                            np.degrees(angle_between(q, r.orientation))))
+        e = np.array(errors)
+        return e[:, 0].mean(), e[:, 0].max(), e[:, 1].mean(), e[:, 1].max()
+
+
+SHIPPED = ("grasp_cup", "grasp_bottle", "place_cup", "place_bottle", "release", "pour",
+           "retreat")
+
+
+def shipped_tracking(name: str) -> tuple[float, float, float, float]:
+    """Tracking error along a shipped movement: its DMP's rollout, in an empty world."""
+    demo = read_csv(Path(__file__).resolve().parents[1] / "library" / "demos" / f"{name}.csv")
+    dmp = CartesianDMP.learn(demo.t, demo.position, demo.orientation, demo.gripper[:, None])
+    r = dmp.rollout(dt=DT)
+    with World() as world:
+        run(world, Script(*world.arm.tcp_pose(), 0.08, [
+            Waypoint(r.position[0], r.quaternion[0], float(r.gripper[0, 0]), 2.5),
+            Waypoint(r.position[0], r.quaternion[0], float(r.gripper[0, 0]), 0.5)]))
+        errors = []
+        for k in range(len(r.t) - 1):
+            world.controller.tick(r.position[k], r.quaternion[k], float(r.gripper[k, 0]),
+                                  r.velocity[k], r.angular_velocity[k])
+            world.step()
+            p, q = world.arm.tcp_pose()
+            errors.append((np.linalg.norm(p - r.position[k + 1]) * 1e3,
+                           np.degrees(angle_between(q, r.quaternion[k + 1]))))
         e = np.array(errors)
         return e[:, 0].mean(), e[:, 0].max(), e[:, 1].mean(), e[:, 1].max()
 
@@ -222,6 +248,10 @@ def main() -> None:
         b = tracking(PyBulletIK, movement)
         print(f"   {label:<22} {a[0]:7.2f} /{a[1]:6.2f} {a[2]:7.3f} /{a[3]:6.3f} "
               f"{b[0]:7.2f} /{b[1]:6.2f} {b[2]:7.3f} /{b[3]:6.3f}")
+    print("   shipped movements (DMP learned from library/demos, rollout tracked, ours):")
+    for name in SHIPPED:
+        a = shipped_tracking(name)
+        print(f"   {name:<22} {a[0]:7.2f} /{a[1]:6.2f} {a[2]:7.3f} /{a[3]:6.3f}")
 
     print("\n4. grasp slip over a 3 s hold after lifting 15 cm (friction only)")
     for kind, spot, particles in (("cup", "spot_a", 0), ("bottle", "spot_e", args.particles)):

@@ -23,9 +23,8 @@ import numpy as np
 
 from oacplan.dmp import CartesianDMP
 from oacplan.dmp._library import ExampleLibrary
-from oacplan.world.arm import MAX_OPENING
 from oacplan.world.facts import holding
-from oacplan.world.frames import error_vector, multiply
+from oacplan.world.frames import multiply, to_matrix
 from oacplan.world.grasp import approach_direction, orientation_from_approach
 from oacplan.world.perception import Perception
 from oacplan.world.teacher import Demo
@@ -59,16 +58,21 @@ def follow(world, position, velocity, quaternion, angular_velocity, gripper,
         world.step()
 
 
-def _with_approach(rollout, position, velocity, gripper):
-    """Rotate the orientation rollout so it ends pointing along the reach's approach."""
+def _with_approach(quaternion, angular_velocity, velocity, gripper):
+    """Turn an orientation rollout rigidly so the reach ends pointing along its approach.
+
+    ``quaternion`` (T, 4) and ``angular_velocity`` (T, 3) are the rollout, ``velocity``
+    and ``gripper`` the position DMP's; a world-frame turn ``R`` maps ``q`` to ``R q``
+    and ``omega`` to ``R omega``.
+    """
     end = reach_end(gripper)
     goal = orientation_from_approach(approach_direction(velocity[:end], window=max(1, end // 10)))
     # the demonstrated orientation path, turned rigidly so its end is the new goal
     # (a no-op when the approach did not change)
-    turn = multiply(goal, np.array([1.0, -1.0, -1.0, -1.0]) * rollout.quaternion[end - 1])
-    q = np.array([multiply(turn, r) for r in rollout.quaternion])
-    angle = np.linalg.norm(error_vector(turn, np.array([1.0, 0.0, 0.0, 0.0])))
-    return q, rollout.angular_velocity, angle
+    turn = multiply(goal, np.array([1.0, -1.0, -1.0, -1.0]) * quaternion[end - 1])
+    q = np.array([multiply(turn, r) for r in quaternion])
+    omega = angular_velocity @ to_matrix(turn).T
+    return q, omega
 
 
 def pastor_grasp(demo: Demo, shift, dt: float):
@@ -76,7 +80,7 @@ def pastor_grasp(demo: Demo, shift, dt: float):
     dmp = CartesianDMP.learn(demo.t, demo.position, demo.orientation, demo.gripper[:, None])
     goal = demo.position[-1] + np.array([shift[0], shift[1], 0.0])
     r = dmp.rollout(dt=dt, start_position=demo.position[0], goal_position=goal)
-    q, omega, _ = _with_approach(r, r.position, r.velocity, r.gripper[:, 0])
+    q, omega = _with_approach(r.quaternion, r.angular_velocity, r.velocity, r.gripper[:, 0])
     return r.position, r.velocity, q, omega, r.gripper[:, 0]
 
 
@@ -97,7 +101,7 @@ def ude_grasp(library: ExampleLibrary, orientation_demo: Demo, query, dt: float)
                                    orientation_demo.orientation)
     o = cartesian.rollout(dt=dt, tau=dmp.tau, duration=r.t[-1])
     n = min(len(o.t), len(position))
-    q, omega, _ = _with_approach(o, position[:n], velocity[:n], gripper[:n])
+    q, omega = _with_approach(o.quaternion, o.angular_velocity, velocity[:n], gripper[:n])
     return position[:n], velocity[:n], q[:n], omega[:n], gripper[:n]
 
 
