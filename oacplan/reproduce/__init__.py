@@ -16,6 +16,8 @@ from ._report import Report, Row, Table
 EXPERIMENTS: dict[str, str] = {
     "reaching": "oacplan.reproduce.reaching:run",      # Ude Tables 1-2
     "throwing": "oacplan.reproduce.throwing:run",      # Ude Tables 3-4
+    "mirroring": "oacplan.reproduce.mirroring:run",    # Pastor Fig. 2
+    "square": "oacplan.reproduce.square:run",          # Pastor Fig. 5
 }
 
 
