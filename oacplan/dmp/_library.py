@@ -41,6 +41,18 @@ from ._validation import as_vector, choice, positive
 WIDTH_FACTORS = np.geomspace(1.0, 4.0, 13)
 
 
+def best_width(widths: np.ndarray, scores: np.ndarray) -> float:
+    """The width with the lowest leave-one-out score; of equal scores the middle one.
+
+    Scores tie exactly (to rounding) when neighbouring widths see the same neighbours
+    with the same relative weights, typically on a grid of query points, where leaving
+    one out doubles the spacing; the score cannot tell those widths apart, so the middle
+    of the tied range is the choice least dependent on where the candidates happen to lie.
+    """
+    tied = np.flatnonzero(scores <= scores.min() * (1.0 + 1e-9))
+    return float(widths[tied[len(tied) // 2]])
+
+
 class _Cluster:
     """The examples of one cluster: their support search and B-spline maps."""
 
@@ -317,8 +329,7 @@ class ExampleLibrary:
         data = self._stacked()
         width = self._kernel_width
         if width is None:
-            widths, scores = self._cross_validate(data, None)
-            width = float(widths[int(np.argmin(scores))])
+            width = best_width(*self._cross_validate(data, None))
         clusters = {}
         for code, label in enumerate(data["labels"]):
             members = np.flatnonzero(data["codes"] == code)

@@ -121,7 +121,7 @@ def test_interpolation_beats_the_nearest_example_and_one_dmp(reach_library):
 def test_cross_validated_width_is_sensible(reach_library):
     widths, scores = reach_library.cross_validate()
     chosen = reach_library.kernel_width
-    assert chosen == widths[np.argmin(scores)]
+    assert scores[widths == chosen][0] == scores.min()
     assert 0.1 <= widths[0] < chosen < widths[-1]   # not at the border of the range
     queries = reaching.grid(reaching.CORNERS, 0.2, offset=0.05)
     errors = []
