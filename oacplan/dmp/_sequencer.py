@@ -295,6 +295,9 @@ class Sequencer:
         total = (sum(steps) + round(self.segments[-1].duration / h + _TIME_TOLERANCE)
                  if duration is None else
                  math.floor(positive(duration, "duration") / h + _TIME_TOLERANCE))
+        if total < 1:
+            raise ValueError(f"duration: expected at least one step of dt = {h}, "
+                             f"got {duration}")
         pieces, switches, done, extra = [], [], 0, None
         for k, segment in enumerate(self.segments):
             if k > 0:

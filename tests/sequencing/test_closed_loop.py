@@ -100,3 +100,22 @@ def test_start_from_a_moving_state_takes_over_its_acceleration():
     plain = seq.rollout(DT, start=[0.0, 0.0], start_velocity=velocity)
     assert np.abs(plain.trajectory.ydd[0] - acceleration).max() > 5.0
     np.testing.assert_allclose(out.trajectory.y[-1], plain.trajectory.y[-1], atol=2e-3)
+
+
+def test_phase_switch_waits_for_a_lagging_robot_and_a_time_switch_does_not():
+    """Phase stopping (Ude eq. 6 with tracking error) slows the phase while the robot
+    lags, so a switch by phase comes later; a switch by time does not wait."""
+    dmp = primitive()
+    switched = {}
+    for kind in ("switch_phase", "switch_time"):
+        seq = Sequencer()
+        seq.append(dmp, goal=CORNERS[0], **{kind: 0.1 if kind == "switch_phase" else 0.5})
+        seq.append(dmp, goal=CORNERS[1])
+        state = seq.initial_state(start=[0.0, 0.0])
+        while state.index == 0:
+            lagging = state.state.y - np.array([0.03, 0.0])          # 3 cm behind
+            state = seq.step(state, DT, actual=lagging)
+        switched[kind] = state.t
+    open_loop = TAU * np.log(10.0) / dmp.alpha_x                     # phase 0.1 at 0.5 s
+    assert switched["switch_time"] == pytest.approx(0.5)
+    assert switched["switch_phase"] > 1.5 * open_loop
