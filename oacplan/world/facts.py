@@ -6,11 +6,12 @@ step's expected effects, and to build a new initial state when they differ.
 
 - ``holding X``: both fingers touch X.
 - ``hand_empty``: no finger touches any object.
-- ``on X Y``: X touches Y, stands upright, not held, its bottom centre above Y's top
-  face (within Y's radius horizontally and :data:`STACK_TOLERANCE` vertically).
+- ``on X Y``: X touches Y, stands upright, its bottom centre above Y's top face
+  (within Y's radius horizontally and :data:`STACK_TOLERANCE` vertically).
 - ``at X P``: for a place P that is an object (a coaster), ``on X P``; for a scene
   location, X stands upright on the table (bottom no higher than :data:`ON_TABLE`, on
-  no other object), not held, its bottom centre within P's radius of P's position.
+  no other object), its bottom centre within P's radius of P's position.  Held or not,
+  as the library's ``at`` says: ``place`` sets an object down still holding it.
 - ``clear P``: nothing stands at P.
 - ``filled C``: at least ``share`` of all water particles rest inside container C.
 """
@@ -62,7 +63,7 @@ def at(world, name: str, place: str) -> bool:
     pose = Perception(world).true_pose(name)
     near = np.linalg.norm(pose.position[:2] - spot.position[:2]) <= spot.radius
     low = pose.position[2] - spot.position[2] <= ON_TABLE
-    return bool(near and low and upright(world, name) and not holding(world, name)
+    return bool(near and low and upright(world, name)
                 and not any(on(world, name, other) for other in world.bodies if other != name))
 
 
@@ -90,7 +91,7 @@ def on(world, name: str, support: str) -> bool:
     surface = top.position + to_matrix(top.orientation)[:, 2] * base.height
     near = np.linalg.norm(pose.position[:2] - surface[:2]) <= base.radius
     level = abs(pose.position[2] - surface[2]) <= STACK_TOLERANCE
-    return bool(near and level and upright(world, name) and not holding(world, name)
+    return bool(near and level and upright(world, name)
                 and _touches(world, world.bodies[name].id, base.id))
 
 
