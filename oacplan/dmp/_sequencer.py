@@ -225,7 +225,8 @@ class Sequencer:
                              f"expected {', '.join(names)}")
         # The DMP checks shapes; do it now, not at the switch in the middle of a movement.
         _initial(segment.dmp, segment.tau, {**segment.goal, **goal}, {})
-        segment.goal.update({k: v for k, v in goal.items() if v is not None})
+        segment.goal.update({k: np.array(v, dtype=float) for k, v in goal.items()
+                             if v is not None})
 
     # -- closed loop ---------------------------------------------------------------
 
@@ -258,7 +259,8 @@ class Sequencer:
         ``integrator``, ``actual`` / ``actual_position``, ``phase_stop_gain``).  When the
         tick ends at the active segment's switching time or phase, the returned state is
         the successor's first one, with the predecessor's position, velocity and
-        acceleration (coupling included).
+        acceleration (coupling included).  Goal keywords act on the segment active at
+        the start of the tick; rebind later segments with :meth:`set_goal`.
         """
         new = state.dmp.step(state.state, dt, **kwargs)
         t = state.t + float(dt)
@@ -477,9 +479,11 @@ def _rollout(dmp, segment: Segment, start: dict, h: float, n: int, integrator: s
 
 def _linear_rollout_of(dmp: CartesianDMP, segment: Segment, start: dict, h: float, n: int,
                        integrator: str) -> Trajectory:
-    goal = segment.goal
-    joint_goal = dmp._joint(goal.get("goal_position"), goal.get("goal_gripper"),
-                            dmp.linear.goal, "goal_position", "goal_gripper")
+    """The position + gripper part of a Cartesian segment's rollout, on its own."""
+    default = dmp.linear.goal
+    joint_goal = np.concatenate([segment.goal.get(name, part) for name, part in
+                                 (("goal_position", default[:3]),
+                                  ("goal_gripper", default[3:]))])
     joint_start = np.concatenate((start["start_position"], start["start_gripper"]))
     velocity = np.concatenate((start["start_velocity"], start["start_gripper_velocity"]))
     return dmp.linear.rollout(h, start=joint_start, goal=joint_goal, tau=segment.tau,
