@@ -13,7 +13,10 @@ class DMPState:
 
     A sequencer hands a movement over by starting the next DMP with
     ``next_dmp.initial_state(start=state.y, start_velocity=state.yd, ...)``
-    (Pastor section III-C: position and velocity of the predecessor).
+    (Pastor section III-C: position and velocity of the predecessor).  The acceleration
+    is not a state of the second-order transformation system: it follows from position,
+    velocity, phase and goal, so ``ydd`` here is an output, and the successor's first
+    acceleration is what its own equation gives at the handed-over state.
 
     Attributes
     ----------
