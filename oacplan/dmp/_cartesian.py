@@ -12,8 +12,8 @@ from numpy.typing import ArrayLike
 from . import _orientation, _quaternion as quat
 from ._basis import basis_matrix, forcing
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
-from ._coupling import CouplingTerm
-from ._dmp import DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times
+from ._coupling import CouplingTerm, coupling_acceleration
+from ._dmp import DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times, tick_phases
 from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, check_goal_scaling,
                            drive, forcing_targets)
 from ._integrators import DEFAULT_INTEGRATOR, INTEGRATORS
@@ -250,14 +250,18 @@ class CartesianDMP:
         if actual_position is not None:
             actual = lin.y.copy()
             actual[:3] = as_vector(actual_position, 3, "actual_position")
-        new_linear = self.linear.step(lin, h, goal=target, coupling=self._linear_coupling(
-            coupling), integrator=integrator, actual=actual, phase_stop_gain=phase_stop_gain)
-        # Orientation: the same phase nodes, in the chart of the goal in use.
         error = 0.0 if actual is None else float(np.linalg.norm(actual - lin.y))
-        rate = phase_rate(tau, self.linear.alpha_x, error, phase_stop_gain)
-        x = lin.phase * np.exp(-rate * np.array([0.0, 0.5 * h, h]))[:, None]
+        x = tick_phases(lin.phase, h, phase_rate(tau, self.linear.alpha_x, error,
+                                                 phase_stop_gain))
+        # One forcing evaluation for both parts: they share the phase and the basis.
+        n = self.linear.n_dims
+        f = forcing(x[:, 0], np.hstack((self.linear.weights, self.orientation_weights)),
+                    self.linear.centres, self.linear.widths)
+        new_linear = self.linear._advance(lin, h, target, coupling_acceleration(
+            self._linear_coupling(coupling), n, tau), integrator, x, f[:, :n])
+        # Orientation, in the chart of the goal in use.
         g = state.goal_quaternion
-        b = self._orientation_drive(x, -self._chart(state.start_quaternion, g), tau)
+        b = self._orientation_drive(x, -self._chart(state.start_quaternion, g), tau, f[:, n:])
         r = self._chart(state.quaternion, g)
         key = (h, tuple(g.tolist()))
         history = state.history if state.history_key == key else ()

@@ -37,6 +37,11 @@ def half_step_phase(n_steps: int, h: float, tau: float, alpha_x: float) -> np.nd
     return phase(np.arange(2 * n_steps + 1) * (0.5 * h), tau, alpha_x)[:, None]
 
 
+def tick_phases(phase_now: float, h: float, rate: float) -> np.ndarray:
+    """Phase (3, 1) at the start, middle and end of a tick, decaying at ``rate``."""
+    return phase_now * np.exp(-rate * np.array([0.0, 0.5 * h, h]))[:, None]
+
+
 class DMP:
     r"""A discrete dynamic movement primitive with D DOFs (Ude eq. 5-8, Pastor eq. 1-9).
 
@@ -185,12 +190,17 @@ class DMP:
         target = state.goal_target if goal is None else as_vector(goal, self.n_dims, "goal")
         error = (0.0 if actual is None else
                  float(np.linalg.norm(as_vector(actual, self.n_dims, "actual") - state.y)))
-        rate = phase_rate(state.tau, self.alpha_x, error, phase_stop_gain)
-        x = state.phase * np.exp(-rate * np.array([0.0, 0.5 * h, h]))[:, None]
-        f = self.forcing(x[:, 0])
+        x = tick_phases(state.phase, h, phase_rate(state.tau, self.alpha_x, error,
+                                                   phase_stop_gain))
+        return self._advance(state, h, target, coupling_acceleration(
+            coupling, self.n_dims, state.tau), integrator, x, self.forcing(x[:, 0]))
+
+    def _advance(self, state: DMPState, h: float, target: np.ndarray, extra, integrator: str,
+                 x: np.ndarray, f: np.ndarray) -> DMPState:
+        """One tick from validated arguments, with the tick's phases ``x`` (3, 1) and
+        forcing values ``f`` (3, D) (shared with the orientation by a Cartesian DMP)."""
         tau = state.tau
         b = self._drive(x, state.goal, state.start, tau, f)
-        extra = coupling_acceleration(coupling, self.n_dims, tau)
         derivative = spring_derivative(-self.stiffness / tau ** 2, -self.damping / tau, b,
                                        extra)
         history = state.history if state.history_dt == h else ()
