@@ -377,4 +377,5 @@ def _aligned(q: np.ndarray, reference: np.ndarray) -> np.ndarray:
 def _trajectory(t, y, yd, ydd, q, omega, omega_d) -> CartesianTrajectory:
     y, yd, ydd = np.asarray(y), np.asarray(yd), np.asarray(ydd)
     return CartesianTrajectory(t, y[:, :3], np.asarray(q), y[:, 3:], yd[:, :3],
-                               np.asarray(omega), yd[:, 3:], ydd[:, :3], np.asarray(omega_d))
+                               np.asarray(omega), yd[:, 3:], ydd[:, :3], np.asarray(omega_d),
+                               ydd[:, 3:])

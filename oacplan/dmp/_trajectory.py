@@ -28,7 +28,7 @@ class CartesianTrajectory:
     quaternion : (T, 4), unit, (w, x, y, z), sign-continuous
     angular_velocity, angular_acceleration : (T, 3), in the base frame
         (:math:`\\dot{q} = \\tfrac{1}{2} \\omega q`)
-    gripper, gripper_velocity : (T, G), G = 0 without gripper DOFs
+    gripper, gripper_velocity, gripper_acceleration : (T, G), G = 0 without gripper DOFs
     """
 
     t: np.ndarray
@@ -40,3 +40,4 @@ class CartesianTrajectory:
     gripper_velocity: np.ndarray
     acceleration: np.ndarray
     angular_acceleration: np.ndarray
+    gripper_acceleration: np.ndarray

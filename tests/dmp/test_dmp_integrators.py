@@ -87,6 +87,8 @@ def test_cartesian_fast_and_plain_paths_agree(integrator):
                                [s.angular_acceleration for s in states], atol=1e-8)
     np.testing.assert_allclose(traj.position, [s.position for s in states], atol=1e-9)
     np.testing.assert_allclose(traj.gripper, [s.gripper for s in states], atol=1e-9)
+    np.testing.assert_allclose(traj.gripper_acceleration,
+                               [s.linear.ydd[3:] for s in states], atol=1e-8)
 
 
 @pytest.mark.parametrize("integrator", ["euler", "rk4", "abm"])
