@@ -221,7 +221,9 @@ class DMP:
 
         Without coupling the whole rollout is one linear recurrence run in C
         (:mod:`._linear`), with the same numbers as :meth:`step` called in a loop;
-        with coupling terms it is that loop.
+        with coupling terms it is that loop.  The first sample is
+        :meth:`initial_state`, whose acceleration has no coupling term (the coupling
+        enters from the first tick on, as in :meth:`step`).
         """
         h = positive(dt, "dt")
         choice(integrator, INTEGRATORS, "integrator")
