@@ -1,0 +1,21 @@
+"""Execution: plan steps bound to DMPs and run on the simulated arm as one sequenced
+movement, with obstacle avoidance, moving goals, monitoring and replanning.
+
+Modules
+-------
+binding       plan step -> DMP instance (start, goal from perception, orientation, tau)
+executor      the control loop: one sequenced movement, collision checks, effect checks
+avoidance     Pastor eq. 10 with FCL nearest points on the arm and the obstacles
+arm_geometry  the Panda's links (and what it holds) in python-fcl
+monitor       OAC effects checked in the world; the state to replan from
+simulation    the task's ``simulation`` section: fill share, scripted object motion
+perturb       injected faults: push the arm, move or knock over an object
+runner        plan, bind, run, replan; :func:`run_task`
+runlog        the JSON Lines run log
+video         offscreen camera -> GIF / MP4
+show          the log as a table and plots
+"""
+
+from oacplan.execution.runner import RunOptions, RunResult, run_task
+
+__all__ = ["RunOptions", "RunResult", "run_task"]

@@ -1,0 +1,145 @@
+"""The Panda's own collision geometry in python-fcl: its links' convex meshes, and what it holds.
+
+The obstacle coupling (Pastor eq. 10) and the per-tick collision check need the distance
+from the *arm* to each obstacle, not only from the hand: a side grasp brings the wrist
+and the forearm low over the table, and they are what hits a cup standing behind the
+target.  Each link of the Panda's URDF has one convex collision mesh
+(``pybullet_data/franka_panda/meshes/collision``); they are mirrored as
+:class:`fcl.Convex` at the poses PyBullet reports each tick, and a held object joins
+them with its FCL shape from :class:`~oacplan.world.geometry.GeometryMirror`, since it
+moves with the hand and must not hit anything either.
+
+Only the links that come near the table are mirrored (:data:`LINKS`, from the forearm
+on): the shoulder and upper arm stay above the objects in every posture of the tasks.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import fcl
+import numpy as np
+import pybullet
+
+from oacplan.world.frames import from_pybullet, to_matrix
+from oacplan.world.geometry import GeometryMirror
+
+# PyBullet link indices: 3 panda_link4 ... 6 panda_link7, 8 the hand, 9 and 10 the fingers.
+LINKS = (3, 4, 5, 6, 8, 9, 10)
+_REQUEST = fcl.DistanceRequest(enable_nearest_points=True, enable_signed_distance=True)
+
+
+@dataclass(frozen=True)
+class Clearance:
+    """The nearest pair between the arm (or what it holds) and an obstacle.
+
+    ``distance`` is signed (m, negative when they overlap); ``on_arm`` and
+    ``on_obstacle`` are the nearest points (world frame); ``part`` names the arm's part
+    (``link5``, ``hand``, or the held object's name).
+    """
+
+    obstacle: str
+    part: str
+    distance: float
+    on_arm: np.ndarray
+    on_obstacle: np.ndarray
+
+
+def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """Vertices (V, 3) and triangles (F, 3) of a Wavefront OBJ file (polygons fanned)."""
+    vertices, faces = [], []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        parts = line.split()
+        if not parts:
+            continue
+        if parts[0] == "v":
+            vertices.append([float(v) for v in parts[1:4]])
+        elif parts[0] == "f":
+            index = [int(p.split("/")[0]) - 1 for p in parts[1:]]
+            faces.extend([index[0], index[k], index[k + 1]] for k in range(1, len(index) - 1))
+    return np.array(vertices), np.array(faces, dtype=int)
+
+
+def _convex(vertices: np.ndarray, triangles: np.ndarray):
+    flat = np.column_stack([np.full(len(triangles), 3), triangles]).ravel()
+    return fcl.Convex(vertices, len(triangles), flat)
+
+
+class ArmGeometry:
+    """FCL mirror of the Panda's links near the table.
+
+    Parameters
+    ----------
+    world : World
+        The simulated world (its arm and client).
+    links : tuple of int
+        PyBullet link indices to mirror.
+    """
+
+    def __init__(self, world, links: tuple[int, ...] = LINKS):
+        self.world = world
+        self.links = tuple(links)
+        body, client = world.arm.body, world.client
+        self.names: dict[int, str] = {}
+        self.objects: dict[int, fcl.CollisionObject] = {}
+        self.local: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        self.radius: dict[int, float] = {}
+        for link in self.links:
+            info = pybullet.getJointInfo(body, link, physicsClientId=client)
+            self.names[link] = info[12].decode().replace("panda_", "")
+            shapes = pybullet.getCollisionShapeData(body, link, physicsClientId=client)
+            if not shapes or shapes[0][2] != pybullet.GEOM_MESH:
+                raise ValueError(f"links: link {link} has no collision mesh")
+            shape = shapes[0]
+            vertices, triangles = _read_obj(Path(shape[4].decode()))
+            vertices = vertices * np.asarray(shape[3])
+            self.objects[link] = fcl.CollisionObject(_convex(vertices, triangles))
+            # The collision frame relative to the link's inertial frame (what
+            # getLinkState reports first).
+            self.local[link] = (np.asarray(shape[5]), to_matrix(from_pybullet(shape[6])))
+            self.radius[link] = float(np.max(np.linalg.norm(vertices, axis=1)))
+        self.centres: dict[int, np.ndarray] = {}
+        self.update()
+
+    def update(self) -> None:
+        """Move every mirrored link to its pose in the simulator now."""
+        states = pybullet.getLinkStates(self.world.arm.body, self.links,
+                                        computeForwardKinematics=True,
+                                        physicsClientId=self.world.client)
+        for link, state in zip(self.links, states):
+            rotation = to_matrix(from_pybullet(state[1]))
+            offset, local = self.local[link]
+            centre = np.asarray(state[0]) + rotation @ offset
+            self.objects[link].setTransform(fcl.Transform(rotation @ local, centre))
+            self.centres[link] = centre
+
+    def clearances(self, mirror: GeometryMirror, obstacles, held=(),
+                   within: float = 0.25) -> list[Clearance]:
+        """The nearest arm part to each obstacle, for obstacles within ``within`` m.
+
+        A cheap bounding-sphere test skips the pairs that are farther apart than
+        ``within``; the exact FCL distance is computed for the rest.  ``held`` names
+        objects in the hand: they count as parts of the arm.
+        """
+        result = []
+        for name in obstacles:
+            target = mirror.objects[name]
+            centre = target.getTranslation()
+            reach = mirror.bodies[name].radius + mirror.bodies[name].height
+            best = None
+            parts = [(self.names[k], self.objects[k], self.centres[k], self.radius[k])
+                     for k in self.links]
+            parts += [(h, mirror.objects[h], mirror.objects[h].getTranslation(),
+                       mirror.bodies[h].radius + mirror.bodies[h].height) for h in held]
+            for part, obj, where, size in parts:
+                if np.linalg.norm(where - centre) - size - reach > within:
+                    continue
+                out = fcl.DistanceResult()
+                d = float(fcl.distance(obj, target, _REQUEST, out))
+                if best is None or d < best.distance:
+                    best = Clearance(name, part, d, np.array(out.nearest_points[0]),
+                                     np.array(out.nearest_points[1]))
+            if best is not None:
+                result.append(best)
+        return result

@@ -1,0 +1,269 @@
+"""Binding a plan step to a movement: which DMP, from where, to which goal, how fast.
+
+A plan step names a primitive variant and its arguments (``grasp_bottle bottle home``);
+the variant's ``movement`` section (:mod:`oacplan.oac.movement`) says how its goal binds
+to the objects.  Binding turns that into a DMP instance:
+
+- **start**: the robot's state now (or, inside a chain, the predecessor's state at the
+  switch, Pastor section III-C);
+- **goal position** from the *perceived* object poses.  A binding names the point where
+  the hand acts on the object -- ``pose(?obj).grasp_point`` is where the fingers close,
+  ``pose(?to).top`` where a carried object's bottom is set down, ``pose(?cup).pour_point``
+  where the hand holds a pourer so that its stream lands in the cup.  The demonstration
+  may go on after that instant (a grasp lifts the object), so the DMP's goal is the
+  bound point plus what the demonstration did after it:
+
+  .. math:: g = p_\\mathrm{bound} + (y_\\mathrm{demo}(T) - y_\\mathrm{demo}(t_a))
+
+  with :math:`t_a` the instant the fingers start to close for a grasp, the end
+  otherwise.  This is Pastor's generalization by the goal (section II): the goal moves
+  with the object;
+- **goal orientation**: ``approach`` propagates the position DMP from the start to the
+  goal and points the hand along the average of its velocity at the end of the reach
+  (Pastor section IV-B); ``demo`` the demonstrated final one, ``start`` the current one;
+- **gripper**: ``width(?obj)`` closes on the object; ``open``, ``closed``, ``start``;
+- **tau**: the movement's ``duration``.
+
+Learned DMPs are cached per demonstration file: a plan that pours three times learns the
+pouring movement once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from oacplan.dmp import CartesianDMP
+from oacplan.oac.movement import Binding, Movement
+from oacplan.world.arm import MAX_OPENING
+from oacplan.world.frames import to_matrix
+from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.scene import grip_width
+from oacplan.world.teacher import Demo, read_csv
+from oacplan.world.trials import reach_end
+
+# Where the hand holds a pourer to pour into a cup: this far before the cup's axis along
+# the pouring direction, this high above the table -- the geometry of the teacher's pour
+# (oacplan.world.scripted.pour_waypoints, measured for the shipped bottle held at
+# mid-height and tilted 110 degrees).
+POUR_SHORT = 0.155
+POUR_HEIGHT = 0.20
+PLACE_GAP = 0.003       # m above the surface a carried object is set down (as taught)
+
+
+@dataclass(frozen=True)
+class Goal:
+    """A bound goal: TCP position (3,), orientation ``(w, x, y, z)``, finger opening (m)."""
+
+    position: np.ndarray
+    quaternion: np.ndarray
+    gripper: float
+
+
+@dataclass
+class BoundStep:
+    """One plan step bound to its movement.
+
+    Attributes
+    ----------
+    index : int
+        Position of the step in the plan (0-based).
+    action, args : str, tuple of str
+        The plan step (schema name and arguments).
+    primitive : str
+        The primitive's name (``grasp``).
+    dmp : CartesianDMP
+        The learned movement (position, orientation, one gripper DOF).
+    tau : float
+        Temporal scaling (s).
+    goal : Goal
+        The goal at binding time; the position is re-bound every tick
+        (:meth:`Binder.goal_position`) so the movement follows a moving object.
+    start : Goal
+        The start the goal was bound from (predicted for later steps of a chain).
+    obstacles : list of str
+        Objects this step must stay clear of: all but its arguments and what is held.
+    carried : str or None
+        The object the hand carries during the step.
+    stop : bool
+        Whether the movement comes to rest at the end (the next one opens or closes
+        the gripper, or it is the last one).
+    """
+
+    index: int
+    action: str
+    args: tuple[str, ...]
+    primitive: str
+    movement: Movement
+    dmp: CartesianDMP
+    demo: Demo
+    tau: float
+    goal: Goal
+    start: Goal
+    offset: np.ndarray
+    obstacles: list[str] = field(default_factory=list)
+    carried: str | None = None
+    stop: bool = False
+
+    def describe(self) -> str:
+        return "(" + " ".join((self.action, *self.args)) + ")"
+
+
+class Binder:
+    """Binds plan steps of a task to DMP instances in a world.
+
+    Parameters
+    ----------
+    task : oacplan.oac.Task
+    world : oacplan.world.World
+    perception : oacplan.world.perception.Perception
+        Where object poses come from (never the task file's poses).
+    """
+
+    _cache: dict[Path, tuple[CartesianDMP, Demo]] = {}
+
+    def __init__(self, task, world, perception):
+        self.task = task
+        self.world = world
+        self.perception = perception
+
+    # -- learned movements --------------------------------------------------------
+
+    @classmethod
+    def learn(cls, movement: Movement) -> tuple[CartesianDMP, Demo]:
+        """The movement's DMP and demonstration, learned once per file."""
+        if movement.demo is None:
+            raise ValueError("movement: only single-demonstration movements (demo:) are "
+                             "executable; demos/dmp sources are not supported yet")
+        path = movement.demo
+        if path not in cls._cache:
+            demo = read_csv(path)
+            dmp = CartesianDMP.learn(demo.t, demo.position, demo.orientation,
+                                     demo.gripper[:, None])
+            cls._cache[path] = (dmp, demo)
+        return cls._cache[path]
+
+    # -- goals ----------------------------------------------------------------------
+
+    def _parameters(self, variant, args) -> dict[str, str]:
+        return {"?" + name: arg for name, arg in zip(variant.parameters, args)}
+
+    def point(self, binding: Binding, values: dict[str, str], orientation: np.ndarray,
+              carried: str | None, start: Goal, demo: Demo) -> np.ndarray:
+        """The bound point of a position binding, from the perceived world now."""
+        if binding.kind == "value":
+            return np.asarray(binding.value, dtype=float)
+        if binding.kind == "keyword":
+            # relative: the demonstrated displacement, in the hand's frame (backing out of
+            # a grasp is along the hand's approach, whichever way the hand points now)
+            turn = to_matrix(start.quaternion) @ to_matrix(demo.orientation[0]).T
+            return start.position + turn @ (demo.position[-1] - demo.position[0])
+        name = values[binding.variable]
+        attribute = binding.attribute
+        if name in self.world.layout.locations:
+            base = np.array(self.world.layout.locations[name].position, dtype=float)
+            if attribute not in ("position", "top"):
+                raise ValueError(f"pose({binding.variable}).{attribute}: {name} is a "
+                                 "location, it has only a position and a top")
+            pose_position, body = base, None
+        else:
+            pose = self.perception.pose(name)
+            body = self.world.bodies[name]
+            pose_position = pose.position
+        if attribute == "position":
+            return pose_position.copy()
+        if attribute == "grasp_point":
+            return grasp_point(body, pose_position)
+        if attribute == "top":
+            top = pose_position.copy()
+            if body is not None:
+                top = top + to_matrix(pose.orientation)[:, 2] * body.height
+            if carried is not None:      # the carried object's bottom goes there
+                lift = grasp_point(self.world.bodies[carried], np.zeros(3))
+                top = top + lift + [0.0, 0.0, PLACE_GAP]
+            return top
+        if attribute == "pour_point":
+            # The pourer is held with the hand's z axis horizontal; tilting it about that
+            # axis pours along u = e_z x z_hand (as the teacher poured).
+            z_hand = to_matrix(orientation)[:, 2]
+            u = np.cross([0.0, 0.0, 1.0], z_hand)
+            u = u / np.linalg.norm(u)
+            point = np.array([pose_position[0], pose_position[1], POUR_HEIGHT])
+            return point - POUR_SHORT * u
+        raise ValueError(f"pose(?x).{attribute}: not a point")
+
+    def goal_position(self, bound: BoundStep) -> np.ndarray:
+        """The step's goal position from the perceived world now (moving goals)."""
+        variant = self.task.variant(bound.action)
+        values = self._parameters(variant, bound.args)
+        point = self.point(bound.movement.goal["position"], values, bound.goal.quaternion,
+                           bound.carried, bound.start, bound.demo)
+        return point + bound.offset
+
+    def bind(self, index: int, action: str, args: tuple[str, ...], start: Goal,
+             holding: str | None) -> BoundStep:
+        """Bind plan step ``index`` starting from ``start`` with ``holding`` in the hand."""
+        variant = self.task.variant(action)
+        movement = variant.movement
+        dmp, demo = self.learn(movement)
+        values = self._parameters(variant, args)
+        gripper_binding = movement.goal.get("gripper", Binding("keyword", value="start"))
+        closes = gripper_binding.kind == "width"
+        anchor = reach_end(demo.gripper) - 1 if closes else len(demo.t) - 1
+        offset = demo.position[-1] - demo.position[max(anchor, 0)]
+        carried = None if closes else holding
+        gripper = self._gripper(gripper_binding, values, start.gripper)
+        orientation_binding = movement.goal.get("orientation", Binding("keyword",
+                                                                       value="demo"))
+        # The pour point depends on the orientation; the approach on the position: bind
+        # the orientation first unless it is the approach.
+        quaternion = self._orientation(orientation_binding, values, start, dmp)
+        tau = float(movement.duration)
+        position = self.point(movement.goal["position"], values,
+                              quaternion if quaternion is not None else start.quaternion,
+                              carried, start, demo) + offset
+        if quaternion is None:     # approach: Pastor IV-B
+            quaternion = self.approach(dmp, demo, start, position, tau)
+        named = set(args)
+        obstacles = [n for n in self.world.bodies if n not in named and n != holding]
+        return BoundStep(index, action, tuple(args), variant.primitive, movement, dmp, demo,
+                         tau, Goal(position, quaternion, gripper), start, offset,
+                         obstacles, carried)
+
+    def approach(self, dmp: CartesianDMP, demo: Demo, start: Goal, goal: np.ndarray,
+                 tau: float) -> np.ndarray:
+        """Hand orientation along the approach of the propagated movement (Pastor IV-B).
+
+        The position DMP is rolled out from ``start`` to ``goal``; the velocities of the
+        last tenth of the reach -- the samples before the fingers start to close -- are
+        averaged, and the hand points along their mean.
+        """
+        dt = 1.0 / 240.0
+        rollout = dmp.rollout(dt=dt, start_position=start.position,
+                              start_quaternion=start.quaternion,
+                              start_gripper=[start.gripper], goal_position=goal, tau=tau)
+        end = max(2, int(round(reach_end(demo.gripper) / len(demo.t) * len(rollout.t))))
+        velocity = rollout.velocity[:end]
+        return orientation_from_approach(approach_direction(velocity,
+                                                            window=max(1, end // 10)))
+
+    def _orientation(self, binding: Binding, values, start: Goal, dmp: CartesianDMP):
+        if binding.kind == "keyword":
+            if binding.value == "approach":
+                return None
+            if binding.value == "start":
+                return start.quaternion.copy()
+            return dmp.goal_quaternion.copy()
+        if binding.kind == "value":
+            return np.asarray(binding.value, dtype=float)
+        return self.perception.pose(values[binding.variable]).orientation
+
+    def _gripper(self, binding: Binding, values, current: float) -> float:
+        if binding.kind == "width":
+            body = self.world.bodies[values[binding.variable]]
+            return grip_width(body.shape, body.size)
+        if binding.kind == "value":
+            return float(binding.value)
+        return {"open": MAX_OPENING, "closed": 0.0}.get(binding.value, current)

@@ -1,0 +1,280 @@
+"""The control loop: a chain of bound steps run as ONE sequenced movement on the arm.
+
+Per control tick (one physics step):
+
+1. perception re-binds the active step's goal position (a moving goal, Pastor Fig. 13)
+   and the FCL mirror moves the obstacles to their perceived poses;
+2. the sequencer (:class:`oacplan.dmp.Sequencer`, Pastor III-C) advances the active DMP
+   with the obstacle coupling of Pastor eq. 10 (:mod:`.avoidance`) and phase stopping
+   on the measured hand position, so a pushed arm is waited for;
+3. the task-space controller tracks the DMP's pose and velocity (Pastor IV-C); the
+   fingers get the DMP's gripper value, pressing when it closes on an object;
+4. the world steps; scripted object motion and injected faults act; FCL checks the arm
+   (and what it holds) against the step's obstacles: a collision fails the step.
+
+Steps hand over to their successor before they end, with position, velocity and
+acceleration (no stop), except where the successor opens or closes the gripper: there
+the movement runs to its end (:data:`SWITCH` otherwise).  At each switch the finished
+step's effects are checked (:mod:`.monitor`); effects that take time to show (water
+coming to rest in a cup, an object settling) are re-checked for up to :data:`GRACE`
+seconds while the next step runs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from oacplan.dmp import Sequencer
+from oacplan.execution.avoidance import coupling_terms
+from oacplan.execution.binding import BoundStep
+from oacplan.world.arm import MAX_OPENING
+from oacplan.world.trials import CLOSING, grip_command
+
+SWITCH = 0.9           # share of tau after which a flowing step hands over
+GRACE = 1.5            # s an effect may take to show
+CHECK_EVERY = 0.1      # s between re-checks of a pending effect
+SETTLE = 0.5           # s the arm holds still after the last step
+SAMPLE_EVERY = 10      # ticks between logged path samples
+
+
+@dataclass
+class StepRecord:
+    """What one step did: tracking error, clearance, path, outcome."""
+
+    index: int
+    start_time: float
+    end_time: float | None = None
+    outcome: str = "running"
+    errors: list[float] = field(default_factory=list)
+    min_clearance: float = float("inf")
+    nearest: str | None = None
+    path: list[list[float]] = field(default_factory=list)
+    clearance: list[list[float]] = field(default_factory=list)
+
+    def summary(self) -> dict:
+        e = np.asarray(self.errors) if self.errors else np.zeros(1)
+        return {"step": self.index, "outcome": self.outcome,
+                "tracking_error": {"rms": float(np.sqrt(np.mean(e ** 2))),
+                                   "max": float(np.max(e))},
+                "min_clearance": None if not np.isfinite(self.min_clearance)
+                else float(self.min_clearance),
+                "nearest_obstacle": self.nearest,
+                "duration": float((self.end_time or self.start_time) - self.start_time),
+                "path": self.path, "clearance": self.clearance}
+
+
+@dataclass
+class ChainOutcome:
+    """How a chain ended: all steps done, or stopped at a step with a reason."""
+
+    completed: list[int]
+    failed: int | None = None
+    reason: str = ""
+    records: list[StepRecord] = field(default_factory=list)
+
+
+def changes_gripper(bound: BoundStep) -> bool:
+    """Whether a step opens or closes the hand (its predecessor must stop first)."""
+    binding = bound.movement.goal.get("gripper")
+    return binding is not None and (binding.kind != "keyword"
+                                    or binding.value in ("open", "closed"))
+
+
+def finger_command(bound: BoundStep, state) -> float:
+    """The fingers' command: the DMP's opening, pressing while the hand closes on or
+    holds an object (:func:`oacplan.world.trials.grip_command`), not while it opens."""
+    value = float(state.gripper[0])
+    if bound.goal.gripper >= MAX_OPENING - CLOSING:
+        return value
+    return grip_command(value, MAX_OPENING)
+
+
+class Executor:
+    """Runs chains of bound steps in a world.
+
+    Parameters
+    ----------
+    world, binder, perception, mirror, arm_geometry
+        The world and what reads it (see :mod:`.runner`).
+    monitor : Monitor
+    log : RunLog
+    motions : ScriptedMotions
+    perturber : Perturber or None
+    progress : callable (step, action, time) or None
+    recorder : VideoRecorder or None
+    """
+
+    def __init__(self, world, binder, perception, mirror, arm_geometry, monitor, log,
+                 motions, perturber=None, progress=None, recorder=None):
+        self.world = world
+        self.binder = binder
+        self.perception = perception
+        self.mirror = mirror
+        self.arm_geometry = arm_geometry
+        self.monitor = monitor
+        self.log = log
+        self.motions = motions
+        self.perturber = perturber
+        self.progress = progress
+        self.recorder = recorder
+        self.ticks = 0
+
+    def _held(self, bound: BoundStep) -> tuple[str, ...]:
+        return (bound.carried,) if bound.carried else ()
+
+    def _clearances(self, bound: BoundStep):
+        self.mirror.update()
+        self.arm_geometry.update()
+        return self.arm_geometry.clearances(self.mirror, bound.obstacles, self._held(bound))
+
+    def _log_start(self, bound: BoundStep, state) -> None:
+        self.log.write("step_start", step=bound.index, primitive=bound.primitive,
+                       action=bound.action, arguments=list(bound.args),
+                       start={"position": state.position, "quaternion": state.quaternion,
+                              "gripper": float(state.gripper[0])},
+                       goal={"position": bound.goal.position,
+                             "quaternion": bound.goal.quaternion,
+                             "gripper": bound.goal.gripper},
+                       tau=bound.tau, obstacles=bound.obstacles)
+
+    def run(self, steps: list[BoundStep], plan_steps) -> ChainOutcome:
+        """Run ``steps`` (bound, in order) as one movement; ``plan_steps`` are the
+        planner's steps (their effects are checked)."""
+        world, dt = self.world, self.world.dt
+        sequencer = Sequencer()
+        for k, bound in enumerate(steps):
+            bound.stop = k + 1 == len(steps) or changes_gripper(steps[k + 1])
+            sequencer.append(bound.dmp, tau=bound.tau,
+                             switch_time=None if bound.stop else SWITCH * bound.tau,
+                             goal_position=bound.goal.position,
+                             goal_quaternion=bound.goal.quaternion,
+                             goal_gripper=[bound.goal.gripper])
+        arm = world.arm.state()
+        state = sequencer.initial_state(start_position=arm.position,
+                                        start_quaternion=arm.orientation,
+                                        start_gripper=[arm.opening],
+                                        start_velocity=arm.linear_velocity,
+                                        start_angular_velocity=arm.angular_velocity)
+        outcome = ChainOutcome([])
+        record = StepRecord(steps[0].index, world.time)
+        outcome.records.append(record)
+        self._log_start(steps[0], state.state)
+        self.motions.start()
+        pending: list[tuple[int, float]] = []       # (chain position, deadline)
+        clearances = self._clearances(steps[0])
+        next_check = world.time
+        while True:
+            k = state.index
+            bound = steps[k]
+            cs = state.state
+            goal = self.binder.goal_position(bound)
+            terms = coupling_terms(clearances, cs.position)
+            measured = world.arm.state()
+            state = sequencer.step(state, dt, goal_position=goal, coupling=terms or None,
+                                   actual_position=measured.position)
+            if state.index != k:              # switch: step k is done, k + 1 starts
+                record.end_time = world.time
+                record.outcome = "ok"
+                self._end(bound, record)
+                pending.append((k, world.time + GRACE))
+                outcome.completed.append(k)
+                bound = steps[state.index]
+                bound.start = type(bound.start)(state.state.position.copy(),
+                                                state.state.quaternion.copy(),
+                                                float(state.state.gripper[0]))
+                record = StepRecord(bound.index, world.time)
+                outcome.records.append(record)
+                self._log_start(bound, state.state)
+            cs = state.state
+            world.controller.tick(cs.position, cs.quaternion, finger_command(bound, cs),
+                                  cs.velocity, cs.angular_velocity, state=measured)
+            world.step()
+            self.ticks += 1
+            self.motions.tick()
+            if self.perturber is not None:
+                self.perturber.tick(bound.index, world.time - record.start_time)
+            if self.recorder is not None:
+                self.recorder.tick()
+            tcp = world.arm.tcp_pose()[0]
+            record.errors.append(float(np.linalg.norm(cs.position - tcp)))
+            clearances = self._clearances(bound)
+            nearest = min(clearances, key=lambda c: c.distance, default=None)
+            if nearest is not None and nearest.distance < record.min_clearance:
+                record.min_clearance, record.nearest = nearest.distance, nearest.obstacle
+            if self.ticks % SAMPLE_EVERY == 0:
+                record.path.append([round(world.time, 4), *np.round(tcp, 4).tolist()])
+                if nearest is not None:
+                    record.clearance.append([round(world.time, 4),
+                                             round(nearest.distance, 5)])
+            if nearest is not None and nearest.distance <= 0.0:
+                self.log.write("collision", step=bound.index, obstacle=nearest.obstacle,
+                               part=nearest.part, penetration=-nearest.distance,
+                               point=nearest.on_obstacle)
+                record.end_time, record.outcome = world.time, "collision"
+                self._end(bound, record)
+                self._hold()
+                return self._failed(outcome, bound.index,
+                                    f"step {bound.index + 1} {bound.describe()}: the "
+                                    f"{nearest.part} hit {nearest.obstacle}")
+            if self.progress is not None and self.ticks % 60 == 0:
+                self.progress(bound.index, bound.action, world.time)
+            if pending and world.time >= next_check:
+                next_check = world.time + CHECK_EVERY
+                failure = self._check_pending(pending, steps, plan_steps)
+                if failure is not None:
+                    record.end_time, record.outcome = world.time, "aborted"
+                    self._end(bound, record)
+                    self._hold()
+                    return self._failed(outcome, failure[0], failure[1])
+            if sequencer.finished(state):
+                break
+        record.end_time, record.outcome = world.time, "ok"
+        self._end(steps[-1], record)
+        self._hold(SETTLE)
+        outcome.completed.append(len(steps) - 1)
+        pending.append((len(steps) - 1, world.time + GRACE))
+        while pending:
+            failure = self._check_pending(pending, steps, plan_steps, final=True)
+            if failure is not None:
+                return self._failed(outcome, failure[0], failure[1])
+            if pending:
+                self._hold(CHECK_EVERY)
+        return outcome
+
+    def _failed(self, outcome: ChainOutcome, index: int, reason: str) -> ChainOutcome:
+        outcome.failed, outcome.reason = index, reason
+        return outcome
+
+    def _check_pending(self, pending, steps, plan_steps, final: bool = False):
+        """Check pending effects; drop those that hold; a failure past its deadline."""
+        observed = self.monitor.observe()
+        for item in list(pending):
+            k, deadline = item
+            check = self.monitor.check(steps[k].index, plan_steps[k], observed)
+            if check.ok or self.world.time >= deadline:
+                pending.remove(item)
+                self.log.write("check", **check.to_json())
+                if not check.ok:
+                    return (steps[k].index, f"step {steps[k].index + 1} "
+                            f"{steps[k].describe()}: expected "
+                            f"{', '.join(check.mismatches)}")
+        return None
+
+    def _end(self, bound: BoundStep, record: StepRecord) -> None:
+        self.log.write("step_end", primitive=bound.primitive, action=bound.action,
+                       arguments=list(bound.args), tau=bound.tau, **record.summary())
+
+    def _hold(self, seconds: float = 0.3) -> None:
+        """Hold the hand where it is (measured) for ``seconds``."""
+        world = self.world
+        p, q = world.arm.tcp_pose()
+        opening = world.arm.opening()
+        command = grip_command(opening, MAX_OPENING)
+        for _ in range(int(round(seconds / world.dt))):
+            world.controller.tick(p, q, command)
+            world.step()
+            self.motions.tick()
+            if self.recorder is not None:
+                self.recorder.tick()

@@ -1,0 +1,135 @@
+"""Monitoring: the OAC effects of each step checked in the world, and the state to replan from.
+
+The planner's model of the world is the set of ground facts its plan predicts.  After a
+step the monitor reads the world (:func:`oacplan.world.facts.observe`: ground truth of
+the simulator, not the planner's belief) and checks the step's effects: every added
+fact must hold, every deleted one must not.  Only the facts the world can be asked about
+are checked (:data:`OBSERVABLE`); the others (``lifted_from``, ``pouring``: how the hand
+got where it is) are the plan's bookkeeping and are carried over.
+
+When a check fails -- the cup slipped, the water missed, someone moved a cup -- the
+world's state becomes the new initial state: the observable facts as observed, the
+static facts (those no action changes: roles, reachability) as in the task, and the
+bookkeeping facts only while they are still consistent with what is observed (a
+``lifted_from`` only for an object still held).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from oacplan.planning.schema import Atom, Problem
+from oacplan.world.facts import observe
+
+OBSERVABLE = ("holding", "hand_empty", "at", "clear", "filled")
+Fact = tuple[str, ...]
+
+
+def parse_fact(text: str) -> Fact:
+    """``"(at cup1 spot_a)"`` -> ``("at", "cup1", "spot_a")``."""
+    return tuple(text.strip().strip("()").split())
+
+
+def fact_text(fact: Fact) -> str:
+    return "(" + " ".join(fact) + ")"
+
+
+@dataclass(frozen=True)
+class Check:
+    """The outcome of checking one step: each fact with its expected and observed value."""
+
+    step: int
+    facts: list[tuple[Fact, bool, bool]]      # (fact, expected, observed)
+
+    @property
+    def ok(self) -> bool:
+        return all(expected == observed for _, expected, observed in self.facts)
+
+    @property
+    def mismatches(self) -> list[str]:
+        return [("" if expected else "not ") + fact_text(f)
+                for f, expected, observed in self.facts if expected != observed]
+
+    def to_json(self) -> dict:
+        return {"step": self.step, "ok": self.ok,
+                "facts": [{"fact": fact_text(f), "expected": e, "observed": o}
+                          for f, e, o in self.facts]}
+
+
+class Monitor:
+    """Tracks the expected state of a plan and compares it with the world.
+
+    Parameters
+    ----------
+    world : World
+    problem : Problem
+        The task's problem (initial facts, goal).
+    share : float
+        The share of all the water a container needs to be ``filled``.
+    """
+
+    def __init__(self, world, domain, problem: Problem, share: float):
+        self.world = world
+        self.domain = domain
+        self.problem = problem
+        self.share = float(share)
+        fluent = {a.predicate for s in domain.actions for a in (*s.add, *s.delete)}
+        self.static = {(a.predicate, *a.args) for a in problem.init
+                       if a.predicate not in fluent}
+        self.expected: set[Fact] = {(a.predicate, *a.args) for a in problem.init}
+
+    def observe(self) -> set[Fact]:
+        return observe(self.world, self.share)
+
+    def apply(self, step) -> None:
+        """Advance the expected state over a plan step (its adds and deletes)."""
+        self.expected -= {parse_fact(f) for f in step.deletes}
+        self.expected |= {parse_fact(f) for f in step.adds}
+
+    def check(self, index: int, step, observed: set[Fact] | None = None) -> Check:
+        """The step's observable effects against the world now."""
+        observed = self.observe() if observed is None else observed
+        facts = []
+        for text in step.adds:
+            fact = parse_fact(text)
+            if fact[0] in OBSERVABLE:
+                facts.append((fact, True, fact in observed))
+        for text in step.deletes:
+            fact = parse_fact(text)
+            if fact[0] in OBSERVABLE and fact not in {parse_fact(a) for a in step.adds}:
+                facts.append((fact, False, fact in observed))
+        return Check(index, facts)
+
+    def goal_values(self, observed: set[Fact] | None = None) -> dict[str, bool]:
+        """Each goal fact (negative ones as ``not (...)``) and whether it holds now."""
+        observed = self.observe() if observed is None else observed
+        values = {}
+        for atom in self.problem.goal:
+            fact = (atom.predicate, *atom.args)
+            values[fact_text(fact)] = self._holds(fact, observed)
+        for atom in self.problem.negative_goal:
+            fact = (atom.predicate, *atom.args)
+            values["not " + fact_text(fact)] = not self._holds(fact, observed)
+        return values
+
+    def _holds(self, fact: Fact, observed: set[Fact]) -> bool:
+        if fact[0] in OBSERVABLE:
+            return fact in observed
+        return fact in self.expected
+
+    def world_state(self, observed: set[Fact] | None = None) -> set[Fact]:
+        """The state to replan from: observed, static, and consistent bookkeeping facts."""
+        observed = self.observe() if observed is None else observed
+        held = {f[1] for f in observed if f[0] == "holding"}
+        kept = {f for f in self.expected
+                if f[0] not in OBSERVABLE and f not in self.static and f[1:2]
+                and f[1] in held}
+        return set(observed) | self.static | kept
+
+    def replan_problem(self, state: set[Fact]) -> Problem:
+        """The task's problem with ``state`` as the initial facts."""
+        p = self.problem
+        self.expected = set(state)
+        init = {Atom(f[0], tuple(f[1:])) for f in state}
+        return Problem(p.name, p.domain_name, dict(p.objects), init, list(p.goal),
+                       list(p.negative_goal))

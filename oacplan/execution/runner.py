@@ -1,0 +1,242 @@
+"""Plan and execute a task end to end: plan, bind, run, monitor, replan; the run log.
+
+>>> from oacplan.execution import RunOptions, run_task
+>>> result = run_task("domains/pick_and_place.yaml", RunOptions(seed=0, log="run.jsonl"))
+>>> result.success, result.reason                                      # doctest: +SKIP
+
+The world is built from the task file's objects (``randomize`` jitters each pose within
+its place's radius and turns it about the vertical, seeded, so the plan stays valid);
+after that nothing reads the file's poses again, only perception.  Each plan is bound
+step by step -- the first from the robot's state now, each next one from its
+predecessor's goal -- and run as one sequenced movement (:mod:`.executor`).  When a
+step fails (a check of its effects, or a collision), the world's state becomes the new
+initial state and the planner replans, at most ``max_replans`` times.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from oacplan.execution.arm_geometry import ArmGeometry
+from oacplan.execution.binding import Binder, Goal
+from oacplan.execution.executor import Executor
+from oacplan.execution.monitor import Monitor, fact_text
+from oacplan.execution.runlog import RunLog
+from oacplan.execution.simulation import ScriptedMotions, read_simulation
+from oacplan.oac import load_task
+from oacplan.planning.planner import DEFAULT_PLANNER, NoPlan, plan
+from oacplan.world import ObjectSpec, World
+from oacplan.world.geometry import GeometryMirror
+from oacplan.world.perception import Perception
+
+MAX_REPLANS = 3
+
+
+@dataclass
+class RunOptions:
+    """How to run a task (the ``oacplan run`` options)."""
+
+    seed: int = 0
+    planner: str = DEFAULT_PLANNER
+    gui: bool = False
+    log: str | Path | None = None
+    video: str | Path | None = None
+    perturb: bool = False
+    randomize: bool = False
+    max_replans: int = MAX_REPLANS
+    progress: object = None          # callable(step, action, simulated time)
+    faults: list = field(default_factory=list)   # explicit faults (see perturb.Fault)
+
+
+@dataclass
+class RunResult:
+    """The outcome of a run and where the time went (wall seconds)."""
+
+    success: bool
+    reason: str
+    goal: dict[str, bool]
+    replans: int
+    steps: int
+    planning: float
+    binding: float
+    execution: float
+    simulated: float
+    records: list[dict]
+
+    @property
+    def real_time_factor(self) -> float:
+        return self.simulated / self.execution if self.execution > 0 else float("inf")
+
+
+def object_specs(task, randomize: bool = False, seed: int = 0) -> list[ObjectSpec]:
+    """The world's object specs from a loaded task (supports before what stands on them).
+
+    With ``randomize`` each object standing at a scene location is moved to a random
+    point within half the location's radius and every object is turned by a random yaw
+    (containers are round; the yaw shows in nothing but the perceived orientation).
+    """
+    rng = np.random.default_rng(seed)
+    specs, placed = [], set()
+    pending = list(task.objects.values())
+    while pending:
+        for obj in list(pending):
+            if obj.at in task.objects and obj.at not in placed:
+                continue
+            pending.remove(obj)
+            placed.add(obj.name)
+            props = obj.properties
+            particles = props.get("particles") if props.get("contains") else 0
+            position = obj.at if obj.at in task.objects else tuple(obj.position)
+            yaw = obj.yaw
+            if randomize:
+                yaw = float(rng.uniform(-np.pi, np.pi))
+                if obj.at in task.scene.locations:
+                    radius = 0.5 * task.scene.locations[obj.at].radius
+                    r, a = radius * np.sqrt(rng.uniform()), rng.uniform(0.0, 2 * np.pi)
+                    position = (obj.position[0] + r * np.cos(a), obj.position[1] + r * np.sin(a))
+            specs.append(ObjectSpec(obj.name, obj.kind, position, yaw,
+                                    size=props.get("size"), colour=_rgba(props.get("colour")),
+                                    mass=props.get("mass"), particles=particles))
+    return specs
+
+
+def _rgba(colour):
+    if colour is None:
+        return None
+    return tuple(colour) if len(colour) == 4 else (*colour, 1.0)
+
+
+class _Run:
+    """One run's world, readers and log."""
+
+    def __init__(self, task, options: RunOptions):
+        self.task, self.options = task, options
+        self.simulation = read_simulation(task)
+        self.world = World(object_specs(task, options.randomize, options.seed),
+                           scene=task.scene.file, gui=options.gui)
+        self.log = RunLog(options.log, clock=lambda: self.world.time)
+        self.perception = Perception(self.world)
+        self.mirror = GeometryMirror(self.perception)
+        self.arm = ArmGeometry(self.world)
+        self.binder = Binder(task, self.world, self.perception)
+        self.monitor = Monitor(self.world, task.domain, task.problem,
+                               self.simulation.fill_share)
+        self.motions = ScriptedMotions(self.world, self.simulation.motions)
+        self.recorder = None
+        if options.video:
+            from oacplan.execution.video import VideoRecorder
+            self.recorder = VideoRecorder(self.world, options.video)
+        self.perturber = None
+        if options.perturb or options.faults:
+            from oacplan.execution.perturb import Perturber
+            self.perturber = Perturber(self.world, options.seed, options.faults,
+                                       random=options.perturb, log=self.log)
+        self.executor = Executor(self.world, self.binder, self.perception, self.mirror,
+                                 self.arm, self.monitor, self.log, self.motions,
+                                 self.perturber, options.progress, self.recorder)
+
+    def close(self) -> None:
+        if self.recorder is not None:
+            self.recorder.close()
+        self.log.close()
+        self.world.close()
+
+
+def bind_plan(binder: Binder, world, steps, expected: set) -> list:
+    """Bind every plan step: the first from the robot now, the rest from their
+    predecessor's goal; ``expected`` is the planner's state before the first step."""
+    arm = world.arm.state()
+    start = Goal(arm.position, arm.orientation, arm.opening)
+    holding = next((f[1] for f in expected if f[0] == "holding"), None)
+    bound = []
+    for index, step in enumerate(steps):
+        b = binder.bind(index, step.action, step.args, start, holding)
+        bound.append(b)
+        start = b.goal
+        adds = [f.strip("()").split() for f in step.adds]
+        deletes = [f.strip("()").split() for f in step.deletes]
+        if any(d[0] == "holding" for d in deletes):
+            holding = None
+        holding = next((a[1] for a in adds if a[0] == "holding"), holding)
+    return bound
+
+
+def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
+    """Plan and execute a task; see the module docstring.
+
+    Raises
+    ------
+    InputError
+        The task file (or its ``simulation`` section) is bad.
+    KeyboardInterrupt
+        After the log's ``done`` record (``interrupted``) is written.
+    """
+    options = options or RunOptions()
+    task = path_or_task if not isinstance(path_or_task, (str, Path)) else load_task(path_or_task)
+    run = _Run(task, options)
+    timing = {"planning": 0.0, "binding": 0.0, "execution": 0.0}
+    log, monitor = run.log, run.monitor
+    replans, success, reason, total_steps = 0, False, "", 0
+    try:
+        log.write("start", task=str(task.file), seed=options.seed, planner=options.planner,
+                  perturb=options.perturb, randomize=options.randomize)
+        problem = task.problem
+        while True:
+            clock = time.perf_counter()
+            try:
+                result = plan(task.domain, problem, options.planner)
+            except NoPlan as failure:
+                timing["planning"] += time.perf_counter() - clock
+                reason = f"no plan: {failure.message}"
+                break
+            timing["planning"] += time.perf_counter() - clock
+            log.write("plan", steps=[str(s) for s in result.steps], cost=result.cost,
+                      planner=result.planner, optimal=result.optimal,
+                      expanded=result.expanded, generated=result.generated,
+                      time_s=result.time_s)
+            if not result.steps:
+                values = monitor.goal_values()
+                success = all(values.values())
+                reason = "" if success else "the plan is empty but the goal does not hold"
+                break
+            clock = time.perf_counter()
+            bound = bind_plan(run.binder, run.world, result.steps, monitor.expected)
+            timing["binding"] += time.perf_counter() - clock
+            clock = time.perf_counter()
+            outcome = run.executor.run(bound, result.steps)
+            timing["execution"] += time.perf_counter() - clock
+            for k in outcome.completed:
+                if outcome.failed is None or k != outcome.failed:
+                    monitor.apply(result.steps[k])
+            total_steps += len(outcome.records)
+            values = monitor.goal_values()
+            if outcome.failed is None and all(values.values()):
+                success = True
+                break
+            why = outcome.reason or ("the goal does not hold: " + ", ".join(
+                f for f, v in values.items() if not v))
+            if replans >= options.max_replans:
+                reason = f"gave up after {replans} replans: {why}"
+                break
+            replans += 1
+            state = monitor.world_state()
+            problem = monitor.replan_problem(state)
+            log.write("replan", count=replans, reason=why,
+                      init=sorted(fact_text(f) for f in state))
+        values = monitor.goal_values()
+        log.write("done", success=success, reason=reason, goal=values, replans=replans,
+                  interrupted=False, timing=timing)
+        records = list(log.records)
+    except KeyboardInterrupt:
+        log.write("done", success=False, reason="interrupted", goal={}, replans=replans,
+                  interrupted=True)
+        run.close()
+        raise
+    simulated = run.world.time
+    run.close()
+    return RunResult(success, reason, values, replans, total_steps, timing["planning"],
+                     timing["binding"], timing["execution"], simulated, records)

@@ -1,0 +1,108 @@
+"""Inspecting a run log: the plan and each step's outcome as a table, and plots.
+
+``table(records)`` is what ``oacplan show LOG`` prints; ``plot(records, directory)``
+draws the end-effector path (top view and side view) with the obstacles' nearest points
+and the switching points between steps, and the clearance to the nearest obstacle over
+time (``path.png``, ``clearance.png``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def table(records: list[dict]) -> str:
+    """The plans, the steps with their outcome, checks, replans and the result."""
+    lines = []
+    rows = [("#", "t (s)", "step", "outcome", "track rms/max (mm)", "clearance (mm)",
+             "tau", "dur (s)")]
+    for r in records:
+        kind = r["record"]
+        if kind == "plan":
+            lines.append(f"plan ({r['planner']}, cost {r['cost']}, {r['expanded']} "
+                         f"expanded): " + " ".join(r["steps"]))
+        elif kind == "step_end":
+            e = r["tracking_error"]
+            c = r["min_clearance"]
+            rows.append((str(r["step"] + 1), f"{r['time']:.2f}",
+                         "(" + " ".join((r["action"], *r["arguments"])) + ")", r["outcome"],
+                         f"{1e3 * e['rms']:.1f}/{1e3 * e['max']:.1f}",
+                         "-" if c is None else f"{1e3 * c:.1f} {r.get('nearest_obstacle')}",
+                         f"{r['tau']:.2f}", f"{r['duration']:.2f}"))
+        elif kind == "check" and not r["ok"]:
+            bad = [("" if f["expected"] else "not ") + f["fact"] for f in r["facts"]
+                   if f["expected"] != f["observed"]]
+            rows.append(("", f"{r['time']:.2f}", "check failed: " + ", ".join(bad), "", "",
+                         "", "", ""))
+        elif kind == "collision":
+            rows.append(("", f"{r['time']:.2f}", f"collision: {r['part']} with "
+                         f"{r['obstacle']}", "", "", "", "", ""))
+        elif kind == "replan":
+            rows.append(("", f"{r['time']:.2f}", f"replan {r['count']}: {r['reason']}", "",
+                         "", "", "", ""))
+        elif kind == "perturb":
+            rows.append(("", f"{r['time']:.2f}", f"perturb: {r['fault']}", "", "", "", "",
+                         ""))
+    widths = [max(len(row[k]) for row in rows) for k in range(len(rows[0]))]
+    lines += ["  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip()
+              for row in rows]
+    done = [r for r in records if r["record"] == "done"]
+    if done:
+        d = done[-1]
+        goal = " ".join(("" if v else "NOT ") + k for k, v in d["goal"].items())
+        status = "interrupted" if d.get("interrupted") else \
+            ("success" if d["success"] else "FAILED")
+        lines.append(f"{status} at t = {d['time']:.2f} s, {d['replans']} replans"
+                     + (f": {d['reason']}" if d["reason"] else "") + (f"; goal: {goal}"
+                                                                      if goal else ""))
+    else:
+        lines.append("no done record: the run did not finish")
+    return "\n".join(lines)
+
+
+def plot(records: list[dict], directory) -> list[Path]:
+    """Write ``path.png`` and ``clearance.png`` into ``directory``; returns the files."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    directory = Path(directory)
+    directory.mkdir(parents=True, exist_ok=True)
+    steps = [r for r in records if r["record"] == "step_end" and r["path"]]
+    starts = [r for r in records if r["record"] == "step_start"]
+    figure, (top, side) = plt.subplots(1, 2, figsize=(11, 5))
+    for r in steps:
+        p = np.array(r["path"])
+        label = "(" + " ".join((r["action"], *r["arguments"])) + ")"
+        top.plot(p[:, 1], p[:, 2], label=label)
+        side.plot(p[:, 1], p[:, 3])
+    for s in starts[1:]:
+        x, y, z = s["start"]["position"]
+        top.plot(x, y, "k|", markersize=12)
+        side.plot(x, z, "k|", markersize=12)
+    for c in (r for r in records if r["record"] == "collision"):
+        top.plot(c["point"][0], c["point"][1], "rx", markersize=10)
+        side.plot(c["point"][0], c["point"][2], "rx", markersize=10)
+    obstacles = {o for s in starts for o in s["obstacles"]}
+    top.set(xlabel="x (m)", ylabel="y (m)", title="end-effector path (top), | = switch",
+            aspect="equal")
+    side.set(xlabel="x (m)", ylabel="z (m)", title="side view")
+    top.legend(fontsize=7)
+    figure.tight_layout()
+    files = [directory / "path.png", directory / "clearance.png"]
+    figure.savefig(files[0], dpi=100)
+    plt.close(figure)
+    figure, axis = plt.subplots(figsize=(8, 4))
+    for r in steps:
+        c = np.array(r["clearance"]) if r["clearance"] else np.zeros((0, 2))
+        if len(c):
+            axis.plot(c[:, 0], 1e3 * c[:, 1], label=r["action"])
+    axis.axhline(0.0, color="r", linewidth=0.8)
+    axis.set(xlabel="t (s)", ylabel="clearance (mm)",
+             title="nearest obstacle (" + ", ".join(sorted(obstacles)) + ")")
+    axis.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(files[1], dpi=100)
+    plt.close(figure)
+    return files
