@@ -16,12 +16,17 @@ be reached, and an operator not found can never be applied.
 What is left is compiled: facts true initially and deleted by no operator (among them
 every fact of a static predicate) are dropped from pre-conditions; an operator whose
 negative pre-condition is such a fact is dropped; a negative pre-condition on a fact
-outside ``R`` always holds and is dropped.
+outside ``R`` always holds and is dropped.  The remaining negative pre-conditions and
+negative goals become positive ones on complement facts ``(not p)`` that the operators
+keep equal to the negation of ``p`` (as Fast Downward's translator does), so that the
+delete-relaxation heuristics take them into account instead of ignoring them.
 """
 
 from __future__ import annotations
 
 from collections import defaultdict
+from operator import itemgetter
+from typing import Callable
 
 from oacplan.planning.schema import ActionSchema, Atom, Domain, Problem, is_variable
 from oacplan.planning.task import Operator, Task, bits
@@ -30,13 +35,15 @@ from oacplan.planning.task import Operator, Task, bits
 class _Index:
     """Facts by predicate and by (predicate, position, object), for the joins."""
 
-    def __init__(self, facts) -> None:
+    def __init__(self) -> None:
         self.by_pred: dict[str, list[tuple[str, ...]]] = defaultdict(list)
         self.by_arg: dict[tuple[str, int, str], list[tuple[str, ...]]] = defaultdict(list)
-        for pred, args in sorted(facts):
-            self.by_pred[pred].append(args)
-            for pos, arg in enumerate(args):
-                self.by_arg[pred, pos, arg].append(args)
+
+    def add(self, fact: tuple[str, tuple[str, ...]]) -> None:
+        pred, args = fact
+        self.by_pred[pred].append(args)
+        for pos, arg in enumerate(args):
+            self.by_arg[pred, pos, arg].append(args)
 
 
 def objects_by_type(domain: Domain, problem: Problem) -> dict[str, list[str]]:
@@ -126,35 +133,68 @@ def _bindings(schema: ActionSchema, index: _Index, fits: dict[str, set[str]],
     yield from match(0, {})
 
 
-def _template(atoms, names: list[str]) -> list[tuple[str, tuple]]:
-    """Atoms as (predicate, spec): spec holds parameter positions (int) or constants."""
+def _template(atoms, names: list[str]) -> list[tuple[str, Callable]]:
+    """Atoms as (predicate, function from the parameter tuple to the argument tuple)."""
     position = {name: i for i, name in enumerate(names)}
-    return [(a.predicate, tuple(position[x] if is_variable(x) else x for x in a.args))
-            for a in atoms]
+    out = []
+    for atom in atoms:
+        spec = [position[x] if is_variable(x) else x for x in atom.args]
+        if not all(isinstance(x, int) for x in spec):
+            out.append((atom.predicate,
+                        lambda args, spec=spec: tuple(args[x] if isinstance(x, int) else x
+                                                      for x in spec)))
+        elif len(spec) == 1:
+            out.append((atom.predicate, lambda args, i=spec[0]: (args[i],)))
+        else:  # itemgetter of several positions returns the tuple directly, in C
+            out.append((atom.predicate, itemgetter(*spec) if spec else lambda args: ()))
+    return out
 
 
 def _instantiate(template, args: tuple[str, ...]) -> tuple[tuple[str, tuple], ...]:
-    return tuple((pred, tuple(args[x] if x.__class__ is int else x for x in spec))
-                 for pred, spec in template)
+    return tuple([(pred, get(args)) for pred, get in template])
+
+
+COMPLEMENT = "not "  # prefix of the complement facts' predicate (no name has a space)
+
+
+def _complement(fact: tuple[str, tuple[str, ...]]) -> tuple[str, tuple[str, ...]]:
+    return COMPLEMENT + fact[0], fact[1]
+
+
+def is_complement(atom: Atom) -> bool:
+    """Whether ``atom`` is a complement fact ``(not p ...)`` made by grounding."""
+    return atom.predicate.startswith(COMPLEMENT)
 
 
 def relaxed_reachability(domain: Domain, problem: Problem):
     """The delete-relaxed fixpoint: (reachable facts as (predicate, args) tuples,
-    {schema index: parameter tuples})."""
+    {schema index: parameter tuples}).
+
+    Each schema's new facts join the index at once (so later schemas of the same pass
+    see them); a pass that adds nothing proves the fixpoint, and its bindings are all.
+    """
     objects_of = objects_by_type(domain, problem)
     fits = {t: set(objs) for t, objs in objects_of.items()}
-    reached = {(a.predicate, a.args) for a in problem.init}
+    reached: set = set()
+    index = _Index()
+    for fact in sorted((a.predicate, a.args) for a in problem.init):
+        if fact not in reached:
+            reached.add(fact)
+            index.add(fact)
     adds = [_template(a.add, [p.name for p in a.parameters]) for a in domain.actions]
     while True:
-        index = _Index(reached)
         found: dict[int, list[tuple[str, ...]]] = {}
         size = len(reached)
         for k, schema in enumerate(domain.actions):
             found[k] = list(_bindings(schema, index, fits, objects_of))
             for args in found[k]:
-                reached.update(_instantiate(adds[k], args))
+                for fact in _instantiate(adds[k], args):
+                    if fact not in reached:
+                        reached.add(fact)
+                        index.add(fact)
         if len(reached) == size:
-            return reached, found
+            # Operators in (schema, arguments) order, whatever order the join found them.
+            return reached, {k: sorted(bindings) for k, bindings in found.items()}
 
 
 def ground(domain: Domain, problem: Problem) -> Task:
@@ -200,24 +240,35 @@ def ground(domain: Domain, problem: Problem) -> Task:
     facts_needed.update(goal_fluent, neg_goal_fluent)
     facts_needed.update(init - constant)
 
+    # Negative conditions become positive ones on complement facts ("not p" holds
+    # exactly when p does not), so the heuristics see them too.  Under delete-then-add
+    # an operator makes "not p" true when it deletes p without adding it, false when
+    # it adds p.
+    negated = {a for *_, neg, _, _ in kept for a in neg} | set(neg_goal_fluent)
+    compiled = []
+    for schema, args, pre, pre_fluent, neg, add, delete in kept:
+        added = set(add)
+        compiled.append((schema, args, pre, neg,
+                         pre_fluent + tuple(_complement(a) for a in neg),
+                         add + tuple(_complement(a) for a in delete
+                                     if a in negated and a not in added),
+                         delete + tuple(_complement(a) for a in add if a in negated)))
+    goal_fluent += [_complement(a) for a in neg_goal_fluent]
+    init_true = init | {_complement(a) for a in negated if a not in init}
+    facts_needed.update(_complement(a) for a in negated)
+
     facts = sorted(facts_needed)
     number = {a: i for i, a in enumerate(facts)}
     operators = []
-    for schema, args, pre, pre_fluent, neg, add, delete in kept:
-        conditions = tuple(_show(a) for a in pre) + tuple(f"(not {_show(a)})" for a in neg)
+    for schema, args, pre, neg, pre_fluent, add, delete in compiled:
         operators.append(Operator(
             name="(" + " ".join((schema.name, *args)) + ")", schema=schema.name, args=args,
-            pre=tuple(sorted({number[a] for a in pre_fluent})),
-            neg=tuple(sorted({number[a] for a in neg})),
+            pre=tuple(sorted({number[a] for a in pre_fluent})), neg=(),
             add=tuple(sorted({number[a] for a in add})),
             delete=tuple(sorted({number[a] for a in delete})),
-            cost=schema.cost, conditions=conditions))
+            cost=schema.cost, ground_pre=pre, ground_neg=neg))
     return Task(problem.name, [Atom(*a) for a in facts],
-                bits(number[a] for a in init if a in number),
-                tuple(number[a] for a in goal_fluent),
-                tuple(number[a] for a in neg_goal_fluent), operators,
+                bits(number[a] for a in init_true if a in number),
+                tuple(number[a] for a in goal_fluent), (), operators,
                 unreachable=tuple(Atom(*a) for a in unreachable))
 
-
-def _show(fact: tuple[str, tuple[str, ...]]) -> str:
-    return "(" + " ".join((fact[0], *fact[1])) + ")"

@@ -25,7 +25,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from oacplan.planning.grounding import ground
+from oacplan.planning.grounding import ground, is_complement
 from oacplan.planning.heuristics import (BlindHeuristic, FFHeuristic, HMaxHeuristic,
                                          LmCutHeuristic)
 from oacplan.planning.heuristics.relaxation import unreachable_goals
@@ -143,8 +143,10 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
     for i in result.plan:
         op = task.operators[i]
         steps.append(Step(op.schema, op.args, op.conditions,
-                          tuple(str(task.facts[f]) for f in op.add),
-                          tuple(str(task.facts[f]) for f in op.delete)))
+                          tuple(str(task.facts[f]) for f in op.add
+                                if not is_complement(task.facts[f])),
+                          tuple(str(task.facts[f]) for f in op.delete
+                                if not is_complement(task.facts[f]))))
     cost = validate_plan(domain, problem, [(s.action, s.args) for s in steps])
     return Plan(steps, cost, planner, planner in _ASTAR or planner == "bfs",
                 result.expanded, result.generated, result.evaluated,

@@ -45,7 +45,8 @@ class Operator:
 
     ``pre``/``neg``/``add``/``delete`` are fact indices of the fluent facts only (static
     facts were compiled away by grounding); ``conditions`` keeps every ground
-    pre-condition, static ones included, for explaining a plan.
+    pre-condition, static ones included, for explaining a plan (kept as
+    ``(predicate, args)`` pairs in ``ground_pre``/``ground_neg``, rendered on demand).
     """
 
     name: str
@@ -56,7 +57,8 @@ class Operator:
     add: tuple[int, ...]
     delete: tuple[int, ...]
     cost: int = 1
-    conditions: tuple[str, ...] = ()
+    ground_pre: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    ground_neg: tuple[tuple[str, tuple[str, ...]], ...] = ()
     pre_mask: int = field(init=False, repr=False)
     neg_mask: int = field(init=False, repr=False)
     add_mask: int = field(init=False, repr=False)
@@ -67,6 +69,12 @@ class Operator:
         self.neg_mask = bits(self.neg)
         self.add_mask = bits(self.add)
         self.del_mask = bits(self.delete)
+
+    @property
+    def conditions(self) -> tuple[str, ...]:
+        show = [" ".join((p, *args)) for p, args in self.ground_pre]
+        return tuple(f"({c})" for c in show) + tuple(
+            f"(not ({' '.join((p, *args))}))" for p, args in self.ground_neg)
 
     def applicable(self, state: int) -> bool:
         return state & self.pre_mask == self.pre_mask and not state & self.neg_mask

@@ -21,7 +21,6 @@ go to the pre-condition popped last by the Dijkstra search (deterministic).
 
 from __future__ import annotations
 
-import heapq
 import math
 
 from oacplan.planning.task import Task, members
@@ -51,42 +50,47 @@ class LmCutHeuristic:
         self.n_pre = [len(p) for p in self.pre]
 
     def _hmax(self, sources: list[int], cost: list[int]):
-        """hmax values of facts and operators, and each operator's pcf."""
+        """hmax values of facts and operators, each operator's pcf, and the operators
+        by pcf.  Costs are integers, so a bucket queue settles the facts in order."""
+        n_ops = len(self.pre)
         fact_val = [INF] * self.n_facts
-        op_val = [INF] * len(self.pre)
-        pcf = [-1] * len(self.pre)
-        done = [False] * self.n_facts
+        op_val = [INF] * n_ops
+        pcf = [-1] * n_ops
+        by_pcf: list[list[int]] = [[] for _ in range(self.n_facts)]
         unsat = self.n_pre[:]
-        heap = [(0, f) for f in sources]
         for f in sources:
             fact_val[f] = 0
-        add, users = self.add, self.users
-        pop, push = heapq.heappop, heapq.heappush
-        while heap:
-            v, f = pop(heap)
-            if done[f]:
-                continue
-            done[f] = True
-            if f == self.goal_fact:
-                break
-            for o in users[f]:
-                unsat[o] -= 1
-                if unsat[o] == 0:
-                    pcf[o] = f
-                    w = v + cost[o]
-                    op_val[o] = w
-                    for g in add[o]:
-                        if w < fact_val[g]:
-                            fact_val[g] = w
-                            push(heap, (w, g))
-        return fact_val, op_val, pcf
+        buckets: list[list[int]] = [list(sources)]
+        add, users, goal_fact = self.add, self.users, self.goal_fact
+        level = 0
+        while level < len(buckets):
+            for f in buckets[level]:
+                if fact_val[f] != level:
+                    continue
+                if f == goal_fact:
+                    return fact_val, op_val, pcf, by_pcf
+                for o in users[f]:
+                    unsat[o] -= 1
+                    if not unsat[o]:
+                        pcf[o] = f
+                        by_pcf[f].append(o)
+                        w = level + cost[o]
+                        op_val[o] = w
+                        for g in add[o]:
+                            if w < fact_val[g]:
+                                fact_val[g] = w
+                                while len(buckets) <= w:
+                                    buckets.append([])
+                                buckets[w].append(g)
+            level += 1
+        return fact_val, op_val, pcf, by_pcf
 
     def __call__(self, state: int) -> float:
         sources = members(state) + [self.init_fact]
         cost = self.cost[:]
         total = 0
         while True:
-            fact_val, op_val, pcf = self._hmax(sources, cost)
+            fact_val, op_val, pcf, by_pcf = self._hmax(sources, cost)
             if fact_val[self.goal_fact] == INF:
                 return INF
             if fact_val[self.goal_fact] == 0:
@@ -101,17 +105,14 @@ class LmCutHeuristic:
                         zone.add(pcf[o])
                         stack.append(pcf[o])
             # Forwards from the state without entering the zone; collect the cut.
-            by_pcf: dict[int, list[int]] = {}
-            for o, p in enumerate(pcf):
-                if p >= 0:
-                    by_pcf.setdefault(p, []).append(o)
             reached = set(sources)
             stack = list(sources)
             cut = set()
+            add = self.add
             while stack:
                 f = stack.pop()
-                for o in by_pcf.get(f, ()):
-                    for e in self.add[o]:
+                for o in by_pcf[f]:
+                    for e in add[o]:
                         if e in zone:
                             cut.add(o)
                         elif e not in reached:

@@ -1,0 +1,201 @@
+"""Planner speed: oacplan against pyperplan and Fast Downward, in one run.
+
+Tasks: the generated water-serving domain (``benchmarks/water_serving.py``: 4N+3-step
+optimal plans, about 4N^2 ground operators) with N = 2, 4, 8, 16, 32 cups, free and
+with occupied serving spots; the IPC gripper and blocks tasks of
+``../shared/benchmarks/ipc``; and the shipped OAC water-serving task scaled to N cups
+(``benchmarks/shipped_water_serving.py``, through ``oacplan.oac``).
+
+Every run is a separate process with a time limit.  ``time`` is measured inside that
+process, from reading the files to the validated plan (pyperplan: parse, ground,
+search); ``wall`` is the whole process including interpreter start-up and imports,
+which is the only figure Fast Downward (driver + Python translator + C++ search) has.
+Ratios: pyperplan time / oacplan time, Fast Downward wall / oacplan wall, both against
+oacplan's default planner on the same task.  Once a planner hits the limit at some
+size of a task family, it is not run on the larger sizes.
+
+    python benchmarks/planner_speed.py [--limit 30] [--sizes 2,4,8,16,32]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from benchmarks import planning_peers, shipped_water_serving, water_serving  # noqa: E402
+
+IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
+IPC_TASKS = {"gripper": ["task01", "task03", "task05", "task10", "task20"],
+             "blocks": ["task05", "task10", "task15", "task20", "task30"]}
+OURS = ["oacplan gbfs-ff", "oacplan astar-lmcut"]
+PYPERPLAN = ["pyperplan GBFS+hFF", "pyperplan A*+LM-cut"]
+PLANNERS = OURS + PYPERPLAN + list(planning_peers.FD_SEARCHES)
+
+
+def child(planner: str, domain: str, problem: str) -> None:
+    """Run one planner in this process and print its result as JSON."""
+    start = time.perf_counter()
+    if planner.startswith("oacplan"):
+        from oacplan.planning.planner import plan
+        if domain.endswith(".yaml"):
+            from oacplan.oac import load_task
+            task = load_task(domain)
+            d, p = task.domain, task.problem
+        else:
+            from oacplan.planning.pddl import read
+            d, p = read(domain, problem)
+        result = plan(d, p, planner.split()[1])
+        out = {"length": len(result.steps), "expanded": result.expanded}
+    else:
+        length, expanded, _ = planning_peers.pyperplan(domain, problem, planner)
+        out = {"length": length, "expanded": expanded}
+    out["time"] = time.perf_counter() - start
+    print(json.dumps(out))
+
+
+def run(planner: str, domain: str, problem: str, limit: float) -> dict:
+    if planner.startswith("fd"):
+        length, expanded, wall, status = planning_peers.fast_downward(domain, problem,
+                                                                     planner, limit)
+        return {"length": length, "expanded": expanded, "time": None, "wall": wall,
+                "status": status}
+    command = [sys.executable, __file__, "--child", planner, domain, problem]
+    start = time.perf_counter()
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=limit)
+    except subprocess.TimeoutExpired:
+        return {"status": "timeout", "wall": limit}
+    wall = time.perf_counter() - start
+    if done.returncode != 0:
+        last = (done.stderr.strip().splitlines() or ["?"])[-1]
+        return {"status": "error: " + last[:60], "wall": wall}
+    result = json.loads(done.stdout.strip().splitlines()[-1])
+    result.update(wall=wall, status="solved" if result["length"] is not None else "no plan")
+    return result
+
+
+def families(sizes: list[int], work: Path):
+    """(family, label, domain file, problem file, optimal length or None)."""
+    domain = work / "water_domain.pddl"
+    domain.write_text(water_serving.DOMAIN)
+    for layout in ("free", "occupied"):
+        for n in sizes:
+            problem = work / f"water_{layout}_{n}.pddl"
+            problem.write_text(water_serving.problem(n, layout))
+            yield (f"water-{layout}", f"water {layout} N={n}", str(domain), str(problem),
+                   water_serving.optimal_length(n, layout))
+    for name, tasks in IPC_TASKS.items():
+        for task in tasks:
+            yield (name, f"{name} {task}", str(IPC / name / "domain.pddl"),
+                   str(IPC / name / f"{task}.pddl"), None)
+    try:
+        from oacplan.oac import load_task
+        from oacplan.planning.pddl import domain_text, problem_text
+    except ImportError:
+        return
+    for n in [3] + [n for n in sizes if n > 3]:
+        if n == 3:
+            yaml_file = ROOT / "domains" / "water_serving.yaml"
+        else:
+            yaml_file = shipped_water_serving.write_task(n, work / f"shipped_{n}")
+        task = load_task(yaml_file)
+        d, p = work / f"shipped_{n}_domain.pddl", work / f"shipped_{n}_problem.pddl"
+        d.write_text(domain_text(task.domain))
+        p.write_text(problem_text(task.problem))
+        # oacplan reads the YAML itself (its time includes loading the library);
+        # the peers read the PDDL export of the same task.
+        yield "shipped", f"shipped water N={n}", str(yaml_file), str(p), None, str(d)
+
+
+def fmt(value, spec: str) -> str:
+    return "-" if value is None else format(value, spec)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--limit", type=float, default=30.0, help="seconds per run")
+    parser.add_argument("--sizes", default="2,4,8,16,32", help="cup counts N")
+    parser.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        child(*args.child)
+        return
+    sizes = [int(n) for n in args.sizes.split(",")]
+    gave_up: set[tuple[str, str]] = set()
+    results: dict[tuple[str, str], dict] = {}
+    print(f"per-run limit {args.limit:g} s; time = in-process, wall = whole process")
+    header = (f"{'task':24} {'planner':22} {'length':>6} {'optimal':>7} {'expanded':>9} "
+              f"{'time s':>8} {'wall s':>8} {'ratio':>7}")
+    print(header)
+    print("-" * len(header))
+    with tempfile.TemporaryDirectory() as tmp:
+        for family, label, domain, problem, optimal, *peer_domain in families(sizes,
+                                                                               Path(tmp)):
+            for planner in PLANNERS:
+                d, p = domain, problem
+                if peer_domain and not planner.startswith("oacplan"):
+                    d = peer_domain[0]  # the PDDL export for the peers
+                if (family, planner) in gave_up:
+                    print(f"{label:24} {planner:22} skipped (limit hit on a smaller size)")
+                    continue
+                r = run(planner, d, p, args.limit)
+                results[label, planner] = r
+                if r["status"] in ("timeout",) or r["status"].startswith("error"):
+                    if r["status"] == "timeout":
+                        gave_up.add((family, planner))
+                    print(f"{label:24} {planner:22} {r['status']} "
+                          f"(wall {fmt(r.get('wall'), '.2f')} s)")
+                    continue
+                ours = results.get((label, "oacplan gbfs-ff"), {})
+                ratio = None
+                if planner.startswith("pyperplan") and ours.get("time") and r.get("time"):
+                    ratio = r["time"] / ours["time"]
+                elif planner.startswith("fd") and ours.get("wall") and r.get("wall"):
+                    ratio = r["wall"] / ours["wall"]
+                print(f"{label:24} {planner:22} {fmt(r.get('length'), 'd'):>6} "
+                      f"{fmt(optimal, 'd'):>7} {fmt(r.get('expanded'), 'd'):>9} "
+                      f"{fmt(r.get('time'), '.3f'):>8} {fmt(r.get('wall'), '.3f'):>8} "
+                      f"{fmt(ratio, '.1f'):>7}", flush=True)
+            print()
+    summary(results, sizes)
+
+
+def summary(results: dict, sizes: list[int]) -> None:
+    def get(label, planner, key):
+        return results.get((label, planner), {}).get(key)
+
+    print("targets (issue 4):")
+    big = max(sizes)
+    for layout in ("free", "occupied"):
+        label = f"water {layout} N={big}"
+        ours_wall, ours_len = get(label, OURS[0], "wall"), get(label, OURS[0], "length")
+        for fd in ("fd greedy FF", "fd lama-first"):
+            fd_wall, fd_len = get(label, fd, "wall"), get(label, fd, "length")
+            if None not in (ours_wall, fd_wall, ours_len, fd_len):
+                print(f"  {label}: oacplan wall {ours_wall:.3f} s vs {fd} {fd_wall:.3f} s"
+                      f" ({'below' if ours_wall < fd_wall else 'NOT below'}); length "
+                      f"{ours_len} vs {fd_len} ({'no longer' if ours_len <= fd_len else 'LONGER'})")
+        for n in sizes:
+            label = f"water {layout} N={n}"
+            ours_t, peer_t = get(label, OURS[0], "time"), get(label, PYPERPLAN[0], "time")
+            if ours_t and peer_t:
+                print(f"  {label}: pyperplan GBFS+hFF / oacplan time = {peer_t / ours_t:.0f}x")
+    for n in sizes:
+        if n <= 8:
+            label = f"water free N={n}"
+            t, length = get(label, OURS[1], "time"), get(label, OURS[1], "length")
+            if length is not None:
+                print(f"  {label}: oacplan A*+LM-cut length {length} (optimal "
+                      f"{water_serving.optimal_length(n)}) in {t:.3f} s")
+
+
+if __name__ == "__main__":
+    main()
