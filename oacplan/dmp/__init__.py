@@ -21,5 +21,8 @@ __all__ = [
     "DMPState",
     "ExampleLibrary",
     "ObstacleAvoidance",
+    "SequenceRollout",
+    "SequenceState",
+    "Sequencer",
     "Trajectory",
 ]
