@@ -1,0 +1,71 @@
+"""``oacplan run TASK.yaml``: plan the task and execute it on the simulated arm.
+
+Exit codes: 0 the goal holds in the world at the end; 1 the run failed (no plan, a step
+failed and replanning gave up, interrupted), the reason on stderr; 2 bad input.
+"""
+
+from __future__ import annotations
+
+import sys
+
+from oacplan.errors import InputError
+
+
+def register(subparsers) -> None:
+    from oacplan.planning.planner import DEFAULT_PLANNER, PLANNERS
+
+    parser = subparsers.add_parser(
+        "run", help="plan a task and execute it in the simulator",
+        description="Plan the task, bind each step to its learned movement and execute "
+                    "the plan as one sequenced movement on the simulated Panda, with "
+                    "obstacle avoidance, monitoring of each step's effects and "
+                    "replanning.  Exit 0 when the goal holds, 1 when the run failed "
+                    "(reason on stderr), 2 on bad input.")
+    parser.add_argument("task", help="task file (domains/*.yaml)")
+    parser.add_argument("--gui", action="store_true", help="show PyBullet's window")
+    parser.add_argument("--log", metavar="PATH", help="write the run log (JSON Lines)")
+    parser.add_argument("--seed", type=int, default=0,
+                        help="seed of --randomize and --perturb (default 0)")
+    parser.add_argument("--video", metavar="PATH", help="write a .gif (or .mp4) of the run")
+    parser.add_argument("--planner", choices=PLANNERS, default=DEFAULT_PLANNER,
+                        help=f"search and heuristic (default {DEFAULT_PLANNER})")
+    parser.add_argument("--perturb", action="store_true",
+                        help="inject a fault: push the arm mid-movement (seeded)")
+    parser.add_argument("--randomize", action="store_true",
+                        help="jitter the objects' poses within their places (seeded)")
+    parser.add_argument("--max-replans", type=int, default=3, metavar="N",
+                        help="give up after N replans (default 3)")
+    parser.add_argument("--quiet", action="store_true", help="no progress line")
+    parser.set_defaults(func=run)
+
+
+def run(args) -> int:
+    from oacplan.execution import RunOptions, run_task
+
+    if args.max_replans < 0:
+        raise InputError("expected a whole number >= 0", field="--max-replans")
+    if args.log:
+        try:
+            open(args.log, "a", encoding="utf-8").close()
+        except OSError as error:
+            raise InputError(f"cannot write the log: {error.strerror or error}",
+                             field="--log") from None
+
+    def progress(step: int, action: str, t: float) -> None:
+        print(f"\rstep {step + 1} {action:<16} t = {t:6.2f} s", end="", file=sys.stderr,
+              flush=True)
+
+    options = RunOptions(seed=args.seed, planner=args.planner, gui=args.gui, log=args.log,
+                         video=args.video, perturb=args.perturb, randomize=args.randomize,
+                         max_replans=args.max_replans,
+                         progress=None if args.quiet else progress)
+    result = run_task(args.task, options)
+    if not args.quiet:
+        print(file=sys.stderr)
+    goal = " ".join(("" if v else "NOT ") + k for k, v in result.goal.items())
+    if result.success:
+        print(f"success: {goal} ({result.steps} steps, {result.replans} replans, "
+              f"{result.simulated:.1f} s simulated, {result.execution:.1f} s wall)")
+        return 0
+    print(f"oacplan: run failed: {result.reason}; goal: {goal}", file=sys.stderr)
+    return 1

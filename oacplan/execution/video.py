@@ -1,0 +1,73 @@
+"""Video of a run: an offscreen camera rendered every few ticks, written as GIF or MP4.
+
+PyBullet's TinyRenderer draws without a window (headless).  ``.gif`` is written with
+Pillow (matplotlib's dependency); ``.mp4`` with matplotlib's ffmpeg writer when ffmpeg
+is installed (an :class:`InputError` otherwise, before the run starts).
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pybullet
+
+from oacplan.errors import InputError
+
+FPS = 15
+SIZE = (320, 240)
+
+
+class VideoRecorder:
+    """Grabs frames from a world and writes them when closed."""
+
+    def __init__(self, world, path, fps: int = FPS):
+        self.path = Path(path)
+        if self.path.suffix.lower() not in (".gif", ".mp4"):
+            raise InputError(f"expected a .gif or .mp4 file, got {self.path.name}",
+                             field="--video")
+        if self.path.suffix.lower() == ".mp4" and shutil.which("ffmpeg") is None:
+            raise InputError("writing .mp4 needs ffmpeg, which is not installed; use .gif",
+                             field="--video")
+        self.world = world
+        self.every = max(1, int(round(1.0 / (fps * world.dt))))
+        self.fps = fps
+        self.frames: list[np.ndarray] = []
+        self.count = 0
+        self.view = pybullet.computeViewMatrix([1.25, -0.65, 0.75], [0.45, 0.0, 0.1], [0, 0, 1])
+        self.projection = pybullet.computeProjectionMatrixFOV(45.0, SIZE[0] / SIZE[1], 0.05, 5.0)
+
+    def tick(self) -> None:
+        self.count += 1
+        if self.count % self.every:
+            return
+        _, _, rgba, _, _ = pybullet.getCameraImage(
+            SIZE[0], SIZE[1], self.view, self.projection, renderer=pybullet.ER_TINY_RENDERER,
+            physicsClientId=self.world.client)
+        self.frames.append(np.reshape(np.asarray(rgba, dtype=np.uint8), (SIZE[1], SIZE[0], 4))[:, :, :3])
+
+    def close(self) -> None:
+        if not self.frames:
+            return
+        if self.path.suffix.lower() == ".gif":
+            from PIL import Image
+            images = [Image.fromarray(f) for f in self.frames]
+            images[0].save(self.path, save_all=True, append_images=images[1:],
+                           duration=int(1000 / self.fps), loop=0)
+        else:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.animation as animation
+            import matplotlib.pyplot as plt
+            figure = plt.figure(figsize=(SIZE[0] / 100, SIZE[1] / 100), dpi=100)
+            axis = figure.add_axes([0, 0, 1, 1])
+            axis.axis("off")
+            image = axis.imshow(self.frames[0])
+            writer = animation.FFMpegWriter(fps=self.fps)
+            with writer.saving(figure, str(self.path), dpi=100):
+                for frame in self.frames:
+                    image.set_data(frame)
+                    writer.grab_frame()
+            plt.close(figure)
+        self.frames = []
