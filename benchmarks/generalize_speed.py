@@ -108,12 +108,15 @@ def synthetic_library(n_examples: int, model: str, seed: int = 1
     return library, raw, queries
 
 
-def per_query(generalize, queries: np.ndarray) -> float:
+def per_query(generalize, queries: np.ndarray) -> tuple[float, float]:
+    """Seconds per call: wall-clock and this process's CPU time (the machine is shared;
+    CPU time leaves out the time spent waiting for a core)."""
     generalize(queries[0])
-    start = time.perf_counter()
+    wall, cpu = time.perf_counter(), time.process_time()
     for q in queries:
         generalize(q)
-    return (time.perf_counter() - start) / len(queries)
+    return ((time.perf_counter() - wall) / len(queries),
+            (time.process_time() - cpu) / len(queries))
 
 
 def main() -> None:
@@ -124,8 +127,9 @@ def main() -> None:
     cases = [("reaching, 45 examples", lambda m: reaching_library(m))]
     cases += [(f"synthetic, {n} examples", lambda m, n=n: synthetic_library(n, m))
               for n in sizes]
-    print(f"{'library':26s} {'model':10s} {'support':>7s} {'library us':>11s} "
-          f"{'direct us':>10s} {'ratio':>7s} {'max |dw|/|w|':>13s}")
+    print(f"{'library':26s} {'model':10s} {'support':>7s} {'library us':>16s} "
+          f"{'direct eq.11 us':>18s} {'ratio':>6s} {'max |dw|/|w|':>13s}")
+    print(f"{'':26s} {'':10s} {'':7s} {'wall':>8s}{'cpu':>8s} {'wall':>9s}{'cpu':>9s}")
     for name, build in cases:
         for model in ("constant", "linear", "quadratic"):
             library, raw, queries = build(model)
@@ -135,14 +139,17 @@ def main() -> None:
             support = np.mean([len(library._prepare()["clusters"][None].support.weights(q)[0])
                                for q in queries[:100]])
             ours = per_query(library.generalize, queries)
-            line = f"{name:26s} {model:10s} {support:7.1f} {ours * 1e6:11.1f}"
+            line = (f"{name:26s} {model:10s} {support:7.1f} "
+                    f"{ours[0] * 1e6:8.1f}{ours[1] * 1e6:8.1f}")
             if model == "constant":        # eq. 11 as written is the locally constant model
                 direct = DirectEq11(library, raw)
                 theirs = per_query(direct.generalize, queries[:max(20, len(queries) // 10)])
                 error = max(np.abs(library.generalize(q).weights - direct.weights(q)).max()
                             / np.abs(direct.weights(q)).max() for q in queries[:20])
-                line += f" {theirs * 1e6:10.1f} {theirs / ours:7.1f} {error:13.1e}"
+                line += (f" {theirs[0] * 1e6:9.1f}{theirs[1] * 1e6:9.1f}"
+                         f" {theirs[1] / ours[1]:6.1f} {error:13.1e}")
             print(line, flush=True)
+    print(f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
 
 
 if __name__ == "__main__":

@@ -51,7 +51,8 @@ class KernelSupport:
         # The tree holds D q / h, so the support is the unit ball and the distance to an
         # example is already the kernel's argument.
         self._factor = self.scale / self.width
-        self._tree = cKDTree(self.points * self._factor)
+        self._scaled = self.points * self._factor
+        self._tree = cKDTree(self._scaled)
 
     def weights(self, query: np.ndarray, exclude: int | None = None
                 ) -> tuple[np.ndarray, np.ndarray]:
@@ -60,13 +61,17 @@ class KernelSupport:
         ``exclude`` leaves one example out (leave-one-out cross-validation).
         """
         z = query * self._factor
-        index = np.asarray(self._tree.query_ball_point(z, 1.0, return_sorted=True), dtype=int)
-        if exclude is not None:
-            index = index[index != exclude]
-        d = np.sqrt(((self._tree.data[index] - z) ** 2).sum(axis=1))
-        kernel = (1.0 - d ** 3) ** 3
-        keep = kernel > 0.0
-        return index[keep], kernel[keep]
+        found = self._tree.query_ball_point(z, 1.0, return_sorted=True)
+        if exclude in found:
+            found.remove(exclude)
+        index = np.array(found, dtype=np.intp)
+        offset = self._scaled[index] - z
+        squared = np.einsum("ij,ij->i", offset, offset)
+        kernel = (1.0 - squared * np.sqrt(squared)) ** 3        # tricube, eq. 16
+        if len(kernel) and kernel.min() <= 0.0:                 # exactly on the border
+            keep = kernel > 0.0
+            return index[keep], kernel[keep]
+        return index, kernel
 
     def offsets(self, query: np.ndarray, points: np.ndarray) -> np.ndarray:
         r"""Offsets :math:`D(\mathbf{q}_k - \mathbf{q}) / h` (S, n) of ``points`` from the

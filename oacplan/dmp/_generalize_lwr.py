@@ -136,10 +136,9 @@ def blend(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray) -> np.ndarr
     lhs = np.empty((n_basis, n_basis))
     lhs.ravel()[_upper(n_basis)[2]] = weights @ gram
     rhs = (weights @ moment.reshape(n_support, -1)).reshape(n_basis, -1)
-    diagonal = lhs.flat[::n_basis + 1]
     # The same relative ridge as learning one demonstration (._learning).
-    lhs.flat[::n_basis + 1] = diagonal + REGULARIZATION * max(diagonal.sum() / n_basis,
-                                                              np.finfo(float).tiny)
+    diagonal = lhs.ravel()[::n_basis + 1]               # a view: updated in place
+    diagonal += REGULARIZATION * max(diagonal.sum() / n_basis, np.finfo(float).tiny)
     # LAPACK reads only the upper triangle (the lower one is left uninitialized).
     _, solution, info = dposv(lhs, rhs, overwrite_a=True, overwrite_b=True)
     return solution if info == 0 else None

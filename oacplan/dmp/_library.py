@@ -301,11 +301,7 @@ class ExampleLibrary:
         return tau, values[1:1 + n_dofs], values[1 + n_dofs:]
 
     def _as_query(self, query: ArrayLike, prepared: dict) -> np.ndarray:
-        n = prepared["data"]["query"].shape[1]
-        if np.size(query) != n or np.ndim(query) > 1:
-            raise ValueError(f"query: expected a vector of {n} coordinates like the examples' "
-                             f"query points, got shape {np.shape(query)}")
-        return as_vector(query, n, "query")
+        return as_vector(query, prepared["data"]["query"].shape[1], "query")
 
     def _stacked(self) -> dict:
         if not self._examples:

@@ -62,9 +62,11 @@ def library_of_two(**options) -> ExampleLibrary:
 
 def test_bad_queries_name_the_problem():
     library = library_of_two()
-    with pytest.raises(ValueError, match=r"query: expected a vector of 2 coordinates"):
+    with pytest.raises(ValueError, match=r"query: expected a vector of length 2, got "
+                                         r"shape \(3,\)"):
         library.generalize([0.1, 0.0, 0.0])
-    with pytest.raises(ValueError, match=r"query: expected a vector of 2"):
+    with pytest.raises(ValueError, match=r"query: expected a vector of length 2, got "
+                                         r"shape \(1, 2\)"):
         library.generalize([[0.1, 0.0]])
     with pytest.raises(ValueError, match=r"query: expected finite values"):
         library.generalize([np.nan, 0.0])

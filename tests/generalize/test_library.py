@@ -33,10 +33,11 @@ def joint_error(trajectory, goal) -> float:
 
 
 def point_path(goal: np.ndarray, total: float, t: np.ndarray) -> np.ndarray:
-    """A curved reach of a point in len(goal) dimensions: minimum jerk plus a bump."""
+    """A curved reach of a point in len(goal) dimensions: minimum jerk plus a bump whose
+    size is not proportional to the goal (so no formulation generalizes it exactly)."""
     p = minimum_jerk(np.zeros(len(goal)), goal, total, t)[0]
     bump = np.sin(np.pi * np.clip(t / total, 0.0, 1.0)) ** 3
-    return p + 0.2 * bump[:, None] * np.roll(goal, 1)
+    return p + 0.2 * bump[:, None] * (0.5 + np.roll(goal, 1) ** 2)
 
 
 def point_reach(goal: np.ndarray, total: float, dt: float = 0.005):
@@ -45,8 +46,9 @@ def point_reach(goal: np.ndarray, total: float, dt: float = 0.005):
     return t, point_path(goal, total, t)
 
 
-def test_weights_equal_eq11_solved_from_the_raw_samples():
-    library = ExampleLibrary(n_basis=20, formulation="ude", kernel_width=0.25,
+@pytest.mark.parametrize("formulation", ["ude", "pastor", "schaal"])
+def test_weights_equal_eq11_solved_from_the_raw_samples(formulation):
+    library = ExampleLibrary(n_basis=20, formulation=formulation, kernel_width=0.25,
                              model="constant")
     goals = reaching.grid((np.array([0.3, -0.2]), np.array([0.5, 0.0])), 0.1)
     demos = [reaching.example(ARM, g) for g in goals]
@@ -62,7 +64,7 @@ def test_weights_equal_eq11_solved_from_the_raw_samples():
         x = phase(t, tau, library.alpha_x)
         rows.append(np.sqrt(kernel) * basis_matrix(x, centres, basis_widths(centres)))
         targets.append(np.sqrt(kernel) * forcing_targets(
-            "ude", y[-1] - y, y[-1] - y[0], yd, ydd, x[:, None], tau, DEFAULT_STIFFNESS,
+            formulation, y[-1] - y, y[-1] - y[0], yd, ydd, x[:, None], tau, DEFAULT_STIFFNESS,
             critical_damping(DEFAULT_STIFFNESS)))
     direct = np.linalg.lstsq(np.concatenate(rows), np.concatenate(targets), rcond=None)[0]
     np.testing.assert_allclose(library.generalize(query).weights, direct, rtol=1e-6,
@@ -135,15 +137,15 @@ def test_cross_validated_width_is_sensible(reach_library):
     assert errors[widths == chosen][0] < 0.2 * errors.max()
 
 
-@pytest.mark.parametrize("n_dims", [1, 3])
-def test_query_spaces_of_one_and_three_dimensions(n_dims):
+@pytest.mark.parametrize("n_dims, formulation", [(1, "ude"), (1, "pastor"), (3, "ude")])
+def test_query_spaces_of_one_and_three_dimensions(n_dims, formulation):
     rng = np.random.default_rng(n_dims)
     if n_dims == 1:
         goals = rng.uniform(0.2, 1.0, (8, 1))
     else:
         axis = np.linspace(0.2, 1.0, 5)
         goals = np.stack(np.meshgrid(axis, axis, axis), axis=-1).reshape(-1, 3)
-    library = ExampleLibrary(n_basis=30)
+    library = ExampleLibrary(n_basis=30, formulation=formulation)
     for goal in goals:
         library.add(goal, *point_reach(goal, 0.5 + 0.5 * np.linalg.norm(goal)))
     for query in rng.uniform(0.35, 0.85, (5, n_dims)):
@@ -154,8 +156,8 @@ def test_query_spaces_of_one_and_three_dimensions(n_dims):
         truth = point_path(query, total, trajectory.t)
         nearest = goals[np.argmin(np.linalg.norm(goals - query, axis=1))]
         alone = DMP.learn(*point_reach(nearest, 0.5 + 0.5 * np.linalg.norm(nearest)),
-                          n_basis=30, formulation="ude").rollout(0.005, goal=dmp.goal,
-                                                                 tau=dmp.tau)
+                          n_basis=30, formulation=formulation).rollout(0.005, goal=dmp.goal,
+                                                                       tau=dmp.tau)
         assert np.abs(trajectory.y - truth).max() < 0.5 * np.abs(alone.y - truth).max()
 
 
