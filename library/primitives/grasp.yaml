@@ -18,10 +18,23 @@ delete:
   - (at ?obj ?from)
 # A can is grasped differently from a pen (Pastor Fig. 4): one movement per object type.
 variants:
+  # The cup grasp is generalized from the 3 x 3 grid of demonstrations by locally
+  # weighted regression at the perceived cup position (Ude section 3); the query points
+  # are the cups' (x, y) on the table (oacplan.world.teacher.GRASP_GRID).
   cup:
     parameters: {obj: cup}
     movement:
-      demo: ../demos/grasp_cup.csv
+      demos:
+        - {file: ../demos/grasp_cup_0.csv, query: [0.42, -0.08]}
+        - {file: ../demos/grasp_cup_1.csv, query: [0.42, 0.0]}
+        - {file: ../demos/grasp_cup_2.csv, query: [0.42, 0.08]}
+        - {file: ../demos/grasp_cup_3.csv, query: [0.50, -0.08]}
+        - {file: ../demos/grasp_cup_4.csv, query: [0.50, 0.0]}
+        - {file: ../demos/grasp_cup_5.csv, query: [0.50, 0.08]}
+        - {file: ../demos/grasp_cup_6.csv, query: [0.58, -0.08]}
+        - {file: ../demos/grasp_cup_7.csv, query: [0.58, 0.0]}
+        - {file: ../demos/grasp_cup_8.csv, query: [0.58, 0.08]}
+      query: pose(?obj).position
       goal:
         position: pose(?obj).grasp_point
         orientation: approach
@@ -31,6 +44,7 @@ variants:
     parameters: {obj: bottle}
     movement:
       demo: ../demos/grasp_bottle.csv
+      dmp: ../dmps/grasp_bottle.npz
       goal:
         position: pose(?obj).grasp_point
         orientation: approach

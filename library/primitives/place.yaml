@@ -21,6 +21,7 @@ variants:
     parameters: {obj: cup}
     movement:
       demo: ../demos/place_cup.csv
+      dmp: ../dmps/place_cup.npz
       goal:
         position: pose(?to).top
         orientation: demo
@@ -30,6 +31,7 @@ variants:
     parameters: {obj: bottle}
     movement:
       demo: ../demos/place_bottle.csv
+      dmp: ../dmps/place_bottle.npz
       goal:
         position: pose(?to).top
         orientation: demo

@@ -18,6 +18,7 @@ add:
   - (pouring ?src)
 movement:
   demo: ../demos/pour.csv
+  dmp: ../dmps/pour.npz
   goal:
     position: pose(?cup).pour_point
     orientation: demo

@@ -12,6 +12,7 @@ delete:
   - (holding ?obj)
 movement:
   demo: ../demos/release.csv
+  dmp: ../dmps/release.npz
   goal:
     position: relative
     orientation: start

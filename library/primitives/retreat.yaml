@@ -17,6 +17,7 @@ delete:
   - (clear ?from)
 movement:
   demo: ../demos/retreat.csv
+  dmp: ../dmps/retreat.npz
   goal:
     position: pose(?from).top
     orientation: demo

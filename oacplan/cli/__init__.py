@@ -16,7 +16,7 @@ from oacplan import __version__
 from oacplan.errors import InputError
 
 # Subcommand modules, in the order ``oacplan --help`` lists them.
-SUBCOMMANDS = ["demo", "pddl", "plan", "reproduce", "run", "show"]
+SUBCOMMANDS = ["demo", "learn", "pddl", "plan", "reproduce", "run", "show"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -10,12 +10,21 @@ number rather than in the middle of a run.  Format::
       demos:                         # examples with query points, generalized by LWR
         - {file: ../demos/grasp_1.csv, query: [0.5, 0.0]}   # (Ude section 3), with
       query: pose(?obj).position     #   the query taken from the perceived world, or
-      dmp: ../dmps/grasp.npz         # a learned DMP saved to a file
+      dmp: ../dmps/grasp.npz         # a learned DMP saved to a file (``oacplan learn``),
+                                     #   optionally with the demo: it was learned from
       goal:
         position: pose(?obj).grasp_point   # pose(?x).ATTR | relative | [x, y, z]
         orientation: approach              # approach | demo | start | pose(?x).orientation | [w, x, y, z]
         gripper: width(?obj)               # width(?x) | open | closed | start | number (m)
       duration: 2.0                  # tau (s)
+
+``dmp`` may go with ``demo``: then the DMP is the one learned from that demonstration
+(``oacplan learn`` writes both), the demonstration stays for its provenance and for what
+execution reads off the recording (where the fingers close, the displacement).
+
+The examples' query points may have fewer coordinates than the world point of ``query``:
+they are its leading ones (``[x, y]`` of ``pose(?obj).position`` for objects standing on
+the table).
 
 ``relative`` is the start plus the demonstrated displacement; ``approach`` is the
 orientation from the approach direction at the end of the movement (Pastor section
@@ -93,8 +102,9 @@ def read_movement(node: YNode, parameters: dict[str, YNode]) -> Movement:
     entries = node.mapping(("demo", "demos", "query", "dmp", "goal", "duration"),
                            required=("goal", "duration"))
     sources = [k for k in ("demo", "demos", "dmp") if k in entries]
-    if len(sources) != 1:
-        raise node.error("expected exactly one of demo, demos, dmp"
+    if len(sources) != 1 and sources != ["demo", "dmp"]:
+        raise node.error("expected exactly one of demo, demos, dmp (or dmp with the demo it "
+                         "was learned from)"
                          + (f", got {', '.join(sources)}" if sources else ""))
     if ("query" in entries) != ("demos" in entries):
         raise node.error("'query' goes with 'demos' (the query point of the examples)")

@@ -10,6 +10,7 @@ from oacplan.errors import InputError
 from oacplan.oac import load_library, load_task
 from oacplan.planning.pddl import domain_text, problem_text
 from oacplan.planning.schema import Atom, validate
+from oacplan.world.teacher import GRASP_GRID
 
 from oac_helpers import DOMAINS, LIBRARY, SCENE, where
 
@@ -48,7 +49,16 @@ def test_roles_compile_to_common_ancestor_and_static_precondition():
 def test_movements_are_parsed_and_resolved_against_the_primitive_file():
     library = load_library(LIBRARY)
     grasp_cup = library.variants["grasp_cup"].movement
-    assert grasp_cup.demo == (LIBRARY / "demos" / "grasp_cup.csv").resolve()
+    # the cup grasp: LWR over the 3 x 3 grid of demonstrations at the cup's position
+    assert [e.file for e in grasp_cup.examples] == \
+        [(LIBRARY / "demos" / f"grasp_cup_{i}.csv").resolve() for i in range(9)]
+    assert [e.query for e in grasp_cup.examples] == [tuple(q) for q in GRASP_GRID]
+    assert (grasp_cup.query.variable, grasp_cup.query.attribute) == ("?obj", "position")
+    assert grasp_cup.demo is None and grasp_cup.dmp is None
+    # the bottle grasp: one demonstration and the DMP learned from it (oacplan learn)
+    grasp_bottle = library.variants["grasp_bottle"].movement
+    assert grasp_bottle.demo == (LIBRARY / "demos" / "grasp_bottle.csv").resolve()
+    assert grasp_bottle.dmp == (LIBRARY / "dmps" / "grasp_bottle.npz").resolve()
     assert grasp_cup.duration == 2.0
     position = grasp_cup.goal["position"]
     assert (position.kind, position.variable, position.attribute) == \
@@ -129,7 +139,8 @@ def test_task_variant_maps_a_plan_step_back_to_its_primitive():
 
 
 def test_movement_from_examples_with_query_points(workspace):
-    workspace.edit("library/primitives/release.yaml", "  demo: ../demos/release.csv\n",
+    workspace.edit("library/primitives/release.yaml",
+                   "  demo: ../demos/release.csv\n  dmp: ../dmps/release.npz\n",
                    "  demos:\n"
                    "    - {file: ../demos/release_1.csv, query: [0.5, 0.0]}\n"
                    "    - {file: ../demos/release_2.csv, query: [0.5, 0.2]}\n"
@@ -143,7 +154,8 @@ def test_movement_from_examples_with_query_points(workspace):
 
 def test_query_points_of_one_dimension(workspace):
     path, text = workspace.edit(
-        "library/primitives/release.yaml", "  demo: ../demos/release.csv\n",
+        "library/primitives/release.yaml",
+        "  demo: ../demos/release.csv\n  dmp: ../dmps/release.npz\n",
         "  demos:\n"
         "    - {file: a.csv, query: [0.5, 0.0]}\n"
         "    - {file: b.csv, query: [0.5]}\n"
