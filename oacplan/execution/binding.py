@@ -35,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from oacplan.dmp import CartesianDMP
+from oacplan.dmp import CartesianDMP, ExampleLibrary
 from oacplan.oac.movement import Binding, Movement
 from oacplan.world.arm import MAX_OPENING
 from oacplan.world.frames import to_matrix
@@ -123,6 +123,7 @@ class Binder:
     """
 
     _cache: dict[Path, tuple[CartesianDMP, Demo]] = {}
+    _libraries: dict = {}
 
     def __init__(self, task, world, perception):
         self.task = task
@@ -132,18 +133,54 @@ class Binder:
     # -- learned movements --------------------------------------------------------
 
     @classmethod
-    def learn(cls, movement: Movement) -> tuple[CartesianDMP, Demo]:
-        """The movement's DMP and demonstration, learned once per file."""
-        if movement.demo is None:
-            raise ValueError("movement: only single-demonstration movements (demo:) are "
-                             "executable; demos/dmp sources are not supported yet")
-        path = movement.demo
+    def _demo(cls, path: Path) -> tuple[CartesianDMP, Demo]:
+        """A demonstration file and its DMP, learned once per file."""
         if path not in cls._cache:
             demo = read_csv(path)
             dmp = CartesianDMP.learn(demo.t, demo.position, demo.orientation,
                                      demo.gripper[:, None])
             cls._cache[path] = (dmp, demo)
         return cls._cache[path]
+
+    def learn(self, movement: Movement, values: dict[str, str]) -> tuple[CartesianDMP, Demo]:
+        """The movement's DMP for this step and the demonstration it stands for.
+
+        ``demo``: learned from the file (cached).  ``dmp``: loaded; its rollout stands
+        for the demonstration.  ``demos``: the examples' position and gripper
+        generalized by LWR at the query point read from the perceived world (Ude
+        section 3), the orientation from the example nearest the query; outside the
+        examples' support, the nearest example alone.
+        """
+        if movement.dmp is not None and movement.dmp.is_file():
+            if movement.dmp not in self._cache:
+                dmp = CartesianDMP.load(str(movement.dmp))
+                r = dmp.rollout(dt=1.0 / 480.0)
+                self._cache[movement.dmp] = (dmp, Demo(movement.dmp.stem, r.t, r.position,
+                                                       r.quaternion, r.gripper[:, 0]))
+            return self._cache[movement.dmp]
+        if movement.demo is not None:
+            return self._demo(movement.demo)
+        library = self._libraries.get(movement.examples)
+        if library is None:
+            library = ExampleLibrary(n_basis=50, formulation="pastor")
+            for example in movement.examples:
+                demo = self._demo(example.file)[1]
+                library.add(example.query, demo.t,
+                            np.column_stack([demo.position, demo.gripper]))
+            self._libraries[movement.examples] = library
+        query = self.point(movement.query, values, np.array([1.0, 0, 0, 0]), None, None, None)
+        query = query[:len(movement.examples[0].query)]
+        nearest = min(movement.examples,
+                      key=lambda e: np.linalg.norm(np.asarray(e.query) - query))
+        example, demo = self._demo(nearest.file)
+        try:
+            linear = library.generalize(query)
+        except ValueError:
+            # Outside every example's kernel support LWR has nothing to blend: the
+            # nearest example generalizes by its goal alone (Pastor section II).
+            return example, demo
+        return (CartesianDMP(linear, example.orientation_weights, example.start_quaternion,
+                             example.goal_quaternion), demo)
 
     # -- goals ----------------------------------------------------------------------
 
@@ -207,8 +244,8 @@ class Binder:
         """Bind plan step ``index`` starting from ``start`` with ``holding`` in the hand."""
         variant = self.task.variant(action)
         movement = variant.movement
-        dmp, demo = self.learn(movement)
         values = self._parameters(variant, args)
+        dmp, demo = self.learn(movement, values)
         gripper_binding = movement.goal.get("gripper", Binding("keyword", value="start"))
         closes = gripper_binding.kind == "width"
         anchor = reach_end(demo.gripper) - 1 if closes else len(demo.t) - 1

@@ -30,9 +30,11 @@ from oacplan.dmp import Sequencer
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.binding import BoundStep
 from oacplan.world.arm import MAX_OPENING
+from oacplan.world.scripted import Script, Waypoint
 from oacplan.world.trials import CLOSING, grip_command
 
 SWITCH = 0.9           # share of tau after which a flowing step hands over
+END_PHASE = 0.0101     # phase at which a movement has ended (x(tau) = 0.01)
 GRACE = 1.5            # s an effect may take to show
 CHECK_EVERY = 0.1      # s between re-checks of a pending effect
 SETTLE = 0.5           # s the arm holds still after the last step
@@ -146,8 +148,10 @@ class Executor:
         sequencer = Sequencer()
         for k, bound in enumerate(steps):
             bound.stop = k + 1 == len(steps) or changes_gripper(steps[k + 1])
+            # By phase, not time: under phase stopping a lagging arm is waited for.
             sequencer.append(bound.dmp, tau=bound.tau,
-                             switch_time=None if bound.stop else SWITCH * bound.tau,
+                             switch_phase=END_PHASE if bound.stop else
+                             float(np.exp(-bound.dmp.linear.alpha_x * SWITCH)),
                              goal_position=bound.goal.position,
                              goal_quaternion=bound.goal.quaternion,
                              goal_gripper=[bound.goal.gripper])
@@ -228,7 +232,7 @@ class Executor:
                     self._end(bound, record)
                     self._hold()
                     return self._failed(outcome, failure[0], failure[1])
-            if sequencer.finished(state):
+            if state.index + 1 == len(steps) and state.state.linear.phase <= END_PHASE:
                 break
         record.end_time, record.outcome = world.time, "ok"
         self._end(steps[-1], record)
@@ -265,6 +269,25 @@ class Executor:
     def _end(self, bound: BoundStep, record: StepRecord) -> None:
         self.log.write("step_end", primitive=bound.primitive, action=bound.action,
                        arguments=list(bound.args), tau=bound.tau, **record.summary())
+
+    def go_to(self, position, orientation, seconds: float = 2.0) -> None:
+        """Move the hand to a pose along a minimum-jerk path (backing off to the start
+        posture before a replan), the fingers as they are."""
+        world = self.world
+        p, q = world.arm.tcp_pose()
+        opening = world.arm.opening()
+        command = grip_command(opening, MAX_OPENING)
+        script = Script(p, q, command, [Waypoint(np.asarray(position), np.asarray(orientation),
+                                                  command, seconds)])
+        start = world.time
+        while world.time - start < seconds + SETTLE - 1e-9:
+            s = script(world.time - start)
+            world.controller.tick(s.position, s.orientation, command, s.velocity,
+                                  s.angular_velocity)
+            world.step()
+            self.motions.tick()
+            if self.recorder is not None:
+                self.recorder.tick()
 
     def _hold(self, seconds: float = 0.3) -> None:
         """Hold the hand where it is (measured) for ``seconds``."""

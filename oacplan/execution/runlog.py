@@ -15,7 +15,7 @@ seconds since the run started, and ``"wall"``, seconds of wall time):
 ``replan``      ``reason``, the new initial facts, ``count``
 ``done``        ``success``, ``reason``, the goal facts' values, ``interrupted``
 
-Wall-clock fields (``wall``, the planner's ``time_s``) are the only ones that differ
+Wall-clock fields (``wall``, the planner's ``time_s``, ``done``'s ``timing``) are the only ones that differ
 between two runs of the same task and seed.
 """
 
@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-WALL_FIELDS = ("wall", "time_s")
+WALL_FIELDS = ("wall", "time_s", "timing")
 
 
 def _plain(value):

@@ -10,7 +10,8 @@ after that nothing reads the file's poses again, only perception.  Each plan is 
 step by step -- the first from the robot's state now, each next one from its
 predecessor's goal -- and run as one sequenced movement (:mod:`.executor`).  When a
 step fails (a check of its effects, or a collision), the world's state becomes the new
-initial state and the planner replans, at most ``max_replans`` times.
+initial state and the planner replans, at most ``max_replans`` times; the hand first
+backs off to its start posture.
 """
 
 from __future__ import annotations
@@ -181,6 +182,7 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
     timing = {"planning": 0.0, "binding": 0.0, "execution": 0.0}
     log, monitor = run.log, run.monitor
     replans, success, reason, total_steps = 0, False, "", 0
+    home = run.world.arm.tcp_pose()
     try:
         log.write("start", task=str(task.file), seed=options.seed, planner=options.planner,
                   perturb=options.perturb, randomize=options.randomize)
@@ -223,6 +225,9 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
                 reason = f"gave up after {replans} replans: {why}"
                 break
             replans += 1
+            # Back off to the start posture: the movements were taught from there, and
+            # a hand stuck at an obstacle must leave it before anything else.
+            run.executor.go_to(*home)
             state = monitor.world_state()
             problem = monitor.replan_problem(state)
             log.write("replan", count=replans, reason=why,

@@ -1,0 +1,55 @@
+"""Monitoring and replanning, collisions, scripted motion: short physical runs."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from conftest import write_task
+from oacplan.errors import InputError
+from oacplan.execution import RunOptions, run_task
+from oacplan.execution.perturb import Fault
+from oacplan.oac import load_task
+from oacplan.execution.simulation import read_simulation
+
+
+def test_moved_cup_is_detected_and_the_replan_recovers(move_task):
+    # After the cup is released at spot_b, someone moves it to spot_d (0.15 m along x).
+    fault = Fault("move", step=2, at=0.9, target="cup", offset=(0.15, 0.0))
+    result = run_task(move_task, RunOptions(seed=0, faults=[fault]))
+    kinds = [r["record"] for r in result.records]
+    assert "perturb" in kinds and "replan" in kinds
+    replan = next(r for r in result.records if r["record"] == "replan")
+    # the world's state, not the plan's belief, is the new initial state
+    assert "(at cup spot_d)" in replan["init"] and "(at cup spot_b)" not in replan["init"]
+    plans = [r for r in result.records if r["record"] == "plan"]
+    assert plans[1]["steps"][0] == "(grasp_cup cup spot_d)"
+    assert result.success and result.goal == {"(at cup spot_b)": True, "(hand_empty)": True}
+
+
+def test_collision_is_logged_and_fails_the_step(tmp_path):
+    # A fixed ball just behind the cup on the side the hand comes from (+y).
+    task = write_task(tmp_path, "blocked",
+                      "  cup: {type: cup, at: spot_a}\n"
+                      "  ball: {type: ball, position: [0.50, 0.075], size: [0.06], mass: 0.0}\n",
+                      "  - (holding cup)\n")
+    result = run_task(task, RunOptions(seed=0, max_replans=0))
+    collisions = [r for r in result.records if r["record"] == "collision"]
+    assert collisions and collisions[0]["obstacle"] == "ball"
+    # the reported contact point lies on the ball's surface (centre 0.03 m up, r 0.03)
+    point = np.array(collisions[0]["point"])
+    assert abs(np.linalg.norm(point - [0.50, 0.075, 0.03]) - 0.03) < 0.003
+    end = next(r for r in result.records if r["record"] == "step_end")
+    assert end["outcome"] == "collision" and end["min_clearance"] <= 0.0
+    assert not result.success and "hit ball" in result.reason
+
+
+def test_simulation_section_errors_point_at_the_line(tmp_path):
+    task = write_task(tmp_path, "bad_motion", "  cup: {type: cup, at: spot_a}\n",
+                      "  - (holding cup)\n",
+                      "simulation:\n  motions:\n    - {object: saucer, move: [0.1, 0.0], "
+                      "duration: 1.0}\n")
+    with pytest.raises(InputError) as error:
+        read_simulation(load_task(task))
+    assert error.value.line == 10 and "saucer" in error.value.message
+    assert str(error.value).startswith(f"{task}:10:")
