@@ -1,0 +1,24 @@
+"""``oacplan run`` and ``oacplan show`` from the command line."""
+
+from __future__ import annotations
+
+from oacplan.cli import main
+
+
+def test_run_then_show(grasp_task, tmp_path, capsys):
+    log = tmp_path / "run.jsonl"
+    assert main(["run", str(grasp_task), "--log", str(log), "--quiet"]) == 0
+    assert "success" in capsys.readouterr().out
+    assert main(["show", str(log), "--plot", str(tmp_path / "plots")]) == 0
+    out = capsys.readouterr().out
+    assert "(grasp_cup cup spot_a)" in out and "success" in out
+    assert (tmp_path / "plots" / "path.png").stat().st_size > 0
+    assert (tmp_path / "plots" / "clearance.png").stat().st_size > 0
+
+
+def test_bad_input_exits_2(tmp_path, capsys):
+    assert main(["run", str(tmp_path / "missing.yaml")]) == 2
+    assert "error" in capsys.readouterr().err
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text("{not json\n", encoding="utf-8")
+    assert main(["show", str(bad)]) == 2
