@@ -14,3 +14,8 @@ objects:
 goal:
   - (at red_cup green_coaster)
   - hand_empty
+# Pastor Fig. 13: the goal moves after the movement started -- the coaster slides 3 cm
+# while the cup is carried (oacplan.execution.simulation); perception follows it.
+simulation:
+  motions:
+    - {object: green_coaster, after: 2.5, move: [0.0, 0.03], duration: 1.5}
