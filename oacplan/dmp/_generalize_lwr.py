@@ -139,8 +139,9 @@ def blend(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray) -> np.ndarr
     # The same relative ridge as learning one demonstration (._learning).
     diagonal = lhs.ravel()[::n_basis + 1]               # a view: updated in place
     diagonal += REGULARIZATION * max(diagonal.sum() / n_basis, np.finfo(float).tiny)
-    # LAPACK reads only the upper triangle (the lower one is left uninitialized).
-    _, solution, info = dposv(lhs, rhs, overwrite_a=True, overwrite_b=True)
+    # LAPACK reads only one triangle (the other is left uninitialized): the C-order upper
+    # triangle is the lower one of the Fortran-order transpose, passed without a copy.
+    _, solution, info = dposv(lhs.T, rhs, lower=1, overwrite_a=True, overwrite_b=True)
     return solution if info == 0 else None
 
 
