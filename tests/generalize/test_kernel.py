@@ -81,3 +81,24 @@ def test_best_width_takes_the_middle_of_exact_ties():
     widths = np.array([1.0, 2.0, 3.0, 4.0, 5.0])
     assert best_width(widths, np.array([3.0, 2.0, 2.0, 2.0, 4.0])) == 3.0
     assert best_width(widths, np.array([3.0, 2.0, 2.5, 2.0 * (1 + 1e-6), 4.0])) == 2.0
+
+
+def test_blend_and_residual_from_packed_terms_match_the_raw_least_squares():
+    from oacplan.dmp._generalize_lwr import blend, pack, residual
+    rng = np.random.default_rng(6)
+    design = rng.standard_normal((3, 80, 12))
+    targets = rng.standard_normal((3, 80, 2))
+    gram = pack(np.einsum("sti,stj->sij", design, design))
+    moment = np.einsum("sti,std->sid", design, targets)
+    kernel = np.array([0.2, 1.0, 0.5])
+    stacked = np.concatenate(np.sqrt(kernel)[:, None, None] * design)
+    direct = np.linalg.lstsq(stacked, np.concatenate(np.sqrt(kernel)[:, None, None] * targets),
+                             rcond=None)[0]
+    weights = blend(kernel, gram, moment)
+    np.testing.assert_allclose(weights, direct, rtol=1e-8, atol=1e-10)
+    for k in range(3):
+        truth = np.sum((design[k] @ weights - targets[k]) ** 2)
+        assert residual(weights, gram[k], moment[k], (targets[k] ** 2).sum(axis=0)) == \
+            pytest.approx(truth, rel=1e-9)
+    # Negative equivalent-kernel weights can make the blend indefinite: reported as None.
+    assert blend(np.array([1.0, -2.0, 0.1]), gram, moment) is None
