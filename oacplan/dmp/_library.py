@@ -283,8 +283,9 @@ class ExampleLibrary:
         index, kernel = group.support.weights(q)
         if len(index) == 0:
             near, dist = group.support.nearest(q, 3)
-            names = ", ".join(f"#{group.members[i]} at {np.round(data['query'][group.members[i]], 4).tolist()}"
-                              f" (distance {d:.4g})" for i, d in zip(near, dist))
+            names = ", ".join(
+                f"#{k} at {np.round(data['query'][k], 4).tolist()} (distance {d:.4g})"
+                for k, d in zip(group.members[near], dist))
             raise ValueError(f"query: {np.round(q, 4).tolist()} is outside the kernel support "
                              f"(width {prepared['width']:.4g}) of every example"
                              f"{'' if label is None else f' of cluster {label!r}'}; "
