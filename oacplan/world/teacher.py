@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+import pybullet
 
 from oacplan.world.facts import filled, hand_empty, holding
 from oacplan.world.objects import ObjectSpec
@@ -35,8 +36,12 @@ HEADER = "t,x,y,z,qw,qx,qy,qz,gripper"
 JITTER = 0.005                  # m, via point variation
 TEMPO = (0.9, 1.1)              # segment duration scale
 # Where the teacher works: the bottle's home, the cup spots of the demonstrations, and
-# the approach directions that keep the forearm clear of the other objects.
-CUP_APPROACH = np.array([0.0, -1.0, 0.0])
+# the approach directions that keep the forearm clear of the other objects.  The cup is
+# approached 8.5 degrees downwards: approached level at half its height, the wrist
+# (links 5 and 6) rests on the table while sliding in -- measured: 0 mm of clearance, the
+# arm pinned and thrown about when the lift frees it (up to 143 mm off the script at
+# (0.58, 0.0)); tilted, 17.8 mm of clearance and 0.1-0.3 mm tracking.
+CUP_APPROACH = np.array([0.0, -1.0, -0.15]) / np.hypot(1.0, 0.15)
 BOTTLE_APPROACH = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
 
 
@@ -103,16 +108,21 @@ class Teacher:
     def _record(world, waypoints: list[Waypoint], name: str, query=()) -> Demo:
         p, q = world.arm.tcp_pose()
         script = Script(p, q, world.arm.opening(), waypoints)
-        samples = []
+        samples, touched = [], set()
 
         def sample(w, _):
             s = w.arm.state()
             samples.append((w.time, *s.position, *s.orientation, s.opening))
+            touched.update(c[3] for c in pybullet.getContactPoints(
+                bodyA=w.arm.body, bodyB=w.table, physicsClientId=w.client))
         sample(world, None)
         run(world, script, on_tick=sample)
+        # a teacher who bumps the table redoes the demonstration
+        _check(not touched, f"{name}: arm links {sorted(touched)} touched the table")
         data = np.array(samples)
         data[:, 0] -= data[0, 0]
         quats = data[:, 4:8]
+        quats /= np.linalg.norm(quats, axis=1)[:, None]   # PyBullet's are float32-exact
         for k in range(1, len(quats)):          # q and -q are one rotation: keep continuous
             if quats[k] @ quats[k - 1] < 0.0:
                 quats[k] = -quats[k]
@@ -212,13 +222,22 @@ def _check(ok: bool, message: str) -> None:
 # 0.1-0.3 mm without any variation.  Ude: "appropriate only if example trajectories
 # smoothly transition as a function of query points".
 GRASP_GRID = [(x, y) for x in (0.42, 0.50, 0.58) for y in (-0.08, 0.0, 0.08)]
+# The grid of target spots for the generalized place: the cup lifted at (0.50, 0.00) as
+# by grasp, set down at each spot (the query point).
+PLACE_GRID = [(x, y) for x in (0.42, 0.50, 0.58) for y in (0.08, 0.16, 0.24)]
+GRIDS = {"grasp_cup": GRASP_GRID, "place_cup": PLACE_GRID}
+# The single cup demonstrations and their query points: the grasp at the cup's home, the
+# place from there to (0.50, 0.15).
+SINGLE = {"grasp_cup": (0.50, 0.0), "place_cup": (0.50, 0.15)}
 
 
-def read_grid(directory) -> list[Demo]:
-    """The grasp_cup_K demonstrations of ``directory`` with their query points."""
-    demos = [read_csv(Path(directory) / f"grasp_cup_{i}.csv") for i in range(len(GRASP_GRID))]
+def read_grid(directory, name: str = "grasp_cup") -> list[Demo]:
+    """The ``NAME_K`` demonstrations of ``directory`` with their query points
+    (``name`` one of :data:`GRIDS`)."""
+    grid = GRIDS[name]
+    demos = [read_csv(Path(directory) / f"{name}_{i}.csv") for i in range(len(grid))]
     return [Demo(d.name, d.t, d.position, d.orientation, d.gripper, tuple(q))
-            for d, q in zip(demos, GRASP_GRID)]
+            for d, q in zip(demos, grid)]
 
 
 def record_library(directory, seed: int = 0) -> list[Demo]:
@@ -226,9 +245,10 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
     directory = Path(directory)
     directory.mkdir(parents=True, exist_ok=True)
     teacher = Teacher(seed)
-    demos = [teacher.grasp("cup", (0.50, 0.0), CUP_APPROACH, "grasp_cup"),
+    home = SINGLE["grasp_cup"]
+    demos = [teacher.grasp("cup", home, CUP_APPROACH, "grasp_cup"),
              teacher.grasp("bottle", (0.55, -0.30), BOTTLE_APPROACH, "grasp_bottle"),
-             teacher.place("cup", (0.50, 0.0), (0.50, 0.15), CUP_APPROACH, "place_cup"),
+             teacher.place("cup", home, SINGLE["place_cup"], CUP_APPROACH, "place_cup"),
              teacher.place("bottle", (0.55, -0.30), (0.45, -0.25), BOTTLE_APPROACH,
                            "place_bottle"),
              teacher.release("release"),
@@ -237,6 +257,8 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
     steady = Teacher(seed + 1, tempo=(1.0, 1.0))
     demos += [steady.grasp("cup", xy, CUP_APPROACH, f"grasp_cup_{i}")
               for i, xy in enumerate(GRASP_GRID)]
+    demos += [steady.place("cup", home, xy, CUP_APPROACH, f"place_cup_{i}")
+              for i, xy in enumerate(PLACE_GRID)]
     for demo in demos:
         write_csv(directory / f"{demo.name}.csv", demo)
     return demos

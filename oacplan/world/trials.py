@@ -1,11 +1,17 @@
 """Physical trials of learned movements: follow a rollout with the controller, judge it.
 
-The two ways a primitive generalizes a grasp to a new object position (issue 5):
+The two ways a primitive generalizes a grasp (or a place) to a new object position
+(or target spot) (issue 5):
 
 - Pastor (section II): one demonstration; the DMP's goal moves with the object
   (``goal = demonstrated goal + object displacement``), start = the robot's state.
 - Ude (section 3): the demonstrations at a grid of object positions with their query
   points; locally weighted regression at the perceived position gives the DMP.
+
+:func:`grasp_trial` and :func:`place_trial` run one generalized movement in a fresh
+world and judge it physically (held and lifted; standing upright at the spot, still
+held); :func:`grid_trials` runs them over a grid of poses for both kinds
+(``benchmarks/generalization_trials.py`` prints the success rates).
 
 The hand orientation is Pastor IV-B's in both: propagate the position DMP, average its
 velocity over the end of the reach -- the samples before the fingers start to close,
@@ -19,18 +25,26 @@ position controller presses with its force limit.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+from pathlib import Path
+
 import numpy as np
 
 from oacplan.dmp import CartesianDMP
 from oacplan.dmp._library import ExampleLibrary
-from oacplan.world.facts import holding
+from oacplan.world.arm import MAX_OPENING
+from oacplan.world.facts import ON_TABLE, holding, upright
 from oacplan.world.frames import multiply, to_matrix
-from oacplan.world.grasp import approach_direction, orientation_from_approach
+from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.objects import ObjectSpec
 from oacplan.world.perception import Perception
-from oacplan.world.teacher import Demo
+from oacplan.world.scene import World
+from oacplan.world.scripted import grasp
+from oacplan.world.teacher import CUP_APPROACH, SINGLE, Demo, read_csv, read_grid
 
 PRELOAD = 0.015       # m narrower than a closing target, so the fingers press
 CLOSING = 0.002       # m below the initial opening at which the fingers count as closing
+PLACE_RADIUS = 0.02   # m: a placed object's bottom centre this near the target (as taught)
 
 
 def grip_command(opening: float, open_width: float) -> float:
@@ -45,9 +59,12 @@ def reach_end(gripper: np.ndarray) -> int:
 
 
 def follow(world, position, velocity, quaternion, angular_velocity, gripper,
-           hold: float = 1.0) -> None:
-    """Track sampled desired TCP states (one per physics step), then hold the last."""
-    open_width = float(gripper[0])
+           hold: float = 1.0, open_width: float = MAX_OPENING) -> None:
+    """Track sampled desired TCP states (one per physics step), then hold the last.
+
+    ``open_width`` is the open hand's opening: targets narrower are squeezed
+    (:func:`grip_command`), also when the movement starts closed (a place).
+    """
     for k in range(len(position)):
         world.controller.tick(position[k], quaternion[k], grip_command(gripper[k], open_width),
                               velocity[k], angular_velocity[k])
@@ -92,19 +109,116 @@ def ude_library(demos: list[Demo]) -> ExampleLibrary:
     return library
 
 
-def ude_grasp(library: ExampleLibrary, orientation_demo: Demo, query, dt: float):
-    """Desired samples of the LWR grasp at ``query``; orientation from ``orientation_demo``."""
+def _ude_samples(library: ExampleLibrary, orientation_demo: Demo, query, dt: float,
+                 start_position=None, start_quaternion=None):
+    """LWR position + gripper at ``query``; the orientation DMP of ``orientation_demo``
+    run with the generalized tau (the examples share their orientation path)."""
     dmp = library.generalize(query)
-    r = dmp.rollout(dt=dt)
-    position, velocity, gripper = r.y[:, :3], r.yd[:, :3], r.y[:, 3]
+    start = None if start_position is None else np.concatenate([start_position, dmp.start[3:]])
+    r = dmp.rollout(dt=dt, start=start)
     cartesian = CartesianDMP.learn(orientation_demo.t, orientation_demo.position,
                                    orientation_demo.orientation)
-    o = cartesian.rollout(dt=dt, tau=dmp.tau, duration=r.t[-1])
-    n = min(len(o.t), len(position))
-    q, omega = _with_approach(o.quaternion, o.angular_velocity, velocity[:n], gripper[:n])
-    return position[:n], velocity[:n], q[:n], omega[:n], gripper[:n]
+    o = cartesian.rollout(dt=dt, tau=dmp.tau, duration=r.t[-1], start_quaternion=start_quaternion)
+    n = min(len(o.t), len(r.t))
+    return r.y[:n, :3], r.yd[:n, :3], o.quaternion[:n], o.angular_velocity[:n], r.y[:n, 3]
+
+
+def ude_grasp(library: ExampleLibrary, orientation_demo: Demo, query, dt: float):
+    """Desired samples of the LWR grasp at ``query``; orientation from ``orientation_demo``."""
+    position, velocity, q, omega, gripper = _ude_samples(library, orientation_demo, query, dt)
+    q, omega = _with_approach(q, omega, velocity, gripper)
+    return position, velocity, q, omega, gripper
+
+
+def pastor_place(demo: Demo, shift, start, dt: float):
+    """Desired samples of the single-demonstration place from the hand's ``start``
+    (position, quaternion) to the demonstrated goal shifted by ``shift``; the
+    demonstrated final orientation (``orientation: demo``)."""
+    dmp = CartesianDMP.learn(demo.t, demo.position, demo.orientation, demo.gripper[:, None])
+    goal = demo.position[-1] + np.array([shift[0], shift[1], 0.0])
+    r = dmp.rollout(dt=dt, start_position=start[0], start_quaternion=start[1],
+                    goal_position=goal)
+    return r.position, r.velocity, r.quaternion, r.angular_velocity, r.gripper[:, 0]
+
+
+def ude_place(library: ExampleLibrary, orientation_demo: Demo, query, start, dt: float):
+    """Desired samples of the LWR place at target ``query`` from the hand's ``start``."""
+    return _ude_samples(library, orientation_demo, query, dt, *start)
 
 
 def grasp_succeeded(world, name: str, lifted: float = 0.10) -> bool:
     """``name`` is held and lifted at least ``lifted`` m off the table."""
     return holding(world, name) and Perception(world).true_pose(name).position[2] >= lifted
+
+
+def place_succeeded(world, name: str, xy, radius: float = PLACE_RADIUS) -> bool:
+    """``name`` is held, stands upright on the table, its bottom within ``radius`` of ``xy``."""
+    position = Perception(world).true_pose(name).position
+    return bool(holding(world, name) and upright(world, name) and position[2] <= ON_TABLE
+                and np.linalg.norm(position[:2] - np.asarray(xy)) <= radius)
+
+
+# -- trials over a grid of poses ---------------------------------------------------------
+
+@dataclass(frozen=True)
+class Outcome:
+    """One trial: succeeded or not, and the miss (mm): for a grasp the hand's distance
+    from the grasp point when the fingers start to close, for a place the placed
+    object's distance from the target spot."""
+
+    kind: str
+    xy: tuple[float, float]
+    success: bool
+    error_mm: float
+
+
+class Generalizers:
+    """The shipped cup demonstrations, read once: the single ones (Pastor) and the grids
+    with their LWR libraries (Ude)."""
+
+    def __init__(self, directory):
+        directory = Path(directory)
+        self.single = {name: read_csv(directory / f"{name}.csv") for name in SINGLE}
+        self.libraries = {name: ude_library(read_grid(directory, name)) for name in SINGLE}
+
+    def samples(self, primitive: str, kind: str, xy, dt: float, start=None):
+        demo, (x0, y0) = self.single[primitive], SINGLE[primitive]
+        shift = (xy[0] - x0, xy[1] - y0)
+        if primitive == "grasp_cup":
+            return (pastor_grasp(demo, shift, dt) if kind == "pastor"
+                    else ude_grasp(self.libraries[primitive], demo, xy, dt))
+        return (pastor_place(demo, shift, start, dt) if kind == "pastor"
+                else ude_place(self.libraries[primitive], demo, xy, start, dt))
+
+
+def grasp_trial(generalizers: Generalizers, kind: str, xy) -> Outcome:
+    """Grasp a cup standing at ``xy`` with the ``kind`` ("pastor" or "ude") movement."""
+    with World([ObjectSpec("cup", "cup", tuple(xy))]) as world:
+        target = grasp_point(world.bodies["cup"], Perception(world).true_pose("cup").position)
+        samples = generalizers.samples("grasp_cup", kind, xy, world.dt)
+        end = reach_end(samples[4])
+        follow(world, *(s[:end] for s in samples), hold=0.0)
+        miss = np.linalg.norm(world.arm.tcp_pose()[0] - target)
+        follow(world, *(s[end:] for s in samples))
+        return Outcome(kind, tuple(xy), bool(grasp_succeeded(world, "cup")), miss * 1e3)
+
+
+def place_trial(generalizers: Generalizers, kind: str, xy) -> Outcome:
+    """Lift a cup from where the place demonstrations start, set it down at ``xy``."""
+    with World([ObjectSpec("cup", "cup", SINGLE["grasp_cup"])]) as world:
+        grasp(world, "cup", CUP_APPROACH)
+        start = world.arm.tcp_pose()
+        follow(world, *generalizers.samples("place_cup", kind, xy, world.dt, start))
+        position = Perception(world).true_pose("cup").position
+        miss = np.linalg.norm(position[:2] - np.asarray(xy))
+        return Outcome(kind, tuple(xy), place_succeeded(world, "cup", xy), miss * 1e3)
+
+
+TRIALS = {"grasp_cup": grasp_trial, "place_cup": place_trial}
+
+
+def grid_trials(generalizers: Generalizers, primitive: str, grid,
+                kinds=("pastor", "ude")) -> dict[str, list[Outcome]]:
+    """Every kind's trial of ``primitive`` ("grasp_cup" or "place_cup") at every pose."""
+    trial = TRIALS[primitive]
+    return {kind: [trial(generalizers, kind, xy) for xy in grid] for kind in kinds}

@@ -46,3 +46,20 @@ def test_a_dmp_learned_from_the_demonstration_reproduces_it(release):
     n = min(len(path.t), len(release.t))
     error = np.linalg.norm(path.position[:n] - release.position[:n], axis=1)
     assert error.max() < 2e-3
+
+
+def test_a_demonstration_that_bumps_the_table_is_refused():
+    # a level approach at half the cup's height rests the wrist on the table (measured)
+    with pytest.raises(RuntimeError, match=r"arm links \[5, 6\] touched the table"):
+        Teacher(seed=0).grasp("cup", (0.5, 0.0), [0.0, -1.0, 0.0], "level")
+
+
+def test_the_shipped_demonstrations_are_the_seeded_teachers(tmp_path):
+    # the first recording of each of record_library's teachers, byte for byte
+    from pathlib import Path
+    from oacplan.world.teacher import CUP_APPROACH, GRASP_GRID, SINGLE
+    shipped = Path(__file__).resolve().parents[2] / "library" / "demos"
+    for teacher, xy, name in ((Teacher(0), SINGLE["grasp_cup"], "grasp_cup"),
+                              (Teacher(1, tempo=(1.0, 1.0)), GRASP_GRID[0], "grasp_cup_0")):
+        write_csv(tmp_path / f"{name}.csv", teacher.grasp("cup", xy, CUP_APPROACH, name))
+        assert (tmp_path / f"{name}.csv").read_bytes() == (shipped / f"{name}.csv").read_bytes()

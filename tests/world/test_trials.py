@@ -7,7 +7,8 @@ import pytest
 
 from oacplan.world import ObjectSpec, World
 from oacplan.world.teacher import read_csv, read_grid
-from oacplan.world.trials import (follow, grasp_succeeded, pastor_grasp, reach_end,
+from oacplan.world.trials import (Generalizers, follow, grasp_succeeded, grid_trials,
+                                  pastor_grasp, reach_end,
                                   ude_grasp, ude_library)
 
 DEMOS = Path(__file__).resolve().parents[2] / "library" / "demos"
@@ -56,3 +57,21 @@ def test_generalized_grasp_lifts_the_cup_at_a_new_pose(single, library, kind):
                    else ude_grasp(library, single, xy, world.dt))
         follow(world, *samples)
         assert grasp_succeeded(world, "cup")
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("primitive, grid", [
+    ("grasp_cup", [(0.45, -0.05), (0.55, 0.06)]),
+    ("place_cup", [(0.45, 0.20), (0.56, 0.11)]),
+])
+def test_both_kinds_grasp_and_place_on_a_grid_of_new_poses(primitive, grid):
+    # physical truth: the cup is held and lifted / stands upright at the spot, still held
+    results = grid_trials(Generalizers(DEMOS), primitive, grid)
+    for kind, outcomes in results.items():
+        assert [o.xy for o in outcomes] == grid
+        assert all(o.success for o in outcomes), (kind, outcomes)
+        # a grasp closes within a finger's slack of the grasp point, a place within its radius
+        assert max(o.error_mm for o in outcomes) < (12.0 if primitive == "grasp_cup" else 20.0)
+    # LWR interpolates examples recorded around the pose: it misses by less than moving
+    # one demonstration's goal (which drags its interior along only partly)
+    assert max(o.error_mm for o in results["ude"]) < 2.0

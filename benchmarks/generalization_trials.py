@@ -1,0 +1,60 @@
+"""The two kinds of generalized movement side by side, in the simulator (issue 5).
+
+On the same grid of new poses, for the cup's grasp and place:
+
+- one demonstration with its goal moved by the object's (target's) displacement (Pastor,
+  section II: ``library/demos/grasp_cup.csv``, ``place_cup.csv``);
+- locally weighted regression over a 3 x 3 grid of demonstrations at the perceived
+  position (Ude, section 3: ``grasp_cup_0..8.csv``, ``place_cup_0..8.csv``).
+
+Success is physical: the grasped cup is held and lifted 10 cm; the placed cup stands
+upright on the table within 2 cm of the target, still held.  The miss is the hand's
+distance from the grasp point when the fingers start to close (grasp) and the placed
+cup's distance from the target (place), in mm.
+
+Usage::
+
+    python benchmarks/generalization_trials.py [--n 4]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+from oacplan.world.trials import Generalizers, grid_trials
+
+DEMOS = Path(__file__).resolve().parents[1] / "library" / "demos"
+# New poses strictly between the demonstrations' outer rows (the grids of
+# oacplan.world.teacher: grasp x 0.42-0.58, y -0.08-0.08; place x 0.42-0.58, y 0.08-0.24)
+GRIDS = {"grasp_cup": ((0.43, 0.57), (-0.07, 0.07)),
+         "place_cup": ((0.43, 0.57), (0.09, 0.23))}
+LABELS = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over 3x3 demos (Ude)"}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=4, help="poses per axis (default 4)")
+    args = parser.parse_args()
+    generalizers = Generalizers(DEMOS)
+    for primitive, (xs, ys) in GRIDS.items():
+        grid = [(x, y) for x in np.linspace(*xs, args.n) for y in np.linspace(*ys, args.n)]
+        start = time.perf_counter()
+        results = grid_trials(generalizers, primitive, grid)
+        wall = time.perf_counter() - start
+        print(f"{primitive}: {args.n} x {args.n} grid x {xs}, y {ys}  ({wall:.0f} s)")
+        print(f"   {'kind':<32} {'success':>9} {'miss mm mean / max':>20}   failed at")
+        for kind, outcomes in results.items():
+            wins = sum(o.success for o in outcomes)
+            miss = np.array([o.error_mm for o in outcomes])
+            failed = " ".join(f"({o.xy[0]:.3f}, {o.xy[1]:.3f})" for o in outcomes
+                              if not o.success) or "-"
+            print(f"   {LABELS[kind]:<32} {wins:>4}/{len(outcomes):<4} "
+                  f"{miss.mean():10.1f} / {miss.max():5.1f}   {failed}")
+
+
+if __name__ == "__main__":
+    main()
