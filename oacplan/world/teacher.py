@@ -216,11 +216,13 @@ def _check(ok: bool, message: str) -> None:
 
 
 # The grid of cup positions for the generalized grasp (Ude section 3: examples with
-# their query points).  Its teacher keeps a steady tempo (via points still jittered):
-# blending examples whose timing differs misaligns them in phase -- measured: 10-27 mm
-# off the grasp point between the examples with +-10 % tempo, 4-9 mm with a steady one,
-# 0.1-0.3 mm without any variation.  Ude: "appropriate only if example trajectories
-# smoothly transition as a function of query points".
+# their query points).  LWR blends the examples sample by sample in phase, so their
+# timing matters ("appropriate only if example trajectories smoothly transition as a
+# function of query points"); with the natural +-10 % tempo of every segment the
+# generalized grasp still closes 0.2-0.3 mm from the grasp point and the place sets the
+# cup down 0.4-1.1 mm from its spot (measured on a 4 x 4 grid between the examples, as
+# with a steady tempo).  The 10-27 mm measured here before came from the level approach
+# that rested the wrist on the table, not from the tempo.
 GRASP_GRID = [(x, y) for x in (0.42, 0.50, 0.58) for y in (-0.08, 0.0, 0.08)]
 # The grid of target spots for the generalized place: the cup lifted at (0.50, 0.00) as
 # by grasp, set down at each spot (the query point).
@@ -254,10 +256,10 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
              teacher.release("release"),
              teacher.pour("pour"),
              teacher.retreat("retreat")]
-    steady = Teacher(seed + 1, tempo=(1.0, 1.0))
-    demos += [steady.grasp("cup", xy, CUP_APPROACH, f"grasp_cup_{i}")
+    grids = Teacher(seed + 1)      # its own stream: the single demonstrations stay put
+    demos += [grids.grasp("cup", xy, CUP_APPROACH, f"grasp_cup_{i}")
               for i, xy in enumerate(GRASP_GRID)]
-    demos += [steady.place("cup", home, xy, CUP_APPROACH, f"place_cup_{i}")
+    demos += [grids.place("cup", home, xy, CUP_APPROACH, f"place_cup_{i}")
               for i, xy in enumerate(PLACE_GRID)]
     for demo in demos:
         write_csv(directory / f"{demo.name}.csv", demo)

@@ -60,6 +60,6 @@ def test_the_shipped_demonstrations_are_the_seeded_teachers(tmp_path):
     from oacplan.world.teacher import CUP_APPROACH, GRASP_GRID, SINGLE
     shipped = Path(__file__).resolve().parents[2] / "library" / "demos"
     for teacher, xy, name in ((Teacher(0), SINGLE["grasp_cup"], "grasp_cup"),
-                              (Teacher(1, tempo=(1.0, 1.0)), GRASP_GRID[0], "grasp_cup_0")):
+                              (Teacher(1), GRASP_GRID[0], "grasp_cup_0")):
         write_csv(tmp_path / f"{name}.csv", teacher.grasp("cup", xy, CUP_APPROACH, name))
         assert (tmp_path / f"{name}.csv").read_bytes() == (shipped / f"{name}.csv").read_bytes()
