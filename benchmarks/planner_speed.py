@@ -1,12 +1,13 @@
 """Planner speed: oacplan against pyperplan and Fast Downward, in one run.
 
 Tasks: the generated water-serving domain (``benchmarks/water_serving.py``: 4N+3-step
-optimal plans, about 4N^2 ground operators) with N = 2, 4, 8, 16, 32 cups, free and
-with occupied serving spots; the IPC gripper and blocks tasks of
+optimal plans, about 4N^2 ground operators; its plain STRIPS form, which pyperplan
+reads) with N = 2, 4, 8, 16, 32 cups, free and with occupied serving spots; the IPC gripper and blocks tasks of
 ``../shared/benchmarks/ipc``; and the shipped OAC water-serving task scaled to N cups
 (``benchmarks/shipped_water_serving.py``, through ``oacplan.oac``).
 
-Every run is a separate process with a time limit.  ``time`` is measured inside that
+Every run is a separate process with a time limit (best of three for runs under a
+second, the machine being shared).  ``time`` is measured inside that
 process, from reading the files to the validated plan (pyperplan: parse, ground,
 search); ``wall`` is the whole process including interpreter start-up and imports,
 which is the only figure Fast Downward (driver + Python translator + C++ search) has.
@@ -14,7 +15,7 @@ Ratios: pyperplan time / oacplan time, Fast Downward wall / oacplan wall, both a
 oacplan's default planner on the same task.  Once a planner hits the limit at some
 size of a task family, it is not run on the larger sizes.
 
-    python benchmarks/planner_speed.py [--limit 30] [--sizes 2,4,8,16,32]
+    python benchmarks/planner_speed.py [--limit 40] [--sizes 2,4,8,16,32]
 """
 
 from __future__ import annotations
@@ -62,6 +63,19 @@ def child(planner: str, domain: str, problem: str) -> None:
 
 
 def run(planner: str, domain: str, problem: str, limit: float) -> dict:
+    """Best of up to three runs (the machine is shared: the minimum is the least
+    disturbed figure); runs of more than a second are not repeated."""
+    best = once(planner, domain, problem, limit)
+    for _ in range(2):
+        if best["status"] != "solved" or best["wall"] > 1.0:
+            break
+        again = once(planner, domain, problem, limit)
+        if again["status"] == "solved" and again["wall"] < best["wall"]:
+            best = again
+    return best
+
+
+def once(planner: str, domain: str, problem: str, limit: float) -> dict:
     if planner.startswith("fd"):
         length, expanded, wall, status = planning_peers.fast_downward(domain, problem,
                                                                      planner, limit)
@@ -84,12 +98,13 @@ def run(planner: str, domain: str, problem: str, limit: float) -> dict:
 
 def families(sizes: list[int], work: Path):
     """(family, label, domain file, problem file, optimal length or None)."""
+    # The plain STRIPS form of the generated domain, which every planner reads.
     domain = work / "water_domain.pddl"
-    domain.write_text(water_serving.DOMAIN)
+    domain.write_text(water_serving.STRIPS_DOMAIN)
     for layout in ("free", "occupied"):
         for n in sizes:
             problem = work / f"water_{layout}_{n}.pddl"
-            problem.write_text(water_serving.problem(n, layout))
+            problem.write_text(water_serving.problem(n, layout, strips=True))
             yield (f"water-{layout}", f"water {layout} N={n}", str(domain), str(problem),
                    water_serving.optimal_length(n, layout))
     for name, tasks in IPC_TASKS.items():
@@ -121,7 +136,7 @@ def fmt(value, spec: str) -> str:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--limit", type=float, default=30.0, help="seconds per run")
+    parser.add_argument("--limit", type=float, default=40.0, help="seconds per run")
     parser.add_argument("--sizes", default="2,4,8,16,32", help="cup counts N")
     parser.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
     args = parser.parse_args()

@@ -14,6 +14,10 @@ so the optimal plan has 4N + 3 steps, and there are about 4 N^2 ground operators
 
 Layout ``occupied``: the first ``ceil(N/2)`` spots hold used cups that must first be
 cleared to the ``tray`` (2 more steps each: 4N + 3 + 2 ceil(N/2)).
+
+``DOMAIN`` states "not filled" and "from != to" as a negative pre-condition and an
+inequality; ``STRIPS_DOMAIN`` is the same task in plain STRIPS, which pyperplan reads:
+an ``(empty ?c)`` fact that pouring deletes, and static ``(distinct ?a ?b)`` facts.
 """
 
 from __future__ import annotations
@@ -60,8 +64,17 @@ DOMAIN = """(define (domain water-serving)
 """
 
 
-def problem(n: int, layout: str = "free") -> str:
-    """The problem text for ``n`` cups; ``layout`` is ``"free"`` or ``"occupied"``."""
+STRIPS_DOMAIN = (DOMAIN.replace(":negative-preconditions :equality", "")
+                 .replace("(served ?c - cup))", "(served ?c - cup)\n               "
+                          "(empty ?c - cup) (distinct ?a ?b - location))")
+                 .replace("(not (= ?from ?to))", "(distinct ?from ?to)")
+                 .replace("(not (filled ?c)))\n    :effect (filled ?c))",
+                          "(empty ?c))\n    :effect (and (filled ?c) (not (empty ?c))))"))
+
+
+def problem(n: int, layout: str = "free", strips: bool = False) -> str:
+    """The problem text for ``n`` cups; ``layout`` is ``"free"`` or ``"occupied"``;
+    ``strips`` for :data:`STRIPS_DOMAIN`."""
     if n < 1:
         raise ValueError(f"n: expected at least 1 cup, got {n}")
     if layout not in ("free", "occupied"):
@@ -73,6 +86,10 @@ def problem(n: int, layout: str = "free") -> str:
     init += [f"(at {c} shelf)" for c in cups]
     init += [f"(at {u} {s})" for u, s in zip(used, spots)]
     init += [f"(clear {s})" for s in spots[len(used):]]
+    if strips:
+        places = ["home", "shelf", "tray", *spots]
+        init += [f"(empty {c})" for c in cups + used]
+        init += [f"(distinct {a} {b})" for a in places for b in places if a != b]
     goal = [f"(filled {c})" for c in cups] + [f"(served {c})" for c in cups]
     goal += [f"(at {u} tray)" for u in used] + ["(at bottle home)"]
     return (f"(define (problem water-{layout}-{n})\n  (:domain water-serving)\n"

@@ -17,7 +17,7 @@ Planners (``PLANNERS``):
     A* with an admissible heuristic: optimal plans.  With ``symmetry=True`` (default)
     over orbit representatives of interchangeable objects (:mod:`.symmetry`).
 ``bfs``
-    Breadth-first: fewest steps; the heuristic-free reference.
+    Breadth-first: fewest steps (optimal for unit costs); the heuristic-free reference.
 """
 
 from __future__ import annotations
@@ -133,7 +133,10 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
     sym = None
     if symmetry and planner in _ASTAR:
         classes = interchangeable_objects(domain, problem)
-        sym = Symmetry(task, classes) if classes else None
+        try:
+            sym = Symmetry(task, classes) if classes else None
+        except ValueError:  # facts not closed under the renamings: search unreduced
+            classes, sym = [], None
     limits = Limits(max_expansions, max_time, start)
     result = search(task, planner, limits, sym)
     if result.status != SOLVED:
@@ -148,6 +151,7 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
                           tuple(str(task.facts[f]) for f in op.delete
                                 if not is_complement(task.facts[f]))))
     cost = validate_plan(domain, problem, [(s.action, s.args) for s in steps])
-    return Plan(steps, cost, planner, planner in _ASTAR or planner == "bfs",
+    unit = all(op.cost == 1 for op in task.operators)
+    return Plan(steps, cost, planner, planner in _ASTAR or (planner == "bfs" and unit),
                 result.expanded, result.generated, result.evaluated,
                 time.perf_counter() - start, classes)

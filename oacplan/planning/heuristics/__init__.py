@@ -2,8 +2,10 @@
 
 Each is built once per task and then called with a state bitset; it returns the
 estimated cost to the goal, ``math.inf`` when the goal is unreachable even in the delete
-relaxation.  All ignore negative pre-conditions and negative goals, which only lowers
-the estimate (and so keeps hmax and LM-cut admissible).
+relaxation.  Grounding turns negative pre-conditions and goals into positive conditions
+on complement facts, so the heuristics see them; the ``neg`` conditions an operator of a
+hand-built task may carry are ignored, which only lowers the estimate (and so keeps
+hmax and LM-cut admissible).
 """
 
 from oacplan.planning.heuristics.blind import BlindHeuristic

@@ -16,11 +16,15 @@ goal facts).  Repeat, with operator costs ``c`` starting at their real costs:
 
 The landmarks found are cost-disjoint under the cost partitioning, so the sum of the
 ``m`` is a lower bound on the optimal relaxed (hence real) plan cost.  Ties in ``pcf``
-go to the pre-condition popped last by the Dijkstra search (deterministic).
+go to the pre-condition settled last by the Dijkstra search (deterministic).  After a
+cut, hmax is not recomputed from scratch: the costs only fell, so the decreases are
+propagated from the cut operators (as in Fast Downward's and pyperplan's
+implementations).
 """
 
 from __future__ import annotations
 
+import heapq
 import math
 
 from oacplan.planning.task import Task, members
@@ -61,14 +65,12 @@ class LmCutHeuristic:
         for f in sources:
             fact_val[f] = 0
         buckets: list[list[int]] = [list(sources)]
-        add, users, goal_fact = self.add, self.users, self.goal_fact
+        add, users = self.add, self.users
         level = 0
         while level < len(buckets):
             for f in buckets[level]:
                 if fact_val[f] != level:
                     continue
-                if f == goal_fact:
-                    return fact_val, op_val, pcf, by_pcf
                 for o in users[f]:
                     unsat[o] -= 1
                     if not unsat[o]:
@@ -88,30 +90,31 @@ class LmCutHeuristic:
     def __call__(self, state: int) -> float:
         sources = members(state) + [self.init_fact]
         cost = self.cost[:]
+        fact_val, op_val, pcf, by_pcf = self._hmax(sources, cost)
+        goal = self.goal_fact
+        if fact_val[goal] == INF:
+            return INF
+        add, pre, users, achievers = self.add, self.pre, self.users, self.achievers
         total = 0
-        while True:
-            fact_val, op_val, pcf, by_pcf = self._hmax(sources, cost)
-            if fact_val[self.goal_fact] == INF:
-                return INF
-            if fact_val[self.goal_fact] == 0:
-                return total
+        while fact_val[goal]:
             # Goal zone: backwards from G over zero-cost justification edges.
-            zone = {self.goal_fact}
-            stack = [self.goal_fact]
+            zone = {goal}
+            stack = [goal]
             while stack:
-                f = stack.pop()
-                for o in self.achievers[f]:
-                    if cost[o] == 0 and op_val[o] < INF and pcf[o] not in zone:
-                        zone.add(pcf[o])
-                        stack.append(pcf[o])
+                for o in achievers[stack.pop()]:
+                    p = pcf[o]
+                    if p >= 0 and cost[o] == 0 and p not in zone:
+                        zone.add(p)
+                        stack.append(p)
             # Forwards from the state without entering the zone; collect the cut.
             reached = set(sources)
             stack = list(sources)
             cut = set()
-            add = self.add
             while stack:
                 f = stack.pop()
                 for o in by_pcf[f]:
+                    if pcf[o] != f:
+                        continue  # a stale entry: o's pcf changed since
                     for e in add[o]:
                         if e in zone:
                             cut.add(o)
@@ -120,5 +123,33 @@ class LmCutHeuristic:
                             stack.append(e)
             m = min(cost[o] for o in cut)
             total += m
+            # Incremental hmax: costs only fell, so values only fall; propagate the
+            # decreases from the cut in cost order, re-choosing the pcf of an operator
+            # whose maximal pre-condition fell.
+            heap = []
             for o in cut:
                 cost[o] -= m
+                v = op_val[o] = op_val[o] - m
+                for g in add[o]:
+                    if v < fact_val[g]:
+                        fact_val[g] = v
+                        heapq.heappush(heap, (v, g))
+            while heap:
+                v, g = heapq.heappop(heap)
+                if v != fact_val[g]:
+                    continue
+                for o in users[g]:
+                    if pcf[o] != g:
+                        continue
+                    best = max(pre[o], key=fact_val.__getitem__)
+                    if best != g:
+                        pcf[o] = best
+                        by_pcf[best].append(o)
+                    w = fact_val[best] + cost[o]
+                    if w < op_val[o]:
+                        op_val[o] = w
+                        for h in add[o]:
+                            if w < fact_val[h]:
+                                fact_val[h] = w
+                                heapq.heappush(heap, (w, h))
+        return total
