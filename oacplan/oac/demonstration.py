@@ -29,9 +29,9 @@ MIN_SAMPLES = 3           # the DMP learner's minimum
 @dataclass(frozen=True)
 class Demonstration:
     """One recorded movement: ``t`` (T,), ``position`` (T, 3), ``orientation`` (T, 4),
-    ``gripper`` (T,)."""
+    ``gripper`` (T,); ``file`` is None for one rolled out from a DMP."""
 
-    file: Path
+    file: Path | None
     t: np.ndarray
     position: np.ndarray
     orientation: np.ndarray

@@ -30,6 +30,7 @@ unchanged library changes no byte.
 from __future__ import annotations
 
 import os
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -141,7 +142,7 @@ def learn_library(library: str | Path, n_basis: int | None = None) -> list[Learn
             if movement.dmp is not None and movement.dmp.is_file():
                 try:
                     basis = CartesianDMP.load(movement.dmp).linear.n_basis
-                except (ValueError, OSError, KeyError):
+                except (ValueError, OSError, KeyError, zipfile.BadZipFile):
                     pass              # an unreadable old DMP is simply replaced
         learned.append(learn_movement(movement.demo, loaded.file, name, variant, basis))
     return learned

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import filecmp
 from pathlib import Path
 
 import numpy as np
@@ -32,13 +31,7 @@ def test_the_shipped_library_is_its_demonstrations_refitted(workspace):
     learned = learn_library(library)
     assert {item.dmp.name for item in learned} == \
         {p.name for p in (LIBRARY / "dmps").glob("*.npz")}
-    compare = filecmp.dircmp(LIBRARY, library)
-    for folder in ("primitives", "dmps", "demos"):
-        match, mismatch, errors = filecmp.cmpfiles(LIBRARY / folder, library / folder,
-                                                   [p.name for p in (LIBRARY / folder).iterdir()],
-                                                   shallow=False)
-        assert not mismatch and not errors, (folder, mismatch, errors)
-    assert not compare.right_only and not compare.left_only
+    assert snapshot(library) == snapshot(LIBRARY)
     before = snapshot(library)
     learn_library(library)
     assert snapshot(library) == before
@@ -112,7 +105,8 @@ def test_bad_csv_cell_is_reported_at_its_line_and_column(workspace):
 
 @pytest.mark.parametrize("text, message", [
     ("t,x,y\n", r":1:1: expected the header t,x,y,z,qw,qx,qy,qz,gripper"),
-    ("t,x,y,z,qw,qx,qy,qz,gripper\n0,0,0,0,1,0,0,0,0\n", r":3: expected at least 3 samples, got 1"),
+    ("t,x,y,z,qw,qx,qy,qz,gripper\n0,0,0,0,1,0,0,0,0\n",
+     r":3: expected at least 3 samples, got 1"),
     ("t,x,y,z,qw,qx,qy,qz,gripper\n0,0,0,0,1,0,0,0,0\n0.1,0,0,0,1,0,0,0\n",
      r":3:1: expected 9 comma-separated numbers"),
     ("t,x,y,z,qw,qx,qy,qz,gripper\n0,0,0,0,1,0,0,0,0\n0.2,0,0,0,1,0,0,0,0\n"
