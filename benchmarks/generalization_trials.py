@@ -14,7 +14,7 @@ cup's distance from the target (place), in mm.
 
 Usage::
 
-    python benchmarks/generalization_trials.py [--n 4]
+    python benchmarks/generalization_trials.py [--n 4] [--wide]
 """
 
 from __future__ import annotations
@@ -32,15 +32,20 @@ DEMOS = Path(__file__).resolve().parents[1] / "library" / "demos"
 # oacplan.world.teacher: grasp x 0.42-0.58, y -0.08-0.08; place x 0.42-0.58, y 0.08-0.24)
 GRIDS = {"grasp_cup": ((0.43, 0.57), (-0.07, 0.07)),
          "place_cup": ((0.43, 0.57), (0.09, 0.23))}
+# --wide: 4 cm beyond the demonstrations on every side (extrapolation)
+WIDE = {"grasp_cup": ((0.38, 0.62), (-0.12, 0.12)),
+        "place_cup": ((0.38, 0.62), (0.04, 0.28))}
 LABELS = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over 3x3 demos (Ude)"}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=4, help="poses per axis (default 4)")
+    parser.add_argument("--wide", action="store_true",
+                        help="extend the grid 4 cm beyond the demonstrations (extrapolation)")
     args = parser.parse_args()
     generalizers = Generalizers(DEMOS)
-    for primitive, (xs, ys) in GRIDS.items():
+    for primitive, (xs, ys) in (WIDE if args.wide else GRIDS).items():
         grid = [(x, y) for x in np.linspace(*xs, args.n) for y in np.linspace(*ys, args.n)]
         start = time.perf_counter()
         results = grid_trials(generalizers, primitive, grid)

@@ -16,7 +16,7 @@ Measures, on this machine, headless:
    by side: one demonstration with its goal moved (Pastor) and locally weighted
    regression over the 3 x 3 grid of demonstrations (Ude): success rate in the
    simulator (cup held and lifted) and distance of the hand from the grasp point when
-   the fingers start to close.
+   the fingers start to close (grasp and place: ``benchmarks/generalization_trials.py``).
 
 Usage::
 
@@ -40,9 +40,8 @@ from oacplan.world.grasp import orientation_from_approach
 from oacplan.world.particles import count_inside
 from oacplan.world.perception import Perception
 from oacplan.world.scripted import Script, Waypoint, grasp, pour_waypoints, run
-from oacplan.world.teacher import read_csv, read_grid
-from oacplan.world.trials import (follow, grasp_succeeded, pastor_grasp, reach_end,
-                                  ude_grasp, ude_library)
+from oacplan.world.teacher import read_csv
+from oacplan.world.trials import Generalizers, grid_trials
 
 DT = 1.0 / 240.0
 
@@ -195,23 +194,14 @@ def slip(kind: str, spot: str, particles: int) -> float:
 
 
 def grasp_grid() -> dict[str, tuple[int, int, float, float]]:
-    """Per kind: successes, trials, mean and max closing-point error (mm)."""
+    """Per kind: successes, trials, mean and max miss of the grasp point (mm)."""
     demos = Path(__file__).resolve().parents[1] / "library" / "demos"
-    single = read_csv(demos / "grasp_cup.csv")
-    library = ude_library(read_grid(demos))
     grid = [(x, y) for x in np.linspace(0.43, 0.57, 4) for y in np.linspace(-0.07, 0.07, 4)]
     results = {}
-    for kind in ("pastor", "ude"):
-        wins, errors = 0, []
-        for xy in grid:
-            with World([ObjectSpec("cup", "cup", xy)]) as world:
-                samples = (pastor_grasp(single, (xy[0] - 0.5, xy[1]), world.dt)
-                           if kind == "pastor" else ude_grasp(library, single, xy, world.dt))
-                close = samples[0][reach_end(samples[4]) - 1]
-                errors.append(np.linalg.norm(close - [xy[0], xy[1], 0.045]) * 1e3)
-                follow(world, *samples)
-                wins += grasp_succeeded(world, "cup")
-        results[kind] = (wins, len(grid), float(np.mean(errors)), float(np.max(errors)))
+    for kind, outcomes in grid_trials(Generalizers(demos), "grasp_cup", grid).items():
+        miss = [o.error_mm for o in outcomes]
+        results[kind] = (sum(o.success for o in outcomes), len(outcomes), float(np.mean(miss)),
+                         float(np.max(miss)))
     return results
 
 
@@ -258,7 +248,7 @@ def main() -> None:
         print(f"   {kind:<8} {slip(kind, spot, particles):6.2f} mm")
 
     print("\n5. grasp generalized to a 4 x 4 grid of new cup positions")
-    print(f"   {'kind':<34} {'success':>8} {'closing point mm mean / max':>28}")
+    print(f"   {'kind':<34} {'success':>8} {'hand to grasp point mm mean / max':>34}")
     labels = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over 3x3 demos (Ude)"}
     for kind, (wins, n, mean, worst) in grasp_grid().items():
         print(f"   {labels[kind]:<34} {wins:>3}/{n:<4} {mean:15.1f} / {worst:5.1f}")
