@@ -122,7 +122,7 @@ class Teacher:
         data = np.array(samples)
         data[:, 0] -= data[0, 0]
         quats = data[:, 4:8]
-        quats /= np.linalg.norm(quats, axis=1)[:, None]   # PyBullet's are float32-exact
+        quats /= np.linalg.norm(quats, axis=1)[:, None]   # unit to float32 only in PyBullet
         for k in range(1, len(quats)):          # q and -q are one rotation: keep continuous
             if quats[k] @ quats[k - 1] < 0.0:
                 quats[k] = -quats[k]
@@ -221,8 +221,8 @@ def _check(ok: bool, message: str) -> None:
 # function of query points"); with the natural +-10 % tempo of every segment the
 # generalized grasp still closes 0.2-0.3 mm from the grasp point and the place sets the
 # cup down 0.4-1.1 mm from its spot (measured on a 4 x 4 grid between the examples, as
-# with a steady tempo).  The 10-27 mm measured here before came from the level approach
-# that rested the wrist on the table, not from the tempo.
+# with a steady tempo).  The 10-27 mm measured with the level approach, which rested the
+# wrist on the table, are gone with it.
 GRASP_GRID = [(x, y) for x in (0.42, 0.50, 0.58) for y in (-0.08, 0.0, 0.08)]
 # The grid of target spots for the generalized place: the cup lifted at (0.50, 0.00) as
 # by grasp, set down at each spot (the query point).
