@@ -9,7 +9,8 @@ reads) with N = 2, 4, 8, 16, 32 cups, free and with occupied serving spots; the 
 Every run is a separate process with a time limit (best of three for runs under a
 second, the machine being shared).  ``time`` is measured inside that
 process, from reading the files to the validated plan (pyperplan: parse, ground,
-search); ``wall`` is the whole process including interpreter start-up and imports,
+search); ``wall`` is the whole process including interpreter start-up and imports (which
+``time`` leaves out),
 which is the only figure Fast Downward (driver + Python translator + C++ search) has.
 Ratios: pyperplan time / oacplan time, Fast Downward wall / oacplan wall, both against
 oacplan's default planner on the same task.  Once a planner hits the limit at some
@@ -42,23 +43,26 @@ PLANNERS = OURS + PYPERPLAN + list(planning_peers.FD_SEARCHES)
 
 
 def child(planner: str, domain: str, problem: str) -> None:
-    """Run one planner in this process and print its result as JSON."""
-    start = time.perf_counter()
+    """Run one planner in this process and print its result as JSON.  The planner's
+    modules are imported before the clock starts (pyperplan's likewise, inside
+    :func:`planning_peers.pyperplan`)."""
     if planner.startswith("oacplan"):
+        from oacplan.planning.pddl import read
         from oacplan.planning.planner import plan
         if domain.endswith(".yaml"):
             from oacplan.oac import load_task
+        start = time.perf_counter()
+        if domain.endswith(".yaml"):
             task = load_task(domain)
             d, p = task.domain, task.problem
         else:
-            from oacplan.planning.pddl import read
             d, p = read(domain, problem)
         result = plan(d, p, planner.split()[1])
-        out = {"length": len(result.steps), "expanded": result.expanded}
+        out = {"length": len(result.steps), "expanded": result.expanded,
+               "time": time.perf_counter() - start}
     else:
-        length, expanded, _ = planning_peers.pyperplan(domain, problem, planner)
-        out = {"length": length, "expanded": expanded}
-    out["time"] = time.perf_counter() - start
+        length, expanded, seconds = planning_peers.pyperplan(domain, problem, planner)
+        out = {"length": length, "expanded": expanded, "time": seconds}
     print(json.dumps(out))
 
 

@@ -1,9 +1,12 @@
 """The ground STRIPS task the search runs on: facts are integers, states are bitsets.
 
-A state is a Python ``int`` whose bit ``i`` is set when fact ``i`` holds.  Python ints
-are arbitrary-precision, immutable and hashable, and the set operations of STRIPS are
-single machine-word loops in C (``&``, ``|``, ``~``), which makes them several times
-faster than ``frozenset`` states here (see ``benchmarks/planner_speed.py``).
+A state is a Python ``int`` whose bit ``i`` is set when fact ``i`` holds: immutable,
+hashable, and the set operations of STRIPS are loops over machine words in C (``&``,
+``|``, ``~``).  Measured against ``frozenset`` states (``benchmarks/
+state_representation.py``) the successor generation is about as fast either way (the
+trigger index below is what pays, 6-8x); ints win on memory, which bounds how many
+states A* can keep: a state of the 1323-fact water-serving task (N = 32) takes about
+200 bytes as an int against about 2 KB as a frozenset of its 40-odd facts.
 
 Semantics of one operator ``o`` in state ``s`` (that of
 :class:`oacplan.planning.schema.ActionSchema`, delete first, then add)::
