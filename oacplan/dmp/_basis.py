@@ -65,15 +65,29 @@ def forcing(x: np.ndarray, weights: np.ndarray, centres: np.ndarray,
     rollout); rows whose Gaussians all underflow are redone with the shifted exponents
     of :func:`basis_matrix`.
     """
+    return extended_forcing(x, with_ones(weights), centres, widths)
+
+
+def with_ones(weights: np.ndarray) -> np.ndarray:
+    """Weights (N, D) with a column of ones appended (N, D + 1), the operand of
+    :func:`extended_forcing`; a DMP keeps it, so a control tick does not rebuild it."""
+    return np.hstack((weights, np.ones((weights.shape[0], 1))))
+
+
+def extended_forcing(x: np.ndarray, extended: np.ndarray, centres: np.ndarray,
+                     widths: np.ndarray) -> np.ndarray:
+    """:func:`forcing` with the weights given as :func:`with_ones` of them."""
     x = np.asarray(x, dtype=float).reshape(-1)
     exponent = _exponents(x, centres, widths)
-    extended = np.hstack((weights, np.ones((weights.shape[0], 1))))
-    sums = np.exp(exponent) @ extended
-    small = ~(sums[:, -1] > 1e-200)
-    if np.any(small):
-        shifted = exponent[small] - exponent[small].max(axis=1, keepdims=True)
+    sums = np.exp(exponent, out=exponent) @ extended
+    norm = sums[:, -1]
+    if norm.size and not norm.min() > 1e-200:      # true for NaN too, as it should be
+        small = ~(norm > 1e-200)
+        shifted = _exponents(x[small], centres, widths)
+        shifted -= shifted.max(axis=1, keepdims=True)
         sums[small] = np.exp(shifted) @ extended
-    return sums[:, :-1] * (x / sums[:, -1])[:, None]
+        norm = sums[:, -1]
+    return sums[:, :-1] * (x / norm)[:, None]
 
 
 def _exponents(x: np.ndarray, centres: np.ndarray, widths: np.ndarray) -> np.ndarray:

@@ -10,10 +10,11 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from . import _orientation, _quaternion as quat
-from ._basis import basis_matrix, forcing
+from ._basis import basis_matrix, extended_forcing, forcing, with_ones
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
 from ._coupling import CouplingTerm, coupling_acceleration
-from ._dmp import DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times, tick_phases
+from ._dmp import (DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times, tick_coupling,
+                   tick_phases)
 from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, check_goal_scaling,
                            drive, forcing_targets)
 from ._integrators import DEFAULT_INTEGRATOR, INTEGRATORS
@@ -240,45 +241,60 @@ class CartesianDMP:
         """
         h = positive(dt, "dt")
         choice(integrator, INTEGRATORS, "integrator")
-        lin, tau = state.linear, state.linear.tau
-        target = lin.goal_target.copy()
-        if goal_position is not None:
-            target[:3] = as_vector(goal_position, 3, "goal_position")
-        if goal_gripper is not None:
-            target[3:] = as_vector(goal_gripper, self.n_gripper, "goal_gripper")
-        actual = None
+        dmp, lin, tau = self.linear, state.linear, state.linear.tau
+        target = lin.goal_target
+        if goal_position is not None or goal_gripper is not None:
+            target = target.copy()
+            if goal_position is not None:
+                target[:3] = as_vector(goal_position, 3, "goal_position")
+            if goal_gripper is not None:
+                target[3:] = as_vector(goal_gripper, self.n_gripper, "goal_gripper")
+        error = 0.0
         if actual_position is not None:
-            actual = lin.y.copy()
-            actual[:3] = as_vector(actual_position, 3, "actual_position")
-        error = 0.0 if actual is None else float(np.linalg.norm(actual - lin.y))
-        x = tick_phases(lin.phase, h, phase_rate(tau, self.linear.alpha_x, error,
-                                                 phase_stop_gain))
+            e = as_vector(actual_position, 3, "actual_position") - lin.y[:3]
+            error = math.sqrt(float(e @ e))
+        x = tick_phases(lin.phase, h, phase_rate(tau, dmp.alpha_x, error, phase_stop_gain))
         # One forcing evaluation for both parts: they share the phase and the basis.
-        n = self.linear.n_dims
-        f = forcing(x[:, 0], np.hstack((self.linear.weights, self.orientation_weights)),
-                    self.linear.centres, self.linear.widths)
-        new_linear = self.linear._advance(lin, h, target, coupling_acceleration(
+        n = dmp.n_dims
+        f = extended_forcing(x[:, 0], self._weights_with_ones(), dmp.centres, dmp.widths)
+        new_linear = dmp._advance(lin, h, target, tick_coupling(
             self._linear_coupling(coupling), n, tau), integrator, x, f[:, :n])
-        # Orientation, in the chart of the goal in use.
-        g = state.goal_quaternion
-        b = self._orientation_drive(x, -self._chart(state.start_quaternion, g), tau, f[:, n:])
-        r = self._chart(state.quaternion, g)
-        key = (h, tuple(g.tolist()))
+        # Orientation, in the chart of the goal in use, in float arithmetic (a tick's
+        # quaternions are single 4-vectors).
+        g = tuple(state.goal_quaternion.tolist())
+        e0 = [-c for c in _chart_tuple(tuple(state.start_quaternion.tolist()), g)]
+        tau2 = tau ** 2
+        b = [[drive(dmp.formulation, fi, ei, xi, dmp.stiffness) / tau2
+              for fi, ei in zip(row, e0)] for row, xi in zip(f[:, n:].tolist(), x[:, 0].tolist())]
+        r = _chart_tuple(tuple(state.quaternion.tolist()), g)
+        key = (h, g)
         history = state.history if state.history_key == key else ()
-        s, history = _orientation.tick(
-            integrator, tuple(r.tolist() + state.angular_velocity.tolist()), h,
-            -self.linear.stiffness / tau ** 2, -self.linear.damping / tau,
-            *b.tolist(), history)
-        r_new, omega = np.array(s[:3]), np.array(s[3:])
+        k, d = dmp.stiffness / tau ** 2, dmp.damping / tau
+        s, history = _orientation.tick(integrator, r + tuple(state.angular_velocity.tolist()),
+                                       h, -k, -d, *b, history)
+        r_new, omega = s[:3], s[3:]
         q_target = (state.goal_quaternion_target if goal_quaternion is None
-                    else _aligned(as_quaternion(goal_quaternion, "goal_quaternion"), g))
-        blend = 1.0 - math.exp(-self.linear.alpha_g * h / tau)
-        new_goal = quat.multiply(quat.exp_rotation(blend * self._chart(q_target, g)), g)
-        q = quat.multiply(quat.exp_rotation(r_new), g)
-        q = q if float(q @ state.quaternion) >= 0.0 else -q
-        return CartesianState(new_linear, q, omega,
-                              self._angular_acceleration(r_new, omega, b[2], tau),
-                              state.start_quaternion, new_goal, q_target, history, key)
+                    else _aligned(as_quaternion(goal_quaternion, "goal_quaternion"),
+                                  state.goal_quaternion))
+        blend = 1.0 - math.exp(-dmp.alpha_g * h / tau)
+        new_goal = quat.multiply_tuple(quat.exp_rotation_tuple(
+            tuple(blend * c for c in _chart_tuple(tuple(q_target.tolist()), g))), g)
+        q = quat.multiply_tuple(quat.exp_rotation_tuple(r_new), g)
+        if sum(a * c for a, c in zip(q, state.quaternion.tolist())) < 0.0:
+            q = tuple(-c for c in q)
+        acceleration = [bi - k * ri - d * wi for bi, ri, wi in zip(b[2], r_new, omega)]
+        return CartesianState(new_linear, np.array(q), np.array(omega), np.array(acceleration),
+                              state.start_quaternion, np.array(new_goal), q_target, history,
+                              key)
+
+    def _weights_with_ones(self) -> np.ndarray:
+        """Both parts' weights (N, D + 3) with a column of ones (see
+        :meth:`DMP._weights_with_ones`), for one forcing evaluation per tick."""
+        lin, rot = self.linear.weights, self.orientation_weights
+        cache = self.__dict__.get("_with_ones")
+        if cache is None or cache[0] is not lin or cache[1] is not rot:
+            cache = self._with_ones = (lin, rot, with_ones(np.hstack((lin, rot))))
+        return cache[2]
 
     def _linear_coupling(self, coupling):
         if coupling is None:
@@ -326,8 +342,7 @@ class CartesianDMP:
                                [s.angular_acceleration for s in states])
         lin = self.linear
         x = half_step_phase(t.shape[0] - 1, h, tau, lin.alpha_x)
-        f = forcing(x[:, 0], np.hstack((lin.weights, self.orientation_weights)),
-                    lin.centres, lin.widths)
+        f = extended_forcing(x[:, 0], self._weights_with_ones(), lin.centres, lin.widths)
         joint = lin._linear_rollout(state.linear, t, h, integrator, f[:, :lin.n_dims])
         g = state.goal_quaternion
         r0 = self._chart(state.quaternion, g)
@@ -367,6 +382,12 @@ class CartesianDMP:
         orientation = [p.pop(k) for k in ("orientation_weights", "start_quaternion",
                                           "goal_quaternion")]
         return cls(DMP.from_parameters(p), *orientation)
+
+
+def _chart_tuple(q: tuple[float, ...], goal: tuple[float, ...]) -> tuple[float, ...]:
+    """:meth:`CartesianDMP._chart` of one quaternion, in float arithmetic."""
+    w, x, y, z = goal
+    return quat.log_rotation_tuple(quat.multiply_tuple(q, (w, -x, -y, -z)), shortest=False)
 
 
 def _aligned(q: np.ndarray, reference: np.ndarray) -> np.ndarray:

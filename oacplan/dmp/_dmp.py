@@ -2,22 +2,23 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._basis import basis_centres, basis_widths, forcing
+from ._basis import basis_centres, basis_widths, extended_forcing, with_ones
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
 from ._coupling import CouplingTerm, coupling_acceleration
 from ._demonstration import demonstration_terms
 from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, FORMULATIONS,
                            critical_damping, drive)
-from ._integrators import DEFAULT_INTEGRATOR, END, INTEGRATORS, advance
+from ._integrators import ABM_HISTORY, DEFAULT_INTEGRATOR, END, INTEGRATORS, START, advance
 from ._io import load, save
 from ._learning import solve_weights
-from ._open_loop import linear_rollout, spring_derivative
+from ._open_loop import Coupling, _affine_map, linear_rollout, spring_derivative
 from ._state import DMPState
 from ._trajectory import Trajectory
 from ._validation import as_vector, choice, positive
@@ -39,7 +40,59 @@ def half_step_phase(n_steps: int, h: float, tau: float, alpha_x: float) -> np.nd
 
 def tick_phases(phase_now: float, h: float, rate: float) -> np.ndarray:
     """Phase (3, 1) at the start, middle and end of a tick, decaying at ``rate``."""
-    return phase_now * np.exp(-rate * np.array([0.0, 0.5 * h, h]))[:, None]
+    return np.array(((phase_now,), (phase_now * math.exp(-rate * (0.5 * h)),),
+                     (phase_now * math.exp(-rate * h),)))
+
+
+@functools.lru_cache(maxsize=64)
+def tick_matrix(integrator: str, k: float, d: float, h: float, bootstrap: bool) -> np.ndarray:
+    r"""One tick of the uncoupled transformation system as one matrix (read-only).
+
+    Without coupling (or with a constant one, which is part of the drive) the system
+    of :mod:`._open_loop` is linear, so a step of any of the integrators is
+
+    .. math::
+
+        \begin{pmatrix} s_{n+1} \\ F_n \end{pmatrix} = G
+        \begin{pmatrix} s_n \\ F_{n-1} \\ F_{n-2} \\ F_{n-3} \\
+        b_\mathrm{start} \\ b_\mathrm{middle} \\ b_\mathrm{end} \end{pmatrix}
+
+    with every block (rows of) D columns; :math:`F_n` (the derivative at the tick's
+    start, the Adams-Bashforth-Moulton history) and the past derivatives appear only for
+    ``"abm"``, the past ones only once the history is full (not ``bootstrap``, when the
+    step is RK4).  G is read off the integrators' own step functions by
+    :func:`._open_loop._affine_map`, the matrices of the open-loop recurrence, so a
+    closed-loop tick and a rollout compute the same map; a tick is then one product of
+    a (2 or 4, 5 or 11) matrix instead of some thirty NumPy calls on (2, D) arrays.
+    """
+    unit_drive = tuple(np.eye(3)[:, node:node + 1] for node in range(3))   # (3, 1) each
+    if integrator == "abm" and not bootstrap:
+        m, u = _affine_map("abm", k, d, h, unit_drive)      # rows s_{n+1}, F_n, F_{n-1}, ...
+        g = np.hstack((m, u[..., 0].T))[:4]
+    else:
+        m, u = _affine_map("euler" if integrator == "euler" else "rk4", k, d, h, unit_drive)
+        g = np.hstack((m, u[..., 0].T))
+        if integrator == "abm":
+            zeros = np.zeros((3, 2, 1))
+            f_now = np.hstack((spring_derivative(k, d, (0.0, 0.0, 0.0))(START, np.eye(2)),
+                               spring_derivative(k, d, unit_drive)(START, zeros)[..., 0].T))
+            g = np.vstack((g, f_now))
+    g.flags.writeable = False
+    return g
+
+
+def tick_coupling(coupling: Sequence[CouplingTerm] | ArrayLike | None, n_dims: int,
+                  tau: float) -> np.ndarray | Coupling | None:
+    """The acceleration of ``coupling`` over a tick: None without coupling, an array (D,)
+    for a term measured outside (constant over the tick), or the function of the state
+    of :func:`._coupling.coupling_acceleration` for coupling terms."""
+    if coupling is None:
+        return None
+    if isinstance(coupling, CouplingTerm) or (
+            isinstance(coupling, Sequence)
+            and all(isinstance(c, CouplingTerm) for c in coupling)):
+        return coupling_acceleration(coupling, n_dims, tau)
+    return as_vector(coupling, n_dims, "coupling") / tau ** 2
 
 
 class DMP:
@@ -138,7 +191,15 @@ class DMP:
 
     def forcing(self, x: ArrayLike) -> np.ndarray:
         """Forcing term f(x) (T, D) at phases ``x`` (T,) (Ude eq. 5)."""
-        return forcing(x, self.weights, self.centres, self.widths)
+        return extended_forcing(x, self._weights_with_ones(), self.centres, self.widths)
+
+    def _weights_with_ones(self) -> np.ndarray:
+        """:func:`._basis.with_ones` of the weights, kept while ``weights`` is the same
+        array (a generalized copy gets its weights by assignment, see :mod:`._library`)."""
+        cache = self.__dict__.get("_with_ones")
+        if cache is None or cache[0] is not self.weights:
+            cache = self._with_ones = (self.weights, with_ones(self.weights))
+        return cache[1]
 
     def _drive(self, x: np.ndarray, goal: np.ndarray, start: np.ndarray, tau: float,
                f: np.ndarray | None = None) -> np.ndarray:
@@ -188,26 +249,52 @@ class DMP:
         h = positive(dt, "dt")
         choice(integrator, INTEGRATORS, "integrator")
         target = state.goal_target if goal is None else as_vector(goal, self.n_dims, "goal")
-        error = (0.0 if actual is None else
-                 float(np.linalg.norm(as_vector(actual, self.n_dims, "actual") - state.y)))
+        error = 0.0
+        if actual is not None:
+            e = as_vector(actual, self.n_dims, "actual") - state.y
+            error = math.sqrt(float(e @ e))
         x = tick_phases(state.phase, h, phase_rate(state.tau, self.alpha_x, error,
                                                    phase_stop_gain))
-        return self._advance(state, h, target, coupling_acceleration(
-            coupling, self.n_dims, state.tau), integrator, x, self.forcing(x[:, 0]))
+        return self._advance(state, h, target, tick_coupling(coupling, self.n_dims, state.tau),
+                             integrator, x, self.forcing(x[:, 0]))
 
     def _advance(self, state: DMPState, h: float, target: np.ndarray, extra, integrator: str,
                  x: np.ndarray, f: np.ndarray) -> DMPState:
         """One tick from validated arguments, with the tick's phases ``x`` (3, 1) and
-        forcing values ``f`` (3, D) (shared with the orientation by a Cartesian DMP)."""
+        forcing values ``f`` (3, D) (shared with the orientation by a Cartesian DMP).
+
+        ``extra`` is :func:`tick_coupling`'s: None or a constant acceleration take the
+        linear tick of :func:`tick_matrix`, terms of the state the integrators'
+        derivative calls (the same formulas).
+        """
         tau = state.tau
         b = self._drive(x, state.goal, state.start, tau, f)
-        derivative = spring_derivative(-self.stiffness / tau ** 2, -self.damping / tau, b,
-                                       extra)
         history = state.history if state.history_dt == h else ()
-        s, history = advance(integrator, derivative, np.stack((state.y, state.yd)), h, history)
-        new_goal = target + (state.goal - target) * math.exp(-self.alpha_g * h / tau)
-        ydd = self._acceleration(x[END:], new_goal, state.start, tau, s[0], s[1], f[END:])
-        if extra is not None:
+        k, d = -self.stiffness / tau ** 2, -self.damping / tau
+        if extra is None or isinstance(extra, np.ndarray):
+            full = integrator == "abm" and len(history) >= ABM_HISTORY
+            g = tick_matrix(integrator, k, d, h, not full)
+            drive = b if extra is None else b + extra
+            inputs = ((state.y, state.yd),) + (history[:ABM_HISTORY] if full else ()) + (drive,)
+            out = g @ np.concatenate(inputs)
+            s = out[:2]
+            history = ((out[2:4],) + history)[:ABM_HISTORY] if integrator == "abm" else ()
+            constant = extra
+        else:
+            derivative = spring_derivative(k, d, b, extra)
+            s, history = advance(integrator, derivative, np.stack((state.y, state.yd)), h,
+                                 history)
+            constant = None
+        delta = state.goal - target
+        if delta.any():
+            new_goal = target + delta * math.exp(-self.alpha_g * h / tau)
+            spring = self._drive(x[END:], new_goal, state.start, tau, f[END:])[0]
+        else:                   # the goal rests: the drive at the end is b's last row
+            new_goal, spring = target, b[END]
+        ydd = spring - (self.stiffness / tau ** 2) * s[0] - (self.damping / tau) * s[1]
+        if constant is not None:
+            ydd = ydd + constant
+        elif extra is not None:
             ydd = ydd + extra(s[0], s[1])
         return DMPState(state.t + h, float(x[END, 0]), s[0], s[1], ydd, state.start,
                         new_goal, target, tau, history, h)

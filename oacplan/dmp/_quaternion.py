@@ -9,6 +9,8 @@ series near the zero angle, where the textbook formulas divide 0 by 0.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 #: Below this angle (rad) the maps use their Taylor series (error far below 1e-16).
@@ -105,3 +107,37 @@ def inverse_jacobian_coefficient(angle: np.ndarray) -> np.ndarray:
     safe = np.where(small, 1.0, angle)
     return np.where(small, 1.0 / 12.0 + angle ** 2 / 720.0,
                     1.0 / safe ** 2 - (1.0 + np.cos(safe)) / (2.0 * safe * np.sin(safe)))
+
+
+# Single quaternions and rotation vectors as float tuples: the same formulas in plain
+# float arithmetic for a control tick, where NumPy's per-call cost on 4-vectors is some
+# ten times the arithmetic (a test checks they agree with the vectorized ones).
+
+def multiply_tuple(a: tuple[float, ...], b: tuple[float, ...]) -> tuple[float, ...]:
+    """:func:`multiply` of two quaternions (w, x, y, z)."""
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw)
+
+
+def log_rotation_tuple(q: tuple[float, ...], shortest: bool = True) -> tuple[float, ...]:
+    """:func:`log_rotation` of one quaternion."""
+    w, x, y, z = q
+    if shortest and w < 0.0:
+        w, x, y, z = -w, -x, -y, -z
+    s = math.sqrt(x * x + y * y + z * z)
+    angle = 2.0 * math.atan2(s, w)
+    scale = 2.0 * (1.0 + angle ** 2 / 24.0) if angle < SMALL_ANGLE else angle / s
+    return (x * scale, y * scale, z * scale)
+
+
+def exp_rotation_tuple(r: tuple[float, ...]) -> tuple[float, ...]:
+    """:func:`exp_rotation` of one rotation vector."""
+    x, y, z = r
+    angle = math.sqrt(x * x + y * y + z * z)
+    scale = (0.5 - angle ** 2 / 48.0 if angle < SMALL_ANGLE
+             else math.sin(0.5 * angle) / angle)
+    return (math.cos(0.5 * angle), x * scale, y * scale, z * scale)

@@ -37,11 +37,17 @@ def as_samples(y: ArrayLike, n_samples: int, name: str, n_dims: int | None = Non
 
 
 def as_vector(v: ArrayLike, n_dims: int, name: str) -> np.ndarray:
-    """One finite vector of length ``n_dims`` (a copy)."""
-    v = np.array(v, dtype=float).reshape(-1) if np.ndim(v) <= 1 else np.asarray(v, dtype=float)
+    """One finite vector of length ``n_dims`` (a copy).
+
+    Called on every control tick for goals and measured positions, so it is kept to
+    the few NumPy calls the checks need.
+    """
+    v = np.array(v, dtype=float)
+    if v.ndim == 0:
+        v = v.reshape(1)
     if v.shape != (n_dims,):
-        raise ValueError(f"{name}: expected a vector of length {n_dims}, got shape {np.shape(v)}")
-    if not np.all(np.isfinite(v)):
+        raise ValueError(f"{name}: expected a vector of length {n_dims}, got shape {v.shape}")
+    if not np.isfinite(v).all():
         raise ValueError(f"{name}: expected finite values, got NaN or infinity")
     return v
 
