@@ -6,7 +6,11 @@ dt = 1 ms with RK4 (the peer: its default Cython RK4 for positions and its Cytho
 quaternion step, which is explicit Euler), in the same process.  Times are the best of
 repeated runs; errors are measured against the demonstration.  The last row times the
 orientation part of our Cartesian rollout alone (the scalar RK4 loop), the floor of the
-Cartesian figure.
+Cartesian figure.  The closed-loop rows time one control tick, ``step`` fed back its
+own state (the peer: its ``step(last_y, last_yd)`` with its default integrators), for
+the same DMPs over the same 999 ticks; the executor-like row adds what the executor
+passes every tick (a goal position and a measured position, i.e. phase stopping), which
+the peer's ``step`` has no arguments for (its figure there is its plain step).
 
     python benchmarks/dmp_speed.py
 """
@@ -34,6 +38,25 @@ def best_time(function, repeats: int) -> float:
         function()
         times.append(time.perf_counter() - start)
     return min(times)
+
+
+def closed_loop(dmp, steps: int, **kwargs):
+    """``steps`` ticks of ``dmp.step`` from its initial state."""
+    def run():
+        state = dmp.initial_state()
+        for _ in range(steps):
+            state = dmp.step(state, DT, **kwargs)
+    return run
+
+
+def peer_closed_loop(peer, steps: int):
+    """``steps`` ticks of movement_primitives' ``step``, fed back its own output."""
+    def run():
+        peer.reset()
+        y, yd = peer.start_y.copy(), peer.start_yd.copy()
+        for _ in range(steps):
+            y, yd = peer.step(y, yd)
+    return run
 
 
 def demonstrations():
@@ -74,8 +97,12 @@ def main() -> None:
     roll_peer = best_time(lambda: peer.open_loop(), 5)
     traj = ours.rollout(dt=DT)
     _, peer_y = peer.open_loop()
+    step_ours = best_time(closed_loop(ours, steps), 10)
+    step_peer = best_time(peer_closed_loop(peer, steps), 5)
     rows += [("joint 7-D learn (ms)", learn_ours * 1e3, learn_peer * 1e3),
              ("joint 7-D rollout (us/step)", roll_ours / steps * 1e6, roll_peer / steps * 1e6),
+             ("joint 7-D closed-loop step (us/step)", step_ours / steps * 1e6,
+              step_peer / steps * 1e6),
              ("joint 7-D end-point error (rad)", np.abs(traj.y[-1] - joint[-1]).max(),
               np.abs(peer_y[-1] - joint[-1]).max()),
              ("joint 7-D max reproduction error (rad)",
@@ -94,8 +121,16 @@ def main() -> None:
     ctraj = ours_c.rollout(dt=DT)
     _, peer_pose = peer_c.open_loop()
     peer_q = peer_pose[:, 3:] / np.linalg.norm(peer_pose[:, 3:], axis=1, keepdims=True)
+    step_ours = best_time(closed_loop(ours_c, steps), 10)
+    step_executor = best_time(closed_loop(ours_c, steps, goal_position=position[-1],
+                                          actual_position=position[0]), 10)
+    step_peer = best_time(peer_closed_loop(peer_c, steps), 5)
     rows += [("Cartesian learn (ms)", learn_ours * 1e3, learn_peer * 1e3),
              ("Cartesian rollout (us/step)", roll_ours / steps * 1e6, roll_peer / steps * 1e6),
+             ("Cartesian closed-loop step (us/step)", step_ours / steps * 1e6,
+              step_peer / steps * 1e6),
+             ("Cartesian step + goal + measured pos. (us/step)",
+              step_executor / steps * 1e6, step_peer / steps * 1e6),
              ("Cartesian end-point position error (m)",
               np.abs(ctraj.position[-1] - position[-1]).max(),
               np.abs(peer_pose[-1, :3] - position[-1]).max()),

@@ -25,6 +25,10 @@ from ._trajectory import CartesianTrajectory
 from ._validation import as_samples, as_times, as_vector, choice, positive
 
 
+#: The orientation's goal in its own chart.
+_ORIGIN = np.zeros(3)
+
+
 def as_quaternion(q: ArrayLike, name: str) -> np.ndarray:
     """One quaternion (4,), normalized; zero length or non-finite is a ValueError."""
     q = as_vector(q, 4, name)
@@ -257,15 +261,17 @@ class CartesianDMP:
         # One forcing evaluation for both parts: they share the phase and the basis.
         n = dmp.n_dims
         f = extended_forcing(x[:, 0], self._weights_with_ones(), dmp.centres, dmp.widths)
+        # And one drive: in the goal's chart the orientation's goal is 0 and its start
+        # r0, so (K g + s(x)) / tau^2 of both is that of the joint vectors below.
+        g = tuple(state.goal_quaternion.tolist())
+        r0 = _chart_tuple(tuple(state.start_quaternion.tolist()), g)
+        b = dmp._drive(x, np.concatenate((lin.goal, _ORIGIN)), np.concatenate((lin.start, r0)),
+                       tau, f)
         new_linear = dmp._advance(lin, h, target, tick_coupling(
-            self._linear_coupling(coupling), n, tau), integrator, x, f[:, :n])
+            self._linear_coupling(coupling), n, tau), integrator, x, f[:, :n], b[:, :n])
         # Orientation, in the chart of the goal in use, in float arithmetic (a tick's
         # quaternions are single 4-vectors).
-        g = tuple(state.goal_quaternion.tolist())
-        e0 = [-c for c in _chart_tuple(tuple(state.start_quaternion.tolist()), g)]
-        tau2 = tau ** 2
-        b = [[drive(dmp.formulation, fi, ei, xi, dmp.stiffness) / tau2
-              for fi, ei in zip(row, e0)] for row, xi in zip(f[:, n:].tolist(), x[:, 0].tolist())]
+        b = b[:, n:].tolist()
         r = _chart_tuple(tuple(state.quaternion.tolist()), g)
         key = (h, g)
         history = state.history if state.history_key == key else ()

@@ -259,16 +259,17 @@ class DMP:
                              integrator, x, self.forcing(x[:, 0]))
 
     def _advance(self, state: DMPState, h: float, target: np.ndarray, extra, integrator: str,
-                 x: np.ndarray, f: np.ndarray) -> DMPState:
+                 x: np.ndarray, f: np.ndarray, b: np.ndarray | None = None) -> DMPState:
         """One tick from validated arguments, with the tick's phases ``x`` (3, 1) and
-        forcing values ``f`` (3, D) (shared with the orientation by a Cartesian DMP).
+        forcing values ``f`` (3, D) (shared with the orientation by a Cartesian DMP, which
+        may pass the drive ``b`` (3, D) at the state's goal too).
 
         ``extra`` is :func:`tick_coupling`'s: None or a constant acceleration take the
         linear tick of :func:`tick_matrix`, terms of the state the integrators'
         derivative calls (the same formulas).
         """
         tau = state.tau
-        b = self._drive(x, state.goal, state.start, tau, f)
+        b = self._drive(x, state.goal, state.start, tau, f) if b is None else b
         history = state.history if state.history_dt == h else ()
         k, d = -self.stiffness / tau ** 2, -self.damping / tau
         if extra is None or isinstance(extra, np.ndarray):

@@ -130,7 +130,10 @@ def log_rotation_tuple(q: tuple[float, ...], shortest: bool = True) -> tuple[flo
         w, x, y, z = -w, -x, -y, -z
     s = math.sqrt(x * x + y * y + z * z)
     angle = 2.0 * math.atan2(s, w)
-    scale = 2.0 * (1.0 + angle ** 2 / 24.0) if angle < SMALL_ANGLE else angle / s
+    if angle < SMALL_ANGLE:
+        scale = 2.0 * (1.0 + angle ** 2 / 24.0)
+    else:       # s = 0 here is a full turn (-1, 0, 0, 0), no direction: NaN, as vectorized
+        scale = angle / s if s > 0.0 else math.inf
     return (x * scale, y * scale, z * scale)
 
 

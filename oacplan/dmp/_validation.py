@@ -3,6 +3,8 @@ names the argument and says what was expected."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike
 
@@ -55,7 +57,7 @@ def as_vector(v: ArrayLike, n_dims: int, name: str) -> np.ndarray:
 def positive(value: float, name: str) -> float:
     """A finite, strictly positive float."""
     value = float(value)
-    if not np.isfinite(value) or value <= 0.0:
+    if not math.isfinite(value) or value <= 0.0:
         raise ValueError(f"{name}: expected a finite positive number, got {value}")
     return value
 

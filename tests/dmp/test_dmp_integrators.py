@@ -1,13 +1,18 @@
-"""Integrator order against a known solution, and fast open loop == step by step."""
+"""Integrator order against a known solution, fast open loop == step by step, and the
+closed-loop tick's matrix path == the integrators' derivative calls."""
 
 from __future__ import annotations
+
+import copy
+import math
 
 import numpy as np
 import pytest
 from dmp_demos import curved_path, rotating_pose
 
-from oacplan.dmp import DMP, CartesianDMP
+from oacplan.dmp import DMP, CartesianDMP, CouplingTerm
 from oacplan.dmp import _orientation, _quaternion as quat
+from oacplan.dmp._cartesian import _chart_tuple
 from oacplan.dmp._integrators import advance
 from oacplan.dmp._linear import linear_recurrence
 
@@ -128,3 +133,140 @@ def test_linear_recurrence_matches_loop():
         x.append(m @ x[-1] + u[n])
     fast = linear_recurrence(m, u, x[0], slice(0, 2))
     np.testing.assert_allclose(fast, np.array(x)[:, :2], atol=1e-9)
+
+
+class Held(CouplingTerm):
+    """A coupling term that ignores the state.  Being a term, it takes :meth:`DMP.step`'s
+    path of derivative calls (the plain integrators), while the same value given as an
+    array, or no coupling at all, takes the tick matrix."""
+
+    def __init__(self, value):
+        self.value = np.asarray(value, dtype=float)
+
+    def __call__(self, y, v):
+        return self.value
+
+
+def tick_arguments(n: int, y: np.ndarray, dims: int) -> tuple[float, dict]:
+    """Per tick: a step size that changes every 37 ticks (the ABM history restarts),
+    a goal moved twice, a measured position off the plan (phase stopping) and a
+    coupling value that changes."""
+    dt = 0.002 if (n // 37) % 2 == 0 else 0.003
+    goal = None if n < 100 else np.linspace(0.8, 1.0, dims) + (0.05 if n >= 250 else 0.0)
+    actual = y + 0.02 * math.sin(n / 30.0)
+    coupling = np.linspace(-2.0, 1.0, dims) * math.cos(n / 40.0)
+    return dt, dict(goal=goal, actual=actual, coupling=coupling)
+
+
+@pytest.mark.parametrize("integrator", ["euler", "rk4", "abm"])
+@pytest.mark.parametrize("formulation", ["pastor", "ude", "schaal"])
+@pytest.mark.parametrize("coupled", [False, True])
+def test_tick_matrix_equals_derivative_calls(formulation, integrator, coupled):
+    demo = curved_path(T) + np.outer(T, [0.0, 0.1, 0.0])
+    dmp = DMP.learn(T, demo, formulation=formulation)
+    fast = plain = dmp.initial_state(start=[0.5, 0.0, 0.2], tau=1.3,
+                                     start_velocity=[0.3, -0.2, 0.1])
+    for n in range(400):
+        dt, kwargs = tick_arguments(n, fast.y, 3)
+        value = kwargs.pop("coupling")
+        value = value if coupled else np.zeros(3)
+        fast = dmp.step(fast, dt, integrator=integrator, coupling=value if coupled else None,
+                        **kwargs)
+        plain = dmp.step(plain, dt, integrator=integrator, coupling=[Held(value)], **kwargs)
+        for name in ("y", "yd", "ydd", "goal", "goal_target"):
+            np.testing.assert_allclose(getattr(fast, name), getattr(plain, name), rtol=0,
+                                       atol=1e-10, err_msg=f"{name} at tick {n}")
+        assert fast.phase == pytest.approx(plain.phase, abs=1e-12)
+        assert len(fast.history) == len(plain.history)
+    assert fast.phase > 2.0 * math.exp(-dmp.alpha_x * fast.t / fast.tau)   # phase stopping
+
+
+@pytest.mark.parametrize("integrator", ["euler", "rk4", "abm"])
+def test_cartesian_tick_equals_derivative_calls(integrator):
+    """Position and gripper through the tick matrix == through derivative calls, with
+    goal changes of all three parts, phase stopping and a measured coupling."""
+    position, q = rotating_pose(T)
+    dmp = CartesianDMP.learn(T, position, q, 0.08 - 0.06 * T[:, None] ** 2)
+    goal_q = quat.multiply(quat.exp_rotation(np.array([0.2, -0.4, 0.3])), q[-1])
+    fast = plain = dmp.initial_state(start_angular_velocity=[0.3, 0.1, -0.2])
+    for n in range(400):
+        dt, kwargs = tick_arguments(n, fast.position, 3)
+        goal = kwargs["goal"]
+        kwargs = dict(goal_position=goal, actual_position=kwargs["actual"],
+                      goal_gripper=None if goal is None else [0.02],
+                      goal_quaternion=None if goal is None else goal_q)
+        value = np.array([1.0, -2.0, 0.5]) * math.cos(n / 40.0)
+        fast = dmp.step(fast, dt, integrator=integrator, coupling=value, **kwargs)
+        plain = dmp.step(plain, dt, integrator=integrator, coupling=[Held(value)], **kwargs)
+        for name in ("y", "yd", "ydd", "goal"):
+            np.testing.assert_allclose(getattr(fast.linear, name), getattr(plain.linear, name),
+                                       rtol=0, atol=1e-10, err_msg=f"{name} at tick {n}")
+        np.testing.assert_allclose(fast.quaternion, plain.quaternion, rtol=0, atol=1e-10)
+    assert rotation_angle(fast.goal_quaternion, goal_q) < 0.3 * rotation_angle(q[-1], goal_q)
+
+
+def rotation_angle(a: np.ndarray, b: np.ndarray) -> float:
+    return 2.0 * math.acos(min(1.0, abs(float(a @ b))))
+
+
+def test_orientation_goal_filter_follows_the_geodesic_at_its_rate():
+    """The goal in use turns towards a new goal about one fixed axis, the remaining
+    angle decaying as exp(-alpha_g t / tau) (the goal filter on the sphere)."""
+    position, q = rotating_pose(T)
+    dmp = CartesianDMP.learn(T, position, q)
+    target = quat.multiply(quat.exp_rotation(np.array([0.6, -0.2, 0.4])), q[-1])
+    state = dmp.initial_state()
+    axis0 = quat.log_rotation(quat.multiply(target, quat.conjugate(q[-1])))
+    for _ in range(300):
+        state = dmp.step(state, 0.002, goal_quaternion=target)
+    remaining = quat.log_rotation(quat.multiply(target, quat.conjugate(state.goal_quaternion)))
+    expected = np.linalg.norm(axis0) * math.exp(-dmp.linear.alpha_g * 0.6 / dmp.tau)
+    assert np.linalg.norm(remaining) == pytest.approx(expected, rel=1e-9)
+    np.testing.assert_allclose(remaining / np.linalg.norm(remaining),
+                               axis0 / np.linalg.norm(axis0), atol=1e-9)
+
+
+def test_float_quaternion_maps_equal_the_vectorized_ones():
+    rng = np.random.default_rng(3)
+    rotations = np.vstack((rng.normal(size=(200, 3)), 1e-6 * rng.normal(size=(50, 3)),
+                           np.zeros((1, 3)), 3.1 * np.eye(3)))
+    quaternions = quat.exp_rotation(rotations) * rng.choice([-1.0, 1.0], size=(len(rotations), 1))
+    others = quat.exp_rotation(rng.normal(size=(len(rotations), 3)))
+    for r, a, b in zip(rotations, quaternions, others):
+        rt, at, bt = tuple(r.tolist()), tuple(a.tolist()), tuple(b.tolist())
+        np.testing.assert_allclose(quat.exp_rotation_tuple(rt), quat.exp_rotation(r),
+                                   rtol=0, atol=1e-15)
+        np.testing.assert_allclose(quat.multiply_tuple(at, bt),
+                                   quat.multiply(a, b), rtol=0, atol=1e-15)
+        for shortest in (True, False):
+            with np.errstate(divide="ignore", invalid="ignore"):    # NaN at a full turn
+                vectorized = quat.log_rotation(a, shortest)
+            np.testing.assert_allclose(quat.log_rotation_tuple(at, shortest),
+                                       vectorized, rtol=0, atol=1e-14)
+        np.testing.assert_allclose(_chart_tuple(at, bt),
+                                   CartesianDMP._chart(a, b), rtol=0, atol=1e-14)
+
+
+def test_weights_assigned_to_a_copy_are_the_ones_used():
+    """A generalized DMP is a copy with new weights (see ExampleLibrary): the forcing
+    term a tick uses must follow them."""
+    position, q = rotating_pose(T)
+    dmp = CartesianDMP.learn(T, position, q)
+    other = CartesianDMP.learn(T, position[::-1], q[::-1])
+    clone = copy.copy(dmp)
+    clone.linear = copy.copy(dmp.linear)
+    dmp.step(dmp.initial_state(), 0.002)                # fills the original's cache
+    clone.step(clone.initial_state(), 0.002)
+    clone.linear.weights, clone.orientation_weights = (other.linear.weights,
+                                                       other.orientation_weights)
+    for used, weights, rotation in ((clone, other.linear.weights, other.orientation_weights),
+                                    (dmp, dmp.linear.weights, dmp.orientation_weights)):
+        fresh = CartesianDMP(DMP(weights, dmp.linear.start, dmp.linear.goal, dmp.tau),
+                             rotation, dmp.start_quaternion, dmp.goal_quaternion)
+        a, b = used.initial_state(), fresh.initial_state()
+        for _ in range(50):
+            a, b = used.step(a, 0.002), fresh.step(b, 0.002)
+        np.testing.assert_array_equal(a.linear.y, b.linear.y)
+        np.testing.assert_array_equal(a.quaternion, b.quaternion)
+        np.testing.assert_array_equal(used.rollout(0.002).position,
+                                      fresh.rollout(0.002).position)
