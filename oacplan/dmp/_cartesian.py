@@ -283,11 +283,13 @@ class CartesianDMP:
                     else _aligned(as_quaternion(goal_quaternion, "goal_quaternion"),
                                   state.goal_quaternion))
         blend = 1.0 - math.exp(-dmp.alpha_g * h / tau)
+        c0, c1, c2 = _chart_tuple(tuple(q_target.tolist()), g)
         new_goal = quat.multiply_tuple(quat.exp_rotation_tuple(
-            tuple(blend * c for c in _chart_tuple(tuple(q_target.tolist()), g))), g)
+            (blend * c0, blend * c1, blend * c2)), g)
         q = quat.multiply_tuple(quat.exp_rotation_tuple(r_new), g)
-        if sum(a * c for a, c in zip(q, state.quaternion.tolist())) < 0.0:
-            q = tuple(-c for c in q)
+        p0, p1, p2, p3 = state.quaternion.tolist()
+        if q[0] * p0 + q[1] * p1 + q[2] * p2 + q[3] * p3 < 0.0:   # the sign of the last tick
+            q = (-q[0], -q[1], -q[2], -q[3])
         acceleration = [bi - k * ri - d * wi for bi, ri, wi in zip(b[2], r_new, omega)]
         return CartesianState(new_linear, np.array(q), np.array(omega), np.array(acceleration),
                               state.start_quaternion, np.array(new_goal), q_target, history,

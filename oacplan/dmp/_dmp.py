@@ -280,12 +280,10 @@ class DMP:
             out = g @ np.concatenate(inputs)
             s = out[:2]
             history = ((out[2:4],) + history)[:ABM_HISTORY] if integrator == "abm" else ()
-            constant = extra
         else:
             derivative = spring_derivative(k, d, b, extra)
             s, history = advance(integrator, derivative, np.stack((state.y, state.yd)), h,
                                  history)
-            constant = None
         delta = state.goal - target
         if delta.any():
             new_goal = target + delta * math.exp(-self.alpha_g * h / tau)
@@ -293,8 +291,8 @@ class DMP:
         else:                   # the goal rests: the drive at the end is b's last row
             new_goal, spring = target, b[END]
         ydd = spring - (self.stiffness / tau ** 2) * s[0] - (self.damping / tau) * s[1]
-        if constant is not None:
-            ydd = ydd + constant
+        if isinstance(extra, np.ndarray):
+            ydd = ydd + extra
         elif extra is not None:
             ydd = ydd + extra(s[0], s[1])
         return DMPState(state.t + h, float(x[END, 0]), s[0], s[1], ydd, state.start,
