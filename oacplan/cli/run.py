@@ -35,6 +35,8 @@ def register(subparsers) -> None:
                         help="jitter the objects' poses within their places (seeded)")
     parser.add_argument("--max-replans", type=int, default=3, metavar="N",
                         help="give up after N replans (default 3)")
+    parser.add_argument("--no-avoidance", action="store_true",
+                        help="no obstacle coupling (collisions are still checked)")
     parser.add_argument("--quiet", action="store_true", help="no progress line")
     parser.set_defaults(func=run)
 
@@ -57,7 +59,7 @@ def run(args) -> int:
 
     options = RunOptions(seed=args.seed, planner=args.planner, gui=args.gui, log=args.log,
                          video=args.video, perturb=args.perturb, randomize=args.randomize,
-                         max_replans=args.max_replans,
+                         max_replans=args.max_replans, avoid=not args.no_avoidance,
                          progress=None if args.quiet else progress)
     result = run_task(args.task, options)
     if not args.quiet:

@@ -19,17 +19,39 @@ from __future__ import annotations
 
 import numpy as np
 
-from oacplan.dmp import ObstacleAvoidance
+from oacplan.dmp import CouplingTerm, ObstacleAvoidance
 from oacplan.execution.arm_geometry import Clearance
 
 INFLUENCE = 0.15        # m: nearer obstacles couple into the movement
 GAMMA = 1000.0          # Pastor section II-C
-FALLOFF = 0.06          # m, distance falloff of the term (see ObstacleAvoidance)
+FALLOFF = 0.03          # m, distance falloff of the term (see ObstacleAvoidance)
+BETA = 1.0              # 1/rad, angular falloff: steering peaks 57 degrees off the heading,
+                        # so an obstacle beside the path (a wrist over a cup) is avoided too
+LIMIT = 10.0            # m/s^2, bound of the coupling's acceleration
 
 
-def coupling_terms(clearances: list[Clearance], tcp, gamma: float = GAMMA,
-                   falloff: float = FALLOFF) -> list[ObstacleAvoidance]:
-    """One eq. 10 term per obstacle within :data:`INFLUENCE` of the arm."""
+class BoundedAvoidance(CouplingTerm):
+    """The sum of eq. 10 terms, its acceleration bounded by ``limit`` (m/s^2).
+
+    The arm point's gap closes the loop through the measured arm: unbounded, a term
+    near contact asks for more acceleration than the arm can follow, and the DMP runs
+    away from it.  ``tau`` converts the bound to Pastor's units (``p / tau^2`` is the
+    acceleration, eq. 9).
+    """
+
+    def __init__(self, terms: list[ObstacleAvoidance], tau: float, limit: float):
+        self.terms, self.bound = terms, limit * tau ** 2
+
+    def __call__(self, y: np.ndarray, v: np.ndarray) -> np.ndarray:
+        p = sum(term(y, v) for term in self.terms)
+        norm = float(np.linalg.norm(p))
+        return p if norm <= self.bound else p * (self.bound / norm)
+
+
+def coupling_terms(clearances: list[Clearance], tcp, tau: float, gamma: float = GAMMA,
+                   falloff: float = FALLOFF, beta: float = BETA,
+                   limit: float = LIMIT) -> list[CouplingTerm]:
+    """Eq. 10 terms for the obstacles within :data:`INFLUENCE` of the arm (bounded)."""
     y = np.asarray(tcp, dtype=float)
     terms = []
     for c in clearances:
@@ -38,5 +60,5 @@ def coupling_terms(clearances: list[Clearance], tcp, gamma: float = GAMMA,
         gap = c.on_obstacle - c.on_arm
         if np.linalg.norm(gap) < 1e-6:       # touching: no direction to turn away from
             continue
-        terms.append(ObstacleAvoidance(y + gap, gamma=gamma, falloff=falloff))
-    return terms
+        terms.append(ObstacleAvoidance(y + gap, gamma=gamma, beta=beta, falloff=falloff))
+    return [BoundedAvoidance(terms, tau, limit)] if terms else []

@@ -35,6 +35,7 @@ from oacplan.world.trials import CLOSING, grip_command
 
 SWITCH = 0.9           # share of tau after which a flowing step hands over
 END_PHASE = 0.0101     # phase at which a movement has ended (x(tau) = 0.01)
+TIMEOUT = 3.0          # a step taking longer than this many tau (+ 1 s) has failed
 GRACE = 1.5            # s an effect may take to show
 CHECK_EVERY = 0.1      # s between re-checks of a pending effect
 SETTLE = 0.5           # s the arm holds still after the last step
@@ -106,10 +107,13 @@ class Executor:
     perturber : Perturber or None
     progress : callable (step, action, time) or None
     recorder : VideoRecorder or None
+    avoid : bool
+        Couple the obstacle avoidance into the movement (the collision check runs
+        either way).
     """
 
     def __init__(self, world, binder, perception, mirror, arm_geometry, monitor, log,
-                 motions, perturber=None, progress=None, recorder=None):
+                 motions, perturber=None, progress=None, recorder=None, avoid: bool = True):
         self.world = world
         self.binder = binder
         self.perception = perception
@@ -121,6 +125,7 @@ class Executor:
         self.perturber = perturber
         self.progress = progress
         self.recorder = recorder
+        self.avoid = avoid
         self.ticks = 0
 
     def _held(self, bound: BoundStep) -> tuple[str, ...]:
@@ -174,7 +179,7 @@ class Executor:
             bound = steps[k]
             cs = state.state
             goal = self.binder.goal_position(bound)
-            terms = coupling_terms(clearances, cs.position)
+            terms = coupling_terms(clearances, cs.position, bound.tau) if self.avoid else []
             measured = world.arm.state()
             state = sequencer.step(state, dt, goal_position=goal, coupling=terms or None,
                                    actual_position=measured.position)
@@ -222,6 +227,14 @@ class Executor:
                 return self._failed(outcome, bound.index,
                                     f"step {bound.index + 1} {bound.describe()}: the "
                                     f"{nearest.part} hit {nearest.obstacle}")
+            if world.time - record.start_time > TIMEOUT * bound.tau + 1.0:
+                record.end_time, record.outcome = world.time, "timeout"
+                self._end(bound, record)
+                self._hold()
+                return self._failed(outcome, bound.index,
+                                    f"step {bound.index + 1} {bound.describe()}: the arm "
+                                    f"did not follow the movement (phase stopped, tracking "
+                                    f"error {1e3 * record.errors[-1]:.0f} mm)")
             if self.progress is not None and self.ticks % 60 == 0:
                 self.progress(bound.index, bound.action, world.time)
             if pending and world.time >= next_check:

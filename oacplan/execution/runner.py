@@ -49,6 +49,7 @@ class RunOptions:
     perturb: bool = False
     randomize: bool = False
     max_replans: int = MAX_REPLANS
+    avoid: bool = True               # Pastor eq. 10 coupling on (the check runs anyway)
     progress: object = None          # callable(step, action, simulated time)
     faults: list = field(default_factory=list)   # explicit faults (see perturb.Fault)
 
@@ -138,7 +139,8 @@ class _Run:
                                        random=options.perturb, log=self.log)
         self.executor = Executor(self.world, self.binder, self.perception, self.mirror,
                                  self.arm, self.monitor, self.log, self.motions,
-                                 self.perturber, options.progress, self.recorder)
+                                 self.perturber, options.progress, self.recorder,
+                                 options.avoid)
 
     def close(self) -> None:
         if self.recorder is not None:

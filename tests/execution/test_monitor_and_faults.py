@@ -28,12 +28,12 @@ def test_moved_cup_is_detected_and_the_replan_recovers(move_task):
 
 
 def test_collision_is_logged_and_fails_the_step(tmp_path):
-    # A fixed ball just behind the cup on the side the hand comes from (+y).
+    # A fixed ball behind the cup on the side the hand comes from (+y), no avoidance.
     task = write_task(tmp_path, "blocked",
                       "  cup: {type: cup, at: spot_a}\n"
                       "  ball: {type: ball, position: [0.50, 0.075], size: [0.06], mass: 0.0}\n",
                       "  - (holding cup)\n")
-    result = run_task(task, RunOptions(seed=0, max_replans=0))
+    result = run_task(task, RunOptions(seed=0, max_replans=0, avoid=False))
     collisions = [r for r in result.records if r["record"] == "collision"]
     assert collisions and collisions[0]["obstacle"] == "ball"
     # the reported contact point lies on the ball's surface (centre 0.03 m up, r 0.03)
@@ -53,3 +53,17 @@ def test_simulation_section_errors_point_at_the_line(tmp_path):
         read_simulation(load_task(task))
     assert error.value.line == 10 and "saucer" in error.value.message
     assert str(error.value).startswith(f"{task}:10:")
+
+
+def test_avoidance_keeps_the_arm_clear_of_the_same_ball(tmp_path):
+    # The scene of the collision test with Pastor eq. 10 coupled in: the FCL clearance
+    # stays positive all along (the grasp itself then misses: the ball is in the way).
+    task = write_task(tmp_path, "blocked",
+                      "  cup: {type: cup, at: spot_a}\n"
+                      "  ball: {type: ball, position: [0.50, 0.075], size: [0.06], mass: 0.0}\n",
+                      "  - (holding cup)\n")
+    result = run_task(task, RunOptions(seed=0, max_replans=0))
+    assert not [r for r in result.records if r["record"] == "collision"]
+    end = next(r for r in result.records if r["record"] == "step_end")
+    assert end["min_clearance"] > 0.01 and end["nearest_obstacle"] == "ball"
+    assert all(c > 0.0 for _, c in end["clearance"])
