@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike
 from . import _orientation, _quaternion as quat
 from ._basis import basis_matrix, extended_forcing, forcing, with_ones
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
-from ._coupling import CouplingTerm, coupling_acceleration
+from ._coupling import CouplingTerm
 from ._dmp import (DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times, tick_coupling,
                    tick_phases)
 from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, check_goal_scaling,
