@@ -40,6 +40,7 @@ GRACE = 1.5            # s an effect may take to show
 CHECK_EVERY = 0.1      # s between re-checks of a pending effect
 SETTLE = 0.5           # s the arm holds still after the last step
 SAMPLE_EVERY = 10      # ticks between logged path samples
+HELD = 0.005           # m above the object's width at which the fingers hold it
 
 
 @dataclass
@@ -86,11 +87,18 @@ def changes_gripper(bound: BoundStep) -> bool:
 
 
 def finger_command(bound: BoundStep, state) -> float:
-    """The fingers' command: the DMP's opening, pressing while the hand closes on or
-    holds an object (:func:`oacplan.world.trials.grip_command`), not while it opens."""
+    """The fingers' command from the DMP's opening.
+
+    Opening: the DMP's value.  Closing on an object: the value pressed
+    (:func:`oacplan.world.trials.grip_command`) until the fingers reach the object's
+    width; from then on, and through every step that carries it, the command is 0 so
+    the fingers squeeze with their force limit, as the teacher held what it carried.
+    """
     value = float(state.gripper[0])
     if bound.goal.gripper >= MAX_OPENING - CLOSING:
         return value
+    if bound.start.gripper < MAX_OPENING - CLOSING or value <= bound.goal.gripper + HELD:
+        return 0.0
     return grip_command(value, MAX_OPENING)
 
 
@@ -289,7 +297,7 @@ class Executor:
         world = self.world
         p, q = world.arm.tcp_pose()
         opening = world.arm.opening()
-        command = grip_command(opening, MAX_OPENING)
+        command = 0.0 if opening < MAX_OPENING - CLOSING else opening
         script = Script(p, q, command, [Waypoint(np.asarray(position), np.asarray(orientation),
                                                   command, seconds)])
         start = world.time
@@ -307,7 +315,7 @@ class Executor:
         world = self.world
         p, q = world.arm.tcp_pose()
         opening = world.arm.opening()
-        command = grip_command(opening, MAX_OPENING)
+        command = 0.0 if opening < MAX_OPENING - CLOSING else opening
         for _ in range(int(round(seconds / world.dt))):
             world.controller.tick(p, q, command)
             world.step()
