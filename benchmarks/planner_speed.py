@@ -7,11 +7,11 @@ reads) with N = 2, 4, 8, 16, 32 cups, free and with occupied serving spots; the 
 (``benchmarks/shipped_water_serving.py``, through ``oacplan.oac``).
 
 Every run is a separate process with a time limit (best of three for runs under a
-second, the machine being shared).  ``time`` is measured inside that
-process, from reading the files to the validated plan (pyperplan: parse, ground,
-search); ``wall`` is the whole process including interpreter start-up and imports (which
-``time`` leaves out),
-which is the only figure Fast Downward (driver + Python translator + C++ search) has.
+second, the machine being shared).  ``time`` is measured inside that process, from
+reading the files to the validated plan (pyperplan: parse, ground, search); ``wall`` is
+the whole process including interpreter start-up and imports (which ``time`` leaves
+out), the only figure Fast Downward (driver + Python translator + C++ search) has.
+pyperplan rejects the shipped task's negative pre-conditions (an "error" row).
 Ratios: pyperplan time / oacplan time, Fast Downward wall / oacplan wall, both against
 oacplan's default planner on the same task.  Once a planner hits the limit at some
 size of a task family, it is not run on the larger sizes.
