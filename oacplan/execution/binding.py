@@ -21,7 +21,8 @@ to the objects.  Binding turns that into a DMP instance:
 - **goal orientation**: ``approach`` propagates the position DMP from the start to the
   goal and points the hand along the average of its velocity at the end of the reach
   (Pastor section IV-B); ``demo`` the demonstrated final one, ``start`` the current one;
-- **gripper**: ``width(?obj)`` closes on the object; ``open``, ``closed``, ``start``;
+- **gripper**: ``width(?obj)`` closes on the object (to the opening the fingers
+  measured on it when taught); ``open``, ``closed``, ``start``;
 - **tau**: the movement's ``duration``.
 
 Learned DMPs are cached per demonstration file: a plan that pours three times learns the
@@ -38,8 +39,9 @@ import numpy as np
 from oacplan.dmp import CartesianDMP, ExampleLibrary
 from oacplan.oac.movement import Binding, Movement
 from oacplan.world.arm import MAX_OPENING
-from oacplan.world.frames import to_matrix
-from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
+from oacplan.world.grasp import approach_direction, grasp_point
+from oacplan.world.objects import load_kind
 from oacplan.world.scene import grip_width
 from oacplan.world.teacher import Demo, read_csv
 from oacplan.world.trials import reach_end
@@ -246,12 +248,15 @@ class Binder:
         movement = variant.movement
         values = self._parameters(variant, args)
         dmp, demo = self.learn(movement, values)
+        if movement.goal["position"].kind == "keyword":
+            # relative: the taught movement in the hand's frame, turned to the hand now
+            dmp = _turned(dmp, to_matrix(start.quaternion) @ to_matrix(demo.orientation[0]).T)
         gripper_binding = movement.goal.get("gripper", Binding("keyword", value="start"))
         closes = gripper_binding.kind == "width"
         anchor = reach_end(demo.gripper) - 1 if closes else len(demo.t) - 1
         offset = demo.position[-1] - demo.position[max(anchor, 0)]
         carried = None if closes else holding
-        gripper = self._gripper(gripper_binding, values, start.gripper)
+        gripper = self._gripper(gripper_binding, values, start.gripper, demo)
         orientation_binding = movement.goal.get("orientation", Binding("keyword",
                                                                        value="demo"))
         # The pour point depends on the orientation; the approach on the position: bind
@@ -275,16 +280,25 @@ class Binder:
 
         The position DMP is rolled out from ``start`` to ``goal``; the velocities of the
         last tenth of the reach -- the samples before the fingers start to close -- are
-        averaged, and the hand points along their mean.
+        averaged into the approach direction.  The demonstration's own approach,
+        averaged the same way, gave its final hand orientation; the new orientation is
+        that one turned by the rotation taking the demonstrated approach to the new one
+        (so an unchanged approach gives exactly the taught hand orientation, and the
+        object sits in the hand as it was taught to).
         """
         dt = 1.0 / 240.0
         rollout = dmp.rollout(dt=dt, start_position=start.position,
                               start_quaternion=start.quaternion,
                               start_gripper=[start.gripper], goal_position=goal, tau=tau)
-        end = max(2, int(round(reach_end(demo.gripper) / len(demo.t) * len(rollout.t))))
-        velocity = rollout.velocity[:end]
-        return orientation_from_approach(approach_direction(velocity,
-                                                            window=max(1, end // 10)))
+        fraction = reach_end(demo.gripper) / len(demo.t)
+        end = max(2, int(round(fraction * len(rollout.t))))
+        new = approach_direction(rollout.velocity[:end], window=max(1, end // 10))
+        taught_end = max(2, reach_end(demo.gripper))
+        velocity = np.gradient(demo.position[:taught_end], demo.t[:taught_end], axis=0)
+        taught = approach_direction(velocity, window=max(1, taught_end // 10))
+        turn = _rotation_between(taught, new)
+        q = multiply(turn, demo.orientation[taught_end - 1])
+        return q / np.linalg.norm(q)
 
     def _orientation(self, binding: Binding, values, start: Goal, dmp: CartesianDMP):
         if binding.kind == "keyword":
@@ -297,10 +311,47 @@ class Binder:
             return np.asarray(binding.value, dtype=float)
         return self.perception.pose(values[binding.variable]).orientation
 
-    def _gripper(self, binding: Binding, values, current: float) -> float:
+    def _gripper(self, binding: Binding, values, current: float, demo: Demo) -> float:
         if binding.kind == "width":
+            # The fingers measure more than the object's width when closed on it (their
+            # pads): the taught final opening, shifted by how much wider this object is
+            # than the kind the teacher grasped.
             body = self.world.bodies[values[binding.variable]]
-            return grip_width(body.shape, body.size)
+            kind = load_kind(body.kind)
+            return float(demo.gripper[-1] + grip_width(body.shape, body.size)
+                         - grip_width(kind.shape, kind.size))
         if binding.kind == "value":
             return float(binding.value)
         return {"open": MAX_OPENING, "closed": 0.0}.get(binding.value, current)
+
+
+def _rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The shortest rotation ``(w, x, y, z)`` taking unit vector ``a`` to ``b``."""
+    axis = np.cross(a, b)
+    sine, cosine = float(np.linalg.norm(axis)), float(np.dot(a, b))
+    if sine < 1e-9:
+        return np.array([1.0, 0.0, 0.0, 0.0]) if cosine > 0 else \
+            from_axis_angle([0.0, 0.0, 1.0], np.pi)
+    return from_axis_angle(axis / sine, float(np.arctan2(sine, cosine)))
+
+
+def _turned(dmp: CartesianDMP, rotation: np.ndarray) -> CartesianDMP:
+    """The DMP whose movement is ``dmp``'s turned by ``rotation`` (3, 3).
+
+    The transformation system is isotropic (scalar K, D), so turning the forcing
+    weights of the position, the orientation's rotation-vector weights, start and goal
+    turns the whole movement.
+    """
+    p = dmp.parameters()
+    weights = p["weights"].copy()
+    weights[:, :3] = weights[:, :3] @ rotation.T
+    p["weights"] = weights
+    for key in ("start", "goal"):
+        value = p[key].copy()
+        value[:3] = rotation @ value[:3]
+        p[key] = value
+    p["orientation_weights"] = p["orientation_weights"] @ rotation.T
+    turn = from_matrix(rotation)
+    p["start_quaternion"] = multiply(turn, p["start_quaternion"])
+    p["goal_quaternion"] = multiply(turn, p["goal_quaternion"])
+    return CartesianDMP.from_parameters(p)

@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from oacplan.dmp import Sequencer
+from oacplan.dmp._dmp import DEFAULT_PHASE_STOP_GAIN
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.binding import BoundStep
 from oacplan.world.arm import MAX_OPENING
@@ -41,6 +42,7 @@ CHECK_EVERY = 0.1      # s between re-checks of a pending effect
 SETTLE = 0.5           # s the arm holds still after the last step
 SAMPLE_EVERY = 10      # ticks between logged path samples
 HELD = 0.005           # m above the object's width at which the fingers hold it
+CLOSING_GAIN = 1.0e5   # 1/m^2: phase stopping while the fingers close (1 cm: 11x slower)
 
 
 @dataclass
@@ -86,20 +88,42 @@ def changes_gripper(bound: BoundStep) -> bool:
                                     or binding.value in ("open", "closed"))
 
 
+def keeps_orientation(bound: BoundStep) -> bool:
+    binding = bound.movement.goal.get("orientation")
+    return binding is not None and binding.kind == "keyword" and binding.value == "start"
+
+
 def finger_command(bound: BoundStep, state) -> float:
     """The fingers' command from the DMP's opening.
 
-    Opening: the DMP's value.  Closing on an object: the value pressed
+    Opening: wide open at once, so the fingers let go before the hand backs away (the
+    taught opening is the fingers' measured one, which lags their command).  Closing
+    on an object: the value pressed
     (:func:`oacplan.world.trials.grip_command`) until the fingers reach the object's
     width; from then on, and through every step that carries it, the command is 0 so
     the fingers squeeze with their force limit, as the teacher held what it carried.
     """
     value = float(state.gripper[0])
     if bound.goal.gripper >= MAX_OPENING - CLOSING:
-        return value
+        return MAX_OPENING
     if bound.start.gripper < MAX_OPENING - CLOSING or value <= bound.goal.gripper + HELD:
         return 0.0
     return grip_command(value, MAX_OPENING)
+
+
+def phase_stop_gain(bound: BoundStep, state, measured) -> float:
+    """Phase stopping gain (1/m^2) for this tick.
+
+    The demonstration is the *measured* hand path of the teacher, so replayed as the
+    desired path the arm lags it by its tracking lag, and the fingers would close that
+    far short of the object.  While a step's fingers close and have not reached the
+    object yet, the phase waits for the arm much harder (:data:`CLOSING_GAIN`), so
+    they close where they were taught to.
+    """
+    closing = (bound.goal.gripper < MAX_OPENING - CLOSING
+               and float(state.gripper[0]) < bound.start.gripper - CLOSING
+               and measured.opening > bound.goal.gripper + HELD)
+    return CLOSING_GAIN if closing else DEFAULT_PHASE_STOP_GAIN
 
 
 class Executor:
@@ -188,9 +212,13 @@ class Executor:
             cs = state.state
             goal = self.binder.goal_position(bound)
             terms = coupling_terms(clearances, cs.position, bound.tau) if self.avoid else []
+            if k + 1 < len(steps) and keeps_orientation(steps[k + 1]):
+                # "start": the successor keeps the orientation the hand has when it starts
+                sequencer.set_goal(k + 1, goal_quaternion=cs.quaternion)
             measured = world.arm.state()
             state = sequencer.step(state, dt, goal_position=goal, coupling=terms or None,
-                                   actual_position=measured.position)
+                                   actual_position=measured.position,
+                                   phase_stop_gain=phase_stop_gain(bound, cs, measured))
             if state.index != k:              # switch: step k is done, k + 1 starts
                 record.end_time = world.time
                 record.outcome = "ok"
