@@ -24,6 +24,8 @@ from pathlib import Path
 import numpy as np
 import pybullet
 
+from oacplan.errors import InputError
+from oacplan.oac.demonstration import COLUMNS, read_demonstration
 from oacplan.world.facts import filled, hand_empty, holding
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.perception import Perception
@@ -32,7 +34,7 @@ from oacplan.world.scripted import Script, Waypoint, grasp, grasp_waypoints, pou
 from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
 
 RATE = 480                      # Hz, as the Sarcos recordings
-HEADER = "t,x,y,z,qw,qx,qy,qz,gripper"
+HEADER = ",".join(COLUMNS)     # the format of oacplan.oac.demonstration
 JITTER = 0.005                  # m, via point variation
 TEMPO = (0.9, 1.1)              # segment duration scale
 # Where the teacher works: the bottle's home, the cup spots of the demonstrations, and
@@ -64,16 +66,18 @@ def write_csv(path, demo: Demo) -> None:
 
 
 def read_csv(path) -> Demo:
-    """Read a demonstration CSV back (``ValueError`` naming the file if malformed)."""
-    path = Path(path)
-    with open(path, encoding="utf-8") as handle:
-        header = handle.readline().strip()
-    if header != HEADER:
-        raise ValueError(f"{path}: expected the header {HEADER!r}, got {header!r}")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-    if data.shape[1] != 9 or len(data) < 2:
-        raise ValueError(f"{path}: expected at least 2 rows of 9 columns, got {data.shape}")
-    return Demo(path.stem, data[:, 0], data[:, 1:4], data[:, 4:8], data[:, 8])
+    """Read a demonstration CSV back as a :class:`Demo` named after the file.
+
+    The one reader of the format is :func:`oacplan.oac.demonstration.read_demonstration`
+    (the library layer reads users' files; it never imports the simulator, so the reader
+    cannot live here).  This adapter keeps the world's ``ValueError`` naming the file.
+    """
+    try:
+        demo = read_demonstration(path)
+    except InputError as error:
+        where = f" (line {error.line})" if error.line is not None else ""
+        raise ValueError(f"{error.file}: {error.message}{where}") from None
+    return Demo(Path(path).stem, demo.t, demo.position, demo.orientation, demo.gripper)
 
 
 class Teacher:
