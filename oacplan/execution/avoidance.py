@@ -22,9 +22,9 @@ import numpy as np
 from oacplan.dmp import CouplingTerm, ObstacleAvoidance
 from oacplan.execution.arm_geometry import Clearance
 
-INFLUENCE = 0.15        # m: nearer obstacles couple into the movement
-GAMMA = 1000.0          # Pastor section II-C
-FALLOFF = 0.03          # m, distance falloff of the term (see ObstacleAvoidance)
+INFLUENCE = 0.10        # m: nearer obstacles couple into the movement
+GAMMA = 500.0           # half Pastor's 1000 (section II-C): the Panda follows less
+FALLOFF = 0.02          # m, distance falloff of the term (see ObstacleAvoidance)
 BETA = 1.0              # 1/rad, angular falloff: steering peaks 57 degrees off the heading,
                         # so an obstacle beside the path (a wrist over a cup) is avoided too
 LIMIT = 10.0            # m/s^2, bound of the coupling's acceleration

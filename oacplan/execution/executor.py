@@ -34,7 +34,7 @@ from oacplan.world.arm import MAX_OPENING
 from oacplan.world.scripted import Script, Waypoint
 from oacplan.world.trials import CLOSING, grip_command
 
-SWITCH = 0.9           # share of tau after which a flowing step hands over
+SWITCH = 0.97          # share of tau after which a flowing step hands over
 END_PHASE = 0.0101     # phase at which a movement has ended (x(tau) = 0.01)
 TIMEOUT = 3.0          # a step taking longer than this many tau (+ 1 s) has failed
 GRACE = 1.5            # s an effect may take to show
