@@ -8,8 +8,10 @@ library: ../library
 objects:
   red_cup:       {type: cup, at: spot_e, colour: [0.85, 0.15, 0.15, 1.0]}
   green_coaster: {type: coaster, at: spot_b, colour: [0.15, 0.7, 0.2, 1.0]}
-  # Half-way between the cup and the coaster; at no named spot (spot_a is 7.5 cm away).
-  blue_ball:     {type: ball, position: [0.425, 0.0], size: [0.07], mass: 0.0,
+  # On the way from the cup to the coaster, under the carried cup's path; at no named
+  # spot (spot_a is 7.6 cm away).  Not nearer the cup: the hand's taught side grasp of a
+  # cup at spot_e comes within 0.1 mm of (0.425, 0.0) (FCL, scripted teacher grasp).
+  blue_ball:     {type: ball, position: [0.47, 0.07], size: [0.07], mass: 0.0,
                   colour: [0.15, 0.25, 0.9, 1.0]}
 goal:
   - (at red_cup green_coaster)
