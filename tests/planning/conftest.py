@@ -11,7 +11,7 @@ ROOT = Path(__file__).resolve().parents[2]
 IPC = Path("/work/shared/benchmarks/ipc")
 if not IPC.is_dir():
     IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
-sys.path.insert(0, str(ROOT))  # benchmarks.water_serving, the task generator
+sys.path.insert(0, str(ROOT))  # the benchmarks package: task generators, peer planners
 
 
 @pytest.fixture

@@ -19,7 +19,9 @@ from oacplan.planning.search import astar, breadth_first
 from oacplan.planning.task import members
 
 pyperplan = pytest.importorskip("pyperplan", reason="pyperplan is in the bench extra")
-from planning_peers import from_pyperplan, pyperplan_astar, pyperplan_task  # noqa: E402
+from pyperplan.search import astar_search  # noqa: E402
+
+from benchmarks.planning_peers import from_pyperplan, pyperplan_search, pyperplan_task  # noqa: E402
 
 # Tasks pyperplan's A* + LM-cut solves in well under 2 s each.
 SMALL = [("gripper", "task01"), ("blocks", "task04"), ("blocks", "task05"),
@@ -47,7 +49,7 @@ def test_optimal_length_equals_pyperplan_astar_lmcut(domain, task):
     from pyperplan.heuristics.lm_cut import LmCutHeuristic as PeerLmCut
 
     peer_task = pyperplan_task(*files(domain, task))
-    peer_length, _ = pyperplan_astar(peer_task, PeerLmCut)
+    peer_length, _ = pyperplan_search(peer_task, astar_search, PeerLmCut)
     d, p = read(*files(domain, task))
     for planner in ("astar-lmcut", "astar-hmax"):
         result = plan(d, p, planner)
@@ -68,7 +70,7 @@ def test_astar_hmax_expands_as_many_states_as_pyperplan(domain, task):
 
     peer_task = pyperplan_task(*files(domain, task))
     ours = from_pyperplan(peer_task)
-    peer_length, peer_expanded = pyperplan_astar(peer_task, hMaxHeuristic)
+    peer_length, peer_expanded = pyperplan_search(peer_task, astar_search, hMaxHeuristic)
     result = astar(ours, HMaxHeuristic(ours))
     assert (len(result.plan), result.expanded) == (peer_length, peer_expanded)
 
