@@ -117,7 +117,10 @@ class _Run:
 
     def __init__(self, task, options: RunOptions):
         self.task, self.options = task, options
-        self.simulation = read_simulation(task)
+        self.simulation = read_simulation(task)       # bad input fails before anything
+        if options.video:                             # is built or written
+            from oacplan.execution.video import check_video_path
+            check_video_path(options.video)
         self.world = World(object_specs(task, options.randomize, options.seed),
                            scene=task.scene.file, gui=options.gui)
         self.log = RunLog(options.log, clock=lambda: self.world.time)

@@ -19,17 +19,22 @@ FPS = 15
 SIZE = (320, 240)
 
 
+def check_video_path(path) -> Path:
+    """The video path, or :class:`InputError` if its format cannot be written."""
+    path = Path(path)
+    if path.suffix.lower() not in (".gif", ".mp4"):
+        raise InputError(f"expected a .gif or .mp4 file, got {path.name}", field="--video")
+    if path.suffix.lower() == ".mp4" and shutil.which("ffmpeg") is None:
+        raise InputError("writing .mp4 needs ffmpeg, which is not installed; use .gif",
+                         field="--video")
+    return path
+
+
 class VideoRecorder:
     """Grabs frames from a world and writes them when closed."""
 
     def __init__(self, world, path, fps: int = FPS):
-        self.path = Path(path)
-        if self.path.suffix.lower() not in (".gif", ".mp4"):
-            raise InputError(f"expected a .gif or .mp4 file, got {self.path.name}",
-                             field="--video")
-        if self.path.suffix.lower() == ".mp4" and shutil.which("ffmpeg") is None:
-            raise InputError("writing .mp4 needs ffmpeg, which is not installed; use .gif",
-                             field="--video")
+        self.path = check_video_path(path)
         self.world = world
         self.every = max(1, int(round(1.0 / (fps * world.dt))))
         self.fps = fps

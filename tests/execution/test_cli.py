@@ -22,3 +22,17 @@ def test_bad_input_exits_2(tmp_path, capsys):
     bad = tmp_path / "bad.jsonl"
     bad.write_text("{not json\n", encoding="utf-8")
     assert main(["show", str(bad)]) == 2
+
+
+def test_video_is_an_animated_gif(grasp_task, tmp_path):
+    from PIL import Image
+
+    video = tmp_path / "run.gif"
+    assert main(["run", str(grasp_task), "--video", str(video), "--quiet"]) == 0
+    with Image.open(video) as image:
+        assert image.n_frames > 20 and image.size == (320, 240)
+
+
+def test_video_needs_a_known_format(grasp_task, tmp_path, capsys):
+    assert main(["run", str(grasp_task), "--video", str(tmp_path / "run.avi")]) == 2
+    assert "--video" in capsys.readouterr().err
