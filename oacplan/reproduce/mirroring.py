@@ -115,36 +115,6 @@ def run(plot_dir: Path | None = None) -> Report:
              "the demonstration's side, < 0: mirrored; the paper gives no numbers"]
     report = Report("mirroring", tables, notes)
     if plot_dir is not None:
-        report.figures = plot(results, Path(plot_dir))
+        from ._plots import plot_mirroring
+        report.figures = plot_mirroring(results, Path(plot_dir))
     return report
-
-
-def plot(results: dict, out: Path) -> list[str]:
-    """Fig. 2: old (left) and new (right), goal before onset (top) and during (bottom)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(2, 2, figsize=(10, 8), sharex=True, sharey=True)
-    for col, formulation in enumerate(FORMULATIONS):
-        for row, during in enumerate((False, True)):
-            ax = axes[row, col]
-            for name, goal in GOALS.items():
-                y = results[formulation, name, during]["y"]
-                original = goal is DEMO_GOAL
-                line, = ax.plot(y[:, 0], y[:, 1], "-" if original else "--",
-                                color="k" if original else None,
-                                lw=1.5 if original else 1.0, label=name)
-                ax.plot(*goal, "o", ms=4, color=line.get_color())
-            when = "during the movement" if during else "before onset"
-            ax.set_title(f"{FORMULATIONS[formulation]}: goal changed {when}")
-            ax.set_xlabel("Y1 (m)")
-            ax.set_ylabel("Y2 (m)")
-            ax.grid(alpha=0.3)
-    axes[0, 0].legend(fontsize=8)
-    fig.tight_layout()
-    path = out / "mirroring.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [str(path)]

@@ -144,50 +144,6 @@ def run(plot_dir: Path | None = None) -> Report:
              "because its forcing term is not rescaled to the new direction"]
     report = Report("square", tables, notes)
     if plot_dir is not None:
-        report.figures = plot(results, Path(plot_dir))
+        from ._plots import plot_square
+        report.figures = plot_square(results, Path(plot_dir))
     return report
-
-
-def plot(results: dict, out: Path) -> list[str]:
-    """Fig. 5 (a) and (b) for both formulations, and the acceleration at the switches."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(1, 4, figsize=(20, 5))
-    traj, switches = (results["schaal", 0.8][k] for k in ("trajectory", "switches"))
-    bounds = [0, *switches, len(traj.t)]
-    for k in range(len(bounds) - 1):
-        part = traj.y[bounds[k]:bounds[k + 1] + 1]
-        axes[0].plot(part[:, 0], part[:, 1], "b-" if k % 2 == 0 else "r--", lw=1.5)
-    axes[0].set_title("(a) switch at 0.8 tau ('schaal')")
-    for ax, formulation in zip(axes[1:3], FORMULATIONS):
-        for i, fraction in enumerate(FRACTIONS):
-            shade = 0.75 * i / (len(FRACTIONS) - 1)
-            y = results[formulation, fraction]["trajectory"].y
-            ax.plot(y[:, 0], y[:, 1], color=(shade, shade, 1.0), lw=1.2,
-                    label=f"{fraction:.1f} tau")
-        ax.set_title(f"(b) switching times, '{formulation}'")
-        ax.legend(fontsize=7)
-    for ax in axes[:3]:
-        ax.plot(*np.vstack([[0.0, 0.0], CORNERS]).T, "ko", ms=5)
-        ax.set_aspect("equal")
-        ax.set_xlabel("Y1 (m)")
-        ax.set_ylabel("Y2 (m)")
-    data = results["schaal", 0.7]
-    xv, rest = data["naive"]
-    t = data["trajectory"].t
-    for ydd, style, label in ((rest[2], "g:", "restart from rest"),
-                              (xv[2], "r--", "position + velocity"),
-                              (data["trajectory"].ydd, "b-", "sequencer (+ acceleration)")):
-        axes[3].plot(t[:len(ydd)], ydd[:, 0], style, lw=1.2, label=label)
-    axes[3].set_title("acceleration Y1 at the switches (0.7 tau, 'schaal')")
-    axes[3].set_xlabel("t (s)")
-    axes[3].set_ylabel("m/s^2")
-    axes[3].legend(fontsize=8)
-    fig.tight_layout()
-    path = out / "square.png"
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return [str(path)]
