@@ -80,21 +80,17 @@ def build_body(client: int, name: str, kind: Kind, size, colour, mass: float,
         com = 0.35 * height          # low centre of mass: a cup stands stably
         pieces = _container_pieces(diameter, height, kind.wall, kind.segments)
         shifted = [[p[0], p[1], p[2] - com] for _, p, _ in pieces]
+        orientations = [o for _, _, o in pieces]
+        shapes = dict(shapeTypes=[a["shapeType"] for a, _, _ in pieces],
+                      radii=[a.get("radius", 0.0) for a, _, _ in pieces],
+                      lengths=[a.get("length", 0.0) for a, _, _ in pieces],
+                      halfExtents=[a.get("halfExtents", [0, 0, 0]) for a, _, _ in pieces],
+                      physicsClientId=client)
         collision = pybullet.createCollisionShapeArray(
-            shapeTypes=[a["shapeType"] for a, _, _ in pieces],
-            radii=[a.get("radius", 0.0) for a, _, _ in pieces],
-            lengths=[a.get("length", 0.0) for a, _, _ in pieces],
-            halfExtents=[a.get("halfExtents", [0, 0, 0]) for a, _, _ in pieces],
-            collisionFramePositions=shifted,
-            collisionFrameOrientations=[o for _, _, o in pieces], physicsClientId=client)
+            collisionFramePositions=shifted, collisionFrameOrientations=orientations, **shapes)
         visual = pybullet.createVisualShapeArray(
-            shapeTypes=[a["shapeType"] for a, _, _ in pieces],
-            radii=[a.get("radius", 0.0) for a, _, _ in pieces],
-            lengths=[a.get("length", 0.0) for a, _, _ in pieces],
-            halfExtents=[a.get("halfExtents", [0, 0, 0]) for a, _, _ in pieces],
-            visualFramePositions=shifted,
-            visualFrameOrientations=[o for _, _, o in pieces],
-            rgbaColors=[list(colour)] * len(pieces), physicsClientId=client)
+            visualFramePositions=shifted, visualFrameOrientations=orientations,
+            rgbaColors=[list(colour)] * len(pieces), **shapes)
     else:
         if shape == "cylinder":
             args = dict(shapeType=pybullet.GEOM_CYLINDER, radius=size[0] / 2.0)
