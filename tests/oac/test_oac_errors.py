@@ -67,77 +67,6 @@ def test_duplicate_yaml_key_is_caught_at_the_second(workspace):
            f"first at line {line - 1}")
 
 
-def test_unknown_key_names_the_allowed_ones(workspace):
-    path, text = task(workspace, "cup1: {type: cup,", "cup1: {type: cup, color: red,")
-    line, column = where(text, "color")
-    expect(failure(path), path, line, column, "objects.cup1.color", "unknown key 'color'",
-           "allowed: type, kind, at, position")
-
-
-def test_unknown_predicate_points_into_the_fact(workspace):
-    path, text = task(workspace, "(filled cup1)", "(fileld cup1)")
-    line, column = where(text, "fileld")
-    expect(failure(path), path, line, column, "goal[0]", "unknown predicate 'fileld'",
-           "declared: hand_empty, holding, at")
-
-
-def test_wrong_arity(workspace):
-    path, text = task(workspace, "(at bottle home)", "(at bottle)")
-    line, column = where(text, "at bottle")
-    expect(failure(path), path, line, column, "goal[1]", "1 argument(s)", "takes 2")
-
-
-def test_undeclared_object_in_goal(workspace):
-    path, text = task(workspace, "(filled cup1)", "(filled cup9)")
-    line, column = where(text, "cup9")
-    expect(failure(path), path, line, column, "goal[0]", "'cup9' is not a declared object")
-
-
-def test_object_of_the_wrong_type_in_goal(workspace):
-    path, text = task(workspace, "(at bottle home)", "(at bottle cup1)")
-    line, column = where(text, "cup1)", 1)
-    expect(failure(path), path, line, column, "goal[1]", "'cup1' is a cup",
-           "expects a support")
-
-
-def test_empty_goal(workspace):
-    path, text = task(workspace, "goal:\n  - (filled cup1)\n  - (at bottle home)\n",
-                      "goal: []\n")
-    line, column = where(text, "[]")
-    expect(failure(path), path, line, column, "goal", "at least one goal fact")
-
-
-def test_undeclared_type(workspace):
-    path, text = task(workspace, "cup1: {type: cup,", "cup1: {type: mug,")
-    line, column = where(text, "mug")
-    expect(failure(path), path, line, column, "objects.cup1.type", "type 'mug' is not declared")
-
-
-def test_role_is_not_an_object_type(workspace):
-    path, text = task(workspace, "bottle: {type: bottle,", "bottle: {type: pourer,")
-    line, column = where(text, "pourer")
-    expect(failure(path), path, line, column, "objects.bottle.type", "'pourer' is not declared")
-
-
-def test_object_named_like_a_location(workspace):
-    path, text = task(workspace, "  cup2:", "  spot_b:")
-    line, column = where(text, "spot_b:")
-    expect(failure(path), path, line, column, "objects.spot_b", "taken by a location")
-
-
-def test_two_objects_at_one_place(workspace):
-    path, text = task(workspace, "cup1: {type: cup, at: spot_a}", "cup1: {type: cup, at: home}")
-    line, column = where(text, "home}")
-    expect(failure(path), path, line, column, "objects.cup1.at",
-           "'home' is already taken by 'bottle'")
-
-
-def test_unknown_place(workspace):
-    path, text = task(workspace, "at: spot_a", "at: spot_z")
-    line, column = where(text, "spot_z")
-    expect(failure(path), path, line, column, "objects.cup1.at", "not a place")
-
-
 def test_wrong_field_types(workspace):
     path, text = task(workspace, "position: [0.65, -0.04]", "position: [0.65, north]")
     line, column = where(text, "north")
@@ -149,13 +78,6 @@ def test_wrong_field_types(workspace):
     path, text = task(workspace, "contains: water", "contains: [water]")
     line, column = where(text, "[water]")
     expect(failure(path), path, line, column, "objects.bottle.contains", "got a list")
-
-
-def test_contains_on_a_thing_that_cannot_hold_water(workspace):
-    path, text = task(workspace, "  cup2:", "  ball: {type: ball, position: [0.4, 0.0], "
-                                            "contains: water}\n  cup2:")
-    line, column = where(text, "water}", 1)
-    expect(failure(path), path, line, column, "objects.ball.contains", "'ball' is a ball")
 
 
 def test_missing_files_resolve_relative_to_the_naming_file(workspace):
@@ -173,29 +95,6 @@ def test_missing_task_file(tmp_path):
     assert str(failure(path)) == f"{path}: task file: not found"
 
 
-def test_alias_is_rejected(workspace):
-    path, text = task(workspace, "cup1: {type: cup, at: spot_a}",
-                      "cup1: &c {type: cup, at: spot_a}\n  cup3: *c")
-    line, column = where(text, "*c")
-    expect(failure(path), path, line, column, None, "aliases (*name) are not supported")
-
-
-def test_unbound_parameter_in_a_primitive(workspace):
-    path, text = workspace.edit("library/primitives/release.yaml", "(at ?obj ?place)",
-                                "(at ?obj ?spot)")
-    line, column = where(text, "?spot")
-    expect(failure(workspace.root / "library", load_library), path, line, column, "pre[1]",
-           "?spot is not bound", "parameters: ?obj, ?place")
-
-
-def test_negation_is_not_an_effect(workspace):
-    path, text = workspace.edit("library/primitives/release.yaml", "add:\n  - hand_empty",
-                                "add:\n  - (not (holding ?obj))")
-    line, column = where(text, "not (holding")
-    expect(failure(workspace.root / "library", load_library), path, line, column, "add[0]",
-           "(not ...) is not allowed in an add effect")
-
-
 def test_effect_type_must_fit_the_predicate(workspace):
     path, text = workspace.edit("library/primitives/pour.yaml",
                                 "add:\n  - (filled ?cup)", "add:\n  - (filled ?from)")
@@ -203,39 +102,6 @@ def test_effect_type_must_fit_the_predicate(workspace):
     column += len("(filled ")
     expect(failure(workspace.root / "library", load_library), path, line, column, "add[0]",
            "?from is a object", "expects a graspable")
-
-
-def test_movement_names_only_parameters(workspace):
-    path, text = workspace.edit("library/primitives/retreat.yaml", "pose(?from).top",
-                                "pose(?to).top")
-    line, column = where(text, "?to")
-    expect(failure(workspace.root / "library", load_library), path, line, column,
-           "movement.goal.position", "'?to' is not a parameter")
-
-
-def test_movement_field_types(workspace):
-    path, text = workspace.edit("library/primitives/release.yaml", "duration: 1.0",
-                                "duration: -1.0")
-    line, column = where(text, "-1.0")
-    expect(failure(workspace.root / "library", load_library), path, line, column,
-           "movement.duration", "expected a number > 0")
-
-
-def test_variant_may_only_narrow(workspace):
-    path, text = workspace.edit("library/primitives/grasp.yaml",
-                                "parameters: {obj: cup}", "parameters: {obj: ball}")
-    line, column = where(text, "ball}")
-    expect(failure(workspace.root / "library", load_library), path, line, column,
-           "variants.cup.parameters.obj", "'ball' is not a kind of 'graspable'")
-
-
-def test_unused_parameter(workspace):
-    path, text = workspace.edit("library/primitives/release.yaml",
-                                "parameters: {obj: graspable, place: support}",
-                                "parameters: {obj: graspable, place: support, other: cup}")
-    line, column = where(text, "other")
-    expect(failure(workspace.root / "library", load_library), path, line, column,
-           "parameters.other", "?other is used in no condition")
 
 
 def test_undeclared_parent_type_and_cycle(workspace):
@@ -259,21 +125,84 @@ def test_duplicate_primitive_name(workspace):
            "duplicate primitive name 'release'")
 
 
-def test_derived_predicate_with_wrong_arity(workspace):
-    path, text = workspace.edit("library/library.yaml",
-                                "  clear: {place: support}", "  clear: {}")
-    line, column = where(text, "clear: {}")
-    expect(failure(workspace.root / "library", load_library), path, line, column,
-           "predicates.clear", "derived from the scene", "must take 1")
+# Each case: one edit (old -> new), the text the error must point at (its nth occurrence),
+# the field, and fragments of what the message must say.
+TASK_EDITS = [
+    pytest.param("cup1: {type: cup,", "cup1: {type: cup, color: red,", "color", 0,
+                 "objects.cup1.color",
+                 ("unknown key 'color'", "allowed: type, kind, at, position"),
+                 id="unknown_key_names_the_allowed_ones"),
+    pytest.param("(filled cup1)", "(fileld cup1)", "fileld", 0, "goal[0]",
+                 ("unknown predicate 'fileld'", "declared: hand_empty, holding, at"),
+                 id="unknown_predicate_points_into_the_fact"),
+    pytest.param("(at bottle home)", "(at bottle)", "at bottle", 0, "goal[1]",
+                 ("1 argument(s)", "takes 2"), id="wrong_arity"),
+    pytest.param("(filled cup1)", "(filled cup9)", "cup9", 0, "goal[0]",
+                 ("'cup9' is not a declared object",), id="undeclared_object_in_goal"),
+    pytest.param("(at bottle home)", "(at bottle cup1)", "cup1)", 1, "goal[1]",
+                 ("'cup1' is a cup", "expects a support"), id="object_of_the_wrong_type_in_goal"),
+    pytest.param("goal:\n  - (filled cup1)\n  - (at bottle home)\n", "goal: []\n", "[]", 0, "goal",
+                 ("at least one goal fact",), id="empty_goal"),
+    pytest.param("cup1: {type: cup,", "cup1: {type: mug,", "mug", 0, "objects.cup1.type",
+                 ("type 'mug' is not declared",), id="undeclared_type"),
+    pytest.param("bottle: {type: bottle,", "bottle: {type: pourer,", "pourer", 0,
+                 "objects.bottle.type", ("'pourer' is not declared",),
+                 id="role_is_not_an_object_type"),
+    pytest.param("  cup2:", "  spot_b:", "spot_b:", 0, "objects.spot_b", ("taken by a location",),
+                 id="object_named_like_a_location"),
+    pytest.param("cup1: {type: cup, at: spot_a}", "cup1: {type: cup, at: home}", "home}", 0,
+                 "objects.cup1.at", ("'home' is already taken by 'bottle'",),
+                 id="two_objects_at_one_place"),
+    pytest.param("at: spot_a", "at: spot_z", "spot_z", 0, "objects.cup1.at", ("not a place",),
+                 id="unknown_place"),
+    pytest.param("  cup2:",
+                 "  ball: {type: ball, position: [0.4, 0.0], contains: water}\n  cup2:",
+                 "water}", 1, "objects.ball.contains", ("'ball' is a ball",),
+                 id="contains_on_a_thing_that_cannot_hold_water"),
+    pytest.param("cup1: {type: cup, at: spot_a}", "cup1: &c {type: cup, at: spot_a}\n  cup3: *c",
+                 "*c", 0, None, ("aliases (*name) are not supported",), id="alias_is_rejected"),
+    pytest.param("goal:", "init:\n  - (filled ?x)\ngoal:", "?x", 0, "init[0]",
+                 ("got the variable ?x",), id="init_fact_must_be_ground"),
+    pytest.param("- (filled cup1)", "- '(filled  cup7)'", "cup7", 0, "goal[0]",
+                 ("'cup7' is not a declared object",), id="column_inside_a_quoted_fact"),
+]
 
 
-def test_init_fact_must_be_ground(workspace):
-    path, text = task(workspace, "goal:", "init:\n  - (filled ?x)\ngoal:")
-    line, column = where(text, "?x")
-    expect(failure(path), path, line, column, "init[0]", "got the variable ?x")
+@pytest.mark.parametrize("old, new, anchor, nth, field, fragments", TASK_EDITS)
+def test_task_error(workspace, old, new, anchor, nth, field, fragments):
+    path, text = task(workspace, old, new)
+    line, column = where(text, anchor, nth)
+    expect(failure(path), path, line, column, field, *fragments)
 
 
-def test_column_inside_a_quoted_fact(workspace):
-    path, text = task(workspace, "- (filled cup1)", "- '(filled  cup7)'")
-    line, column = where(text, "cup7")
-    expect(failure(path), path, line, column, "goal[0]", "'cup7' is not a declared object")
+# The same for one edit of a file of the shipped library.
+LIBRARY_EDITS = [
+    pytest.param("library/primitives/release.yaml", "(at ?obj ?place)", "(at ?obj ?spot)", "?spot",
+                 0, "pre[1]", ("?spot is not bound", "parameters: ?obj, ?place"),
+                 id="unbound_parameter_in_a_primitive"),
+    pytest.param("library/primitives/release.yaml", "add:\n  - hand_empty",
+                 "add:\n  - (not (holding ?obj))", "not (holding", 0, "add[0]",
+                 ("(not ...) is not allowed in an add effect",), id="negation_is_not_an_effect"),
+    pytest.param("library/primitives/retreat.yaml", "pose(?from).top", "pose(?to).top", "?to", 0,
+                 "movement.goal.position", ("'?to' is not a parameter",),
+                 id="movement_names_only_parameters"),
+    pytest.param("library/primitives/release.yaml", "duration: 1.0", "duration: -1.0", "-1.0", 0,
+                 "movement.duration", ("expected a number > 0",), id="movement_field_types"),
+    pytest.param("library/primitives/grasp.yaml", "parameters: {obj: cup}",
+                 "parameters: {obj: ball}", "ball}", 0, "variants.cup.parameters.obj",
+                 ("'ball' is not a kind of 'graspable'",), id="variant_may_only_narrow"),
+    pytest.param("library/primitives/release.yaml", "parameters: {obj: graspable, place: support}",
+                 "parameters: {obj: graspable, place: support, other: cup}", "other", 0,
+                 "parameters.other", ("?other is used in no condition",), id="unused_parameter"),
+    pytest.param("library/library.yaml", "  clear: {place: support}", "  clear: {}", "clear: {}",
+                 0, "predicates.clear", ("derived from the scene", "must take 1"),
+                 id="derived_predicate_with_wrong_arity"),
+]
+
+
+@pytest.mark.parametrize("file, old, new, anchor, nth, field, fragments", LIBRARY_EDITS)
+def test_library_error(workspace, file, old, new, anchor, nth, field, fragments):
+    path, text = workspace.edit(file, old, new)
+    line, column = where(text, anchor, nth)
+    expect(failure(workspace.root / "library", load_library), path, line, column, field,
+           *fragments)
