@@ -13,8 +13,8 @@ from . import _orientation, _quaternion as quat
 from ._basis import basis_matrix, extended_forcing, forcing, with_ones
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
 from ._coupling import CouplingTerm
-from ._dmp import (DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times, tick_coupling,
-                   tick_phases)
+from ._dmp import (DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times, stepped,
+                   tick_coupling, tick_phases)
 from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, check_goal_scaling,
                            drive, forcing_targets)
 from ._integrators import DEFAULT_INTEGRATOR, INTEGRATORS
@@ -340,10 +340,7 @@ class CartesianDMP:
         duration = tau if duration is None else positive(duration, "duration")
         t = sample_times(h, duration)
         if coupling:
-            states = [state]
-            for _ in range(t.shape[0] - 1):
-                states.append(self.step(states[-1], h, coupling=coupling,
-                                        integrator=integrator))
+            states = stepped(self, state, t.shape[0] - 1, h, coupling, integrator)
             return _trajectory(t, [s.linear.y for s in states], [s.linear.yd for s in states],
                                [s.linear.ydd for s in states], [s.quaternion for s in states],
                                [s.angular_velocity for s in states],

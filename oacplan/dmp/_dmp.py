@@ -33,6 +33,15 @@ def sample_times(dt: float, duration: float) -> np.ndarray:
     return np.arange(int(math.floor(duration / dt + 1e-9)) + 1) * dt
 
 
+def stepped(dmp, state, n_steps: int, h: float, coupling, integrator: str) -> list:
+    """``state`` and the ``n_steps`` states after it by ``dmp.step``: a rollout with
+    coupling terms, which no closed form covers."""
+    states = [state]
+    for _ in range(n_steps):
+        states.append(dmp.step(states[-1], h, coupling=coupling, integrator=integrator))
+    return states
+
+
 def half_step_phase(n_steps: int, h: float, tau: float, alpha_x: float) -> np.ndarray:
     """Phase (2 n + 1, 1) at 0, h/2, h, ...: even rows are samples, odd ones midpoints."""
     return phase(np.arange(2 * n_steps + 1) * (0.5 * h), tau, alpha_x)[:, None]
@@ -317,10 +326,7 @@ class DMP:
         duration = state.tau if duration is None else positive(duration, "duration")
         t = sample_times(h, duration)
         if coupling:
-            states = [state]
-            for _ in range(t.shape[0] - 1):
-                states.append(self.step(states[-1], h, coupling=coupling,
-                                        integrator=integrator))
+            states = stepped(self, state, t.shape[0] - 1, h, coupling, integrator)
             return Trajectory(t, *(np.array([getattr(s, name) for s in states])
                                    for name in ("y", "yd", "ydd")))
         return self._linear_rollout(state, t, h, integrator)

@@ -53,6 +53,14 @@ def test_abm_and_rk4_beat_euler():
     assert error["abm"] < 1e-2 * error["euler"]
 
 
+def step_by_step(dmp, state, n: int, integrator: str, dt: float = 0.002) -> list:
+    """``n`` states from ``state`` by :meth:`step` alone: the plain path."""
+    states = [state]
+    while len(states) < n:
+        states.append(dmp.step(states[-1], dt, integrator=integrator))
+    return states
+
+
 @pytest.mark.parametrize("integrator", ["euler", "rk4", "abm"])
 @pytest.mark.parametrize("formulation", ["pastor", "ude", "schaal"])
 def test_fast_and_plain_paths_agree(formulation, integrator):
@@ -61,11 +69,7 @@ def test_fast_and_plain_paths_agree(formulation, integrator):
     kwargs = dict(start=[0.5, 0.0, 0.2], goal=[0.9, -0.3, 0.1], tau=1.3,
                   start_velocity=[0.3, -0.2, 0.1])
     traj = dmp.rollout(dt=0.002, integrator=integrator, **kwargs)
-    state = dmp.initial_state(**kwargs)
-    states = [state]
-    for _ in range(traj.t.shape[0] - 1):
-        state = dmp.step(state, 0.002, integrator=integrator)
-        states.append(state)
+    states = step_by_step(dmp, dmp.initial_state(**kwargs), len(traj.t), integrator)
     for name in ("y", "yd", "ydd"):
         plain = np.array([getattr(s, name) for s in states])
         np.testing.assert_allclose(getattr(traj, name), plain, rtol=0, atol=1e-9)
@@ -80,11 +84,7 @@ def test_cartesian_fast_and_plain_paths_agree(integrator):
     kwargs = dict(goal_position=position[-1] + 0.1, goal_quaternion=goal_q,
                   start_angular_velocity=[0.3, 0.1, -0.2], start_velocity=[0.1, 0.0, 0.0])
     traj = dmp.rollout(dt=0.002, integrator=integrator, **kwargs)
-    state = dmp.initial_state(**kwargs)
-    states = [state]
-    for _ in range(traj.t.shape[0] - 1):
-        state = dmp.step(state, 0.002, integrator=integrator)
-        states.append(state)
+    states = step_by_step(dmp, dmp.initial_state(**kwargs), len(traj.t), integrator)
     np.testing.assert_allclose(traj.quaternion, [s.quaternion for s in states], atol=1e-9)
     np.testing.assert_allclose(traj.angular_velocity, [s.angular_velocity for s in states],
                                atol=1e-9)
