@@ -5,40 +5,8 @@ when segment k reaches its switching time or phase, before it has finished, from
 predecessor's position and velocity (:math:`x_\mathrm{pred} \to x_\mathrm{succ}`,
 :math:`v_\mathrm{pred} \to v_\mathrm{succ}`).
 
-Position and velocity are not enough for a continuous acceleration.  At its first
-instant (phase :math:`x = 1`, :math:`y = y_0`) the successor's transformation system
-gives
-
-.. math::
-
-    \tau^2 \ddot{y}(0) = K (g - y_0) - D \tau \dot{y}_\mathrm{pred} + s(1),
-
-which for Pastor eq. 6 is :math:`-D \tau \dot{y}_\mathrm{pred} + K f(1)`: the goal and
-start terms cancel there (that is why eq. 6 has the start term), but the damping of the
-handed-over velocity is not cancelled, and the predecessor's own acceleration is not
-taken over.  With :math:`D = 2\sqrt{K} = 25` this is an acceleration jump of tens of
-m/s^2 for a hand-over at 1 m/s.  The successor therefore also takes over the
-acceleration: its forcing weights are offset by one constant :math:`\delta` per DOF,
-
-.. math::
-
-    w_i \to w_i + \delta \quad\Longrightarrow\quad f(x) \to f(x) + \delta x
-
-(the normalized basis of Ude eq. 5 sums to one), chosen so that
-:math:`\ddot{y}_\mathrm{succ}(0) = \ddot{y}_\mathrm{pred}(t_s)`.  The added term
-:math:`\delta x` has the form of Pastor's start term :math:`K (g - y_0) x`: it vanishes
-with the phase, so the successor still converges to its goal (Pastor's guarantee for
-bounded weights) and it leaves no trace of the hand-over by the end of the segment.
-Because it is a weight offset, the successor is an ordinary DMP: its open-loop rollout
-is the core's vectorized one, and goal changes, coupling terms and phase stopping act
-on it as on any DMP.  The input :math:`s` is linear in :math:`f`, so
-:math:`\delta = \tau^2 (\ddot{y}_\mathrm{pred} - \ddot{y}_0) / (\partial s / \partial f)`
-with :math:`\partial s / \partial f = K` (``"pastor"``), :math:`1` (``"ude"``),
-:math:`g - y_0` (``"schaal"``; where that is zero the forcing term cannot act and the
-DOF keeps the mismatch).  The orientation of a :class:`CartesianDMP` is handed over
-the same way with its angular velocity and acceleration (in the successor's goal chart).
-With coupling terms the *total* acceleration is matched: the term's value at the
-switching state with the successor's tau is subtracted.
+The successor also takes over the predecessor's acceleration, by a constant offset of
+its forcing weights: the maths is in :mod:`._handover`.
 
 No goal filtering is needed at a switch: the successor is a new instance whose goal is
 its own from its first tick (eq. 6's goal and start terms cancel at :math:`x = 1`
@@ -56,9 +24,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._cartesian import CartesianDMP, CartesianState
-from ._coupling import CouplingTerm, coupling_acceleration
+from ._coupling import CouplingTerm
 from ._dmp import DMP
-from ._formulation import drive
+from ._handover import Target, linear_part, linear_state, start_of, take_over
 from ._integrators import DEFAULT_INTEGRATOR
 from ._state import DMPState
 from ._trajectory import CartesianTrajectory, Trajectory
@@ -105,7 +73,7 @@ class Segment:
         """Ticks of length ``dt`` until the switch in open loop (the first tick at which
         the time or phase condition holds)."""
         if self.switch_phase is not None:
-            alpha = _linear(self.dmp).alpha_x
+            alpha = linear_part(self.dmp).alpha_x
             time = self.duration * math.log(1.0 / self.switch_phase) / alpha
         else:
             time = self.duration if self.switch_time is None else self.switch_time
@@ -113,7 +81,7 @@ class Segment:
 
     def switch_due(self, state: DMPState | CartesianState) -> bool:
         """Whether the next segment starts after the tick that gave ``state``."""
-        linear = _linear_state(state)
+        linear = linear_state(state)
         if self.switch_phase is not None:
             return linear.phase <= self.switch_phase * (1.0 + _TIME_TOLERANCE)
         time = self.duration if self.switch_time is None else self.switch_time
@@ -129,7 +97,7 @@ class SequenceState:
     index : int
         The active segment.
     dmp : DMP or CartesianDMP
-        The active segment's DMP with its hand-over offset (see the module docstring).
+        The active segment's DMP with its hand-over offset (see :mod:`._handover`).
     state : DMPState or CartesianState
         The active DMP's state (``state.t`` is the time since the segment started).
     t : float
@@ -197,7 +165,7 @@ class Sequencer:
         kind = _kind(dmp)
         if self.segments:
             first = self.segments[0].dmp
-            if _kind(first) is not kind or _linear(first).n_dims != _linear(dmp).n_dims:
+            if _kind(first) is not kind or linear_part(first).n_dims != linear_part(dmp).n_dims:
                 raise ValueError(f"dmp: expected a {_kind_name(first)} like the chain's "
                                  f"first segment, got a {_kind_name(dmp)}")
         if tau is not None:
@@ -248,8 +216,8 @@ class Sequencer:
         state = _initial(first.dmp, first.tau, first.goal, start)
         if start_acceleration is None and start_angular_acceleration is None:
             return SequenceState(0, first.dmp, state, 0.0)
-        target = _Target.of_state(state, start_acceleration, start_angular_acceleration)
-        dmp, state, _ = _take_over(first, target, None)
+        target = Target.of_state(state, start_acceleration, start_angular_acceleration)
+        dmp, state, _ = take_over(first.dmp, first.tau, first.goal, target, None)
         return SequenceState(0, dmp, state, 0.0)
 
     def step(self, state: SequenceState, dt: float, **kwargs) -> SequenceState:
@@ -269,14 +237,15 @@ class Sequencer:
             return SequenceState(state.index, state.dmp, new, t, state.switch_times)
         successor = self.segments[state.index + 1]
         coupling = kwargs.get("coupling")
-        dmp, first, _ = _take_over(successor, _Target.of_state(new), coupling)
+        dmp, first, _ = take_over(successor.dmp, successor.tau, successor.goal,
+                                  Target.of_state(new), coupling)
         return SequenceState(state.index + 1, dmp, first, t, state.switch_times + (t,))
 
     def finished(self, state: SequenceState) -> bool:
         """Whether the last segment has run for its tau."""
         last = self.segments[-1]
         return (state.index + 1 == len(self.segments)
-                and _linear_state(state.state).t >= last.duration - _TIME_TOLERANCE)
+                and linear_state(state.state).t >= last.duration - _TIME_TOLERANCE)
 
     # -- open loop -----------------------------------------------------------------
 
@@ -292,7 +261,7 @@ class Sequencer:
         """
         h = positive(dt, "dt")
         first = self.initial_state(**start)         # checks the chain and the start
-        dmp, start = first.dmp, _start_of(first.state)
+        dmp, start = first.dmp, start_of(first.state)
         steps = [segment.switch_steps(h) for segment in self.segments[:-1]]
         total = (sum(steps) + round(self.segments[-1].duration / h + _TIME_TOLERANCE)
                  if duration is None else
@@ -303,7 +272,8 @@ class Sequencer:
         pieces, switches, done, extra = [], [], 0, None
         for k, segment in enumerate(self.segments):
             if k > 0:
-                dmp, _, extra = _take_over(segment, target, coupling)
+                dmp, _, extra = take_over(segment.dmp, segment.tau, segment.goal, target,
+                                          coupling)
                 start = target.start
             n = total - done if k == len(steps) else min(steps[k], total - done)
             piece = _rollout(dmp, segment, start, h, n, integrator, coupling, extra)
@@ -313,7 +283,7 @@ class Sequencer:
             pieces.append(_slice(piece, n))
             done += n
             switches.append(done)
-            target = _Target.of_sample(piece, n, dmp, segment, start, h, integrator)
+            target = _target_at(piece, n, dmp, segment, start, h, integrator)
         return SequenceRollout(_concatenate(pieces, h), np.array(switches, dtype=int))
 
 
@@ -330,140 +300,35 @@ def _kind(dmp) -> type:
 
 def _kind_name(dmp) -> str:
     kind = _kind(dmp)
-    return f"{kind.__name__} with {_linear(dmp).n_dims} linear DOFs"
-
-
-def _linear(dmp: DMP | CartesianDMP) -> DMP:
-    return dmp.linear if isinstance(dmp, CartesianDMP) else dmp
-
-
-def _linear_state(state: DMPState | CartesianState) -> DMPState:
-    return state.linear if isinstance(state, CartesianState) else state
+    return f"{kind.__name__} with {linear_part(dmp).n_dims} linear DOFs"
 
 
 def _initial(dmp, tau, goal: dict, start: dict) -> DMPState | CartesianState:
     return dmp.initial_state(tau=tau, **goal, **start)
 
 
-def _start_of(state: DMPState | CartesianState) -> dict:
-    """Start keywords of ``initial_state`` that continue from ``state``."""
-    if isinstance(state, CartesianState):
-        lin = state.linear
-        return {"start_position": lin.y[:3], "start_quaternion": state.quaternion,
-                "start_gripper": lin.y[3:], "start_velocity": lin.yd[:3],
-                "start_angular_velocity": state.angular_velocity,
-                "start_gripper_velocity": lin.yd[3:]}
-    return {"start": state.y, "start_velocity": state.yd}
-
-
-@dataclass(frozen=True)
-class _Target:
-    """What a successor takes over: start keywords and the accelerations to match."""
-
-    start: dict
-    acceleration: np.ndarray
-    angular_acceleration: np.ndarray | None
-
-    @staticmethod
-    def of_state(state, acceleration=None, angular_acceleration=None) -> _Target:
-        lin = _linear_state(state)
-        linear = lin.ydd if acceleration is None else _vector(acceleration, lin.ydd,
-                                                              "start_acceleration")
-        if isinstance(state, CartesianState):
-            angular = (state.angular_acceleration if angular_acceleration is None else
-                       _vector(angular_acceleration, state.angular_acceleration,
-                               "start_angular_acceleration"))
-            return _Target(_start_of(state), linear, angular)
-        if angular_acceleration is not None:
-            raise ValueError("start_angular_acceleration: only for a CartesianDMP chain")
-        return _Target(_start_of(state), linear, None)
-
-    @staticmethod
-    def of_sample(piece, i: int, dmp, segment, start: dict, h, integrator) -> _Target:
-        """The state at sample ``i`` of a segment's rollout."""
-        if isinstance(piece, CartesianTrajectory):
-            state = {"start_position": piece.position[i], "start_quaternion": piece.quaternion[i],
-                     "start_gripper": piece.gripper[i], "start_velocity": piece.velocity[i],
-                     "start_angular_velocity": piece.angular_velocity[i],
-                     "start_gripper_velocity": piece.gripper_velocity[i]}
-            # CartesianTrajectory has no gripper acceleration: the linear part's rollout
-            # (the same recurrence, so the same numbers) gives it.
-            acceleration = piece.acceleration[i]
-            if dmp.n_gripper:
-                gripper = _linear_rollout_of(dmp, segment, start, h, i, integrator).ydd[i, 3:]
-                acceleration = np.concatenate((acceleration, gripper))
-            return _Target(state, acceleration, piece.angular_acceleration[i])
-        return _Target({"start": piece.y[i], "start_velocity": piece.yd[i]}, piece.ydd[i],
-                       None)
-
-
-def _vector(value, like: np.ndarray, name: str) -> np.ndarray:
-    value = np.array(value, dtype=float).reshape(-1)
-    if value.shape != like.shape or not np.all(np.isfinite(value)):
-        raise ValueError(f"{name}: expected a finite vector of length {like.shape[0]}, "
-                         f"got shape {value.shape}")
-    return value
-
-
-def _offset(formulation: str, stiffness: float, e0: np.ndarray, tau: float,
-            mismatch: np.ndarray) -> np.ndarray:
-    """Weight offset delta (D,) that changes the acceleration at phase 1 by ``mismatch``.
-
-    :math:`\\ddot{y}` depends on the forcing value through :math:`s(x) / \\tau^2`, linear
-    in :math:`f`; its slope is taken from the formulation itself (:func:`drive`).
-    """
-    one = np.ones((1, 1))
-    slope = (drive(formulation, np.ones((1, e0.shape[0])), e0, one, stiffness)
-             - drive(formulation, np.zeros((1, e0.shape[0])), e0, one, stiffness))[0]
-    slope = slope / tau ** 2
-    usable = np.abs(slope) > 1e-12
-    return np.where(usable, mismatch / np.where(usable, slope, 1.0), 0.0)
-
-
-def _take_over(segment: Segment, target: _Target, coupling
-               ) -> tuple[DMP | CartesianDMP, DMPState | CartesianState, np.ndarray]:
-    """The segment's DMP with the weight offset that matches ``target``, its first
-    state, and the coupling acceleration included in that state's ``ydd``.
-
-    ``initial_state`` knows no coupling, so its ``ydd`` is the DMP's alone, while
-    ``step`` reports it with the coupling: the first state gets the coupling added, so
-    that it reports the acceleration the integrator starts with.
-    """
-    dmp = segment.dmp
-    first = _initial(dmp, segment.tau, segment.goal, target.start)
-    lin = _linear_state(first)
-    extra = _coupling_at(coupling, dmp, lin)
-    base = _linear(dmp)
-    delta = _offset(base.formulation, base.stiffness, lin.goal - lin.start, lin.tau,
-                    target.acceleration - extra - lin.ydd)
-    parameters = dmp.parameters()
-    parameters["weights"] = parameters["weights"] + delta
-    if isinstance(dmp, CartesianDMP):
-        e0 = -CartesianDMP._chart(first.start_quaternion, first.goal_quaternion)
-        rotation = _offset(base.formulation, base.stiffness, e0, lin.tau,
-                           target.angular_acceleration - first.angular_acceleration)
-        parameters["orientation_weights"] = parameters["orientation_weights"] + rotation
-    successor = type(dmp).from_parameters(parameters)
-    state = _initial(successor, segment.tau, segment.goal, target.start)
-    total = replace(_linear_state(state), ydd=_linear_state(state).ydd + extra)
-    state = replace(state, linear=total) if isinstance(state, CartesianState) else total
-    return successor, state, extra
-
-
-def _coupling_at(coupling, dmp, lin: DMPState) -> np.ndarray:
-    """Acceleration of ``coupling`` at the successor's first state (its tau)."""
-    if coupling is None or (isinstance(coupling, Sequence) and not coupling):
-        return np.zeros_like(lin.ydd)
-    if isinstance(dmp, CartesianDMP):
-        term = coupling_acceleration(coupling, 3, lin.tau)
-        return np.concatenate((term(lin.y[:3], lin.yd[:3]), np.zeros(dmp.n_gripper)))
-    return coupling_acceleration(coupling, dmp.n_dims, lin.tau)(lin.y, lin.yd)
+def _target_at(piece, i: int, dmp, segment: Segment, start: dict, h: float,
+               integrator: str) -> Target:
+    """What the successor takes over at sample ``i`` of a segment's rollout."""
+    if isinstance(piece, CartesianTrajectory):
+        state = {"start_position": piece.position[i], "start_quaternion": piece.quaternion[i],
+                 "start_gripper": piece.gripper[i], "start_velocity": piece.velocity[i],
+                 "start_angular_velocity": piece.angular_velocity[i],
+                 "start_gripper_velocity": piece.gripper_velocity[i]}
+        # CartesianTrajectory has no gripper acceleration: the linear part's rollout
+        # (the same recurrence, so the same numbers) gives it.
+        acceleration = piece.acceleration[i]
+        if dmp.n_gripper:
+            gripper = _linear_rollout_of(dmp, segment, start, h, i, integrator).ydd[i, 3:]
+            acceleration = np.concatenate((acceleration, gripper))
+        return Target(state, acceleration, piece.angular_acceleration[i])
+    return Target({"start": piece.y[i], "start_velocity": piece.yd[i]}, piece.ydd[i], None)
 
 
 def _rollout(dmp, segment: Segment, start: dict, h: float, n: int, integrator: str,
              coupling, extra: np.ndarray | None) -> Trajectory | CartesianTrajectory:
     """A segment's rollout; a successor's first acceleration gets the coupling ``extra``
-    (as in :func:`_take_over`)."""
+    (as in :func:`._handover.take_over`)."""
     piece = dmp.rollout(h, tau=segment.tau, duration=n * h, integrator=integrator,
                         coupling=coupling, **segment.goal, **start)
     if extra is None or not np.any(extra):
