@@ -17,6 +17,7 @@ import numpy as np
 from oacplan.dmp import DMP, CartesianDMP, ObstacleAvoidance
 from oacplan.dmp import _quaternion as quat
 from oacplan.errors import InputError
+from oacplan.reproduce._minimum_jerk import minimum_jerk
 
 DT = 0.002
 
@@ -32,16 +33,15 @@ def register(subparsers) -> None:
     parser.set_defaults(func=run)
 
 
-def minimum_jerk(t: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """y0 + (g - y0)(10 s^3 - 15 s^4 + 6 s^5), s = t / T (T, D)."""
-    s = (t / t[-1])[:, None]
-    return start + (goal - start) * (10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5)
+def positions(t: np.ndarray, start: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """Minimum-jerk positions (T, D) from ``start`` at ``t[0] = 0`` to ``goal`` at ``t[-1]``."""
+    return minimum_jerk(start, goal, t[-1], t)[0]
 
 
 def curved_path(t: np.ndarray) -> np.ndarray:
     """A 3-D path that bends sideways and up between rest at both ends (T, 3)."""
-    line = minimum_jerk(t, np.array([0.3, -0.3, 0.2]), np.array([0.6, 0.25, 0.2]))
-    bump = np.sin(np.pi * minimum_jerk(t, np.zeros(1), np.ones(1)))
+    line = positions(t, np.array([0.3, -0.3, 0.2]), np.array([0.6, 0.25, 0.2]))
+    bump = np.sin(np.pi * positions(t, np.zeros(1), np.ones(1)))
     return line + bump * np.array([0.08, -0.05, 0.15])
 
 
@@ -60,7 +60,7 @@ def run(args) -> int:
 
     # 1. Joint DMP: analytic minimum jerk (7 joints) and a curved 3-D path.
     start7, goal7 = np.linspace(-0.5, 0.5, 7), np.linspace(0.8, -0.4, 7)
-    joints = minimum_jerk(t, start7, goal7)
+    joints = positions(t, start7, goal7)
     mj = DMP.learn(t, joints)
     rows.append(("minimum jerk, 7 joints: max reproduction error", _max_error(
         mj.rollout(dt=DT).y, joints[::int(round(DT / (t[1] - t[0])))]), "rad"))
@@ -113,7 +113,7 @@ def run(args) -> int:
         "Obstacle coupling (Pastor eq. 10)", obstacle)
 
     # 4. Cartesian DMP: position, a 120 degree turn, gripper closing.
-    s = minimum_jerk(t, np.zeros(1), np.ones(1))
+    s = positions(t, np.zeros(1), np.ones(1))
     turn = s * np.array([0.0, 0.0, 2.0 * np.pi / 3]) + np.sin(np.pi * s) * [0.3, 0.0, 0.0]
     q = quat.multiply(quat.exp_rotation(turn), np.array([0.0, 1.0, 0.0, 0.0]))
     gripper = 0.08 - 0.06 * s

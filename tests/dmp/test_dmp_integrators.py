@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from dmp_demos import curved_path, rotating_pose
+from dmp_demos import curved_path, rotating_pose, rotation_angle
 
 from oacplan.dmp import DMP, CartesianDMP, CouplingTerm
 from oacplan.dmp import _orientation, _quaternion as quat
@@ -203,10 +203,6 @@ def test_cartesian_tick_equals_derivative_calls(integrator):
                                        rtol=0, atol=1e-10, err_msg=f"{name} at tick {n}")
         np.testing.assert_allclose(fast.quaternion, plain.quaternion, rtol=0, atol=1e-10)
     assert rotation_angle(fast.goal_quaternion, goal_q) < 0.3 * rotation_angle(q[-1], goal_q)
-
-
-def rotation_angle(a: np.ndarray, b: np.ndarray) -> float:
-    return 2.0 * math.acos(min(1.0, abs(float(a @ b))))
 
 
 def test_orientation_goal_filter_follows_the_geodesic_at_its_rate():
