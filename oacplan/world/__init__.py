@@ -6,6 +6,7 @@ This package and ``oacplan.execution`` are the only places that import PyBullet 
 Modules
 -------
 objects      ObjectSpec (what a task file says) and kinds (``sim/objects/KIND.yaml``)
+assets       PyBullet bodies built from kinds: compound containers, discs, balls, boxes, table
 scene        World: builds table, arm, objects, water from a layout and specs; checks input
 arm          Panda: joints, limits, finger pair, TCP frame
 control      TaskSpaceController: resolved-rate DLS IK with quaternion feedback
@@ -15,6 +16,8 @@ perception   object poses read from the simulator, with optional seeded noise
 facts        holding, hand_empty, at, filled, on, observe
 geometry     GeometryMirror: FCL distances, nearest points, collisions
 scripted     minimum-jerk via-point scripts (test motions, demonstration teacher)
+teacher      the seeded teacher that records ``library/demos``
+trials       physical trials of learned movements (Pastor versus Ude generalization)
 frames       quaternions (w, x, y, z) and the conversion at the PyBullet boundary
 """
 
