@@ -176,7 +176,11 @@ class Executor:
                        goal={"position": bound.goal.position,
                              "quaternion": bound.goal.quaternion,
                              "gripper": bound.goal.gripper},
-                       tau=bound.tau, obstacles=bound.obstacles)
+                       tau=bound.tau, obstacles=bound.obstacles,
+                       obstacle_poses={n: {"position": self.perception.pose(n).position,
+                                           "radius": self.world.bodies[n].radius,
+                                           "height": self.world.bodies[n].height}
+                                       for n in bound.obstacles})
 
     def run(self, steps: list[BoundStep], plan_steps) -> ChainOutcome:
         """Run ``steps`` (bound, in order) as one movement; ``plan_steps`` are the

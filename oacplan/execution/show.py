@@ -1,8 +1,8 @@
 """Inspecting a run log: the plan and each step's outcome as a table, and plots.
 
 ``table(records)`` is what ``oacplan show LOG`` prints; ``plot(records, directory)``
-draws the end-effector path (top view and side view) with the obstacles' nearest points
-and the switching points between steps, and the clearance to the nearest obstacle over
+draws the end-effector path (top view and side view) with the obstacles (as perceived
+when each step started) and the switching points between steps, and the clearance to the nearest obstacle over
 time (``path.png``, ``clearance.png``).
 """
 
@@ -85,6 +85,15 @@ def plot(records: list[dict], directory) -> list[Path]:
         top.plot(c["point"][0], c["point"][1], "rx", markersize=10)
         side.plot(c["point"][0], c["point"][2], "rx", markersize=10)
     obstacles = {o for s in starts for o in s["obstacles"]}
+    drawn = {}
+    for s in starts:
+        drawn.update(s.get("obstacle_poses", {}))
+    for name, o in drawn.items():           # as perceived when a step started
+        x, y, z = o["position"]
+        top.add_patch(plt.Circle((x, y), o["radius"], color="0.6", alpha=0.5))
+        top.annotate(name, (x, y), fontsize=7, ha="center")
+        side.add_patch(plt.Rectangle((x - o["radius"], z), 2 * o["radius"], o["height"],
+                                     color="0.6", alpha=0.5))
     top.set(xlabel="x (m)", ylabel="y (m)", title="end-effector path (top), | = switch",
             aspect="equal")
     side.set(xlabel="x (m)", ylabel="z (m)", title="side view")
@@ -101,7 +110,8 @@ def plot(records: list[dict], directory) -> list[Path]:
     axis.axhline(0.0, color="r", linewidth=0.8)
     axis.set(xlabel="t (s)", ylabel="clearance (mm)",
              title="nearest obstacle (" + ", ".join(sorted(obstacles)) + ")")
-    axis.legend(fontsize=7)
+    if steps:
+        axis.legend(fontsize=7)
     figure.tight_layout()
     figure.savefig(files[1], dpi=100)
     plt.close(figure)
