@@ -28,6 +28,7 @@ FALLOFF = 0.02          # m, distance falloff of the term (see ObstacleAvoidance
 BETA = 1.0              # 1/rad, angular falloff: steering peaks 57 degrees off the heading,
                         # so an obstacle beside the path (a wrist over a cup) is avoided too
 LIMIT = 10.0            # m/s^2, bound of the coupling's acceleration
+FADE_PHASE = 0.1        # below this phase the term fades linearly to 0
 
 
 class BoundedAvoidance(CouplingTerm):
@@ -39,19 +40,25 @@ class BoundedAvoidance(CouplingTerm):
     acceleration, eq. 9).
     """
 
-    def __init__(self, terms: list[ObstacleAvoidance], tau: float, limit: float):
-        self.terms, self.bound = terms, limit * tau ** 2
+    def __init__(self, terms: list[ObstacleAvoidance], tau: float, limit: float,
+                 scale: float = 1.0):
+        self.terms, self.bound, self.scale = terms, limit * tau ** 2, scale
 
     def __call__(self, y: np.ndarray, v: np.ndarray) -> np.ndarray:
-        p = sum(term(y, v) for term in self.terms)
+        p = self.scale * sum(term(y, v) for term in self.terms)
         norm = float(np.linalg.norm(p))
         return p if norm <= self.bound else p * (self.bound / norm)
 
 
-def coupling_terms(clearances: list[Clearance], tcp, tau: float, gamma: float = GAMMA,
-                   falloff: float = FALLOFF, beta: float = BETA,
+def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float = 1.0,
+                   gamma: float = GAMMA, falloff: float = FALLOFF, beta: float = BETA,
                    limit: float = LIMIT) -> list[CouplingTerm]:
-    """Eq. 10 terms for the obstacles within :data:`INFLUENCE` of the arm (bounded)."""
+    """Eq. 10 terms for the obstacles within :data:`INFLUENCE` of the arm (bounded).
+
+    The term fades with the phase (linearly below FADE_PHASE): near its
+    goal the movement must arrive where it was bound to (a grasp beside an obstacle),
+    and the collision check still guards that last part.
+    """
     y = np.asarray(tcp, dtype=float)
     terms = []
     for c in clearances:
@@ -61,4 +68,5 @@ def coupling_terms(clearances: list[Clearance], tcp, tau: float, gamma: float = 
         if np.linalg.norm(gap) < 1e-6:       # touching: no direction to turn away from
             continue
         terms.append(ObstacleAvoidance(y + gap, gamma=gamma, beta=beta, falloff=falloff))
-    return [BoundedAvoidance(terms, tau, limit)] if terms else []
+    return [BoundedAvoidance(terms, tau, limit, min(1.0, phase / FADE_PHASE))] \
+        if terms else []

@@ -215,7 +215,8 @@ class Executor:
             bound = steps[k]
             cs = state.state
             goal = self.binder.goal_position(bound)
-            terms = coupling_terms(clearances, cs.position, bound.tau) if self.avoid else []
+            terms = coupling_terms(clearances, cs.position, bound.tau, cs.linear.phase) \
+                if self.avoid else []
             if k + 1 < len(steps) and keeps_orientation(steps[k + 1]):
                 # "start": the successor keeps the orientation the hand has when it starts
                 sequencer.set_goal(k + 1, goal_quaternion=cs.quaternion)
