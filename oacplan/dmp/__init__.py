@@ -7,7 +7,7 @@ movements with dynamic systems"; Pastor, Hoffmann, Asfour, Schaal, ICRA 2009.
 from ._cartesian import CartesianDMP, CartesianState
 from ._coupling import CouplingTerm, ObstacleAvoidance
 from ._dmp import DMP
-from ._library import ExampleLibrary
+from ._example_library import ExampleLibrary
 from ._sequencer import SequenceRollout, SequenceState, Sequencer
 from ._state import DMPState
 from ._trajectory import CartesianTrajectory, Trajectory

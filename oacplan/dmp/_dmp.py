@@ -204,7 +204,8 @@ class DMP:
 
     def _weights_with_ones(self) -> np.ndarray:
         """:func:`._basis.with_ones` of the weights, kept while ``weights`` is the same
-        array (a generalized copy gets its weights by assignment, see :mod:`._library`)."""
+        array (a generalized copy gets its weights by assignment, see
+        :mod:`._example_library`)."""
         cache = self.__dict__.get("_with_ones")
         if cache is None or cache[0] is not self.weights:
             cache = self._with_ones = (self.weights, with_ones(self.weights))
@@ -315,7 +316,7 @@ class DMP:
         """Open-loop trajectory sampled at 0, dt, 2 dt, ... up to ``duration`` (default tau).
 
         Without coupling the whole rollout is one linear recurrence run in C
-        (:mod:`._linear`), with the same numbers as :meth:`step` called in a loop;
+        (:mod:`._recurrence`), with the same numbers as :meth:`step` called in a loop;
         with coupling terms it is that loop.  The first sample is
         :meth:`initial_state`, whose acceleration has no coupling term (the coupling
         enters from the first tick on, as in :meth:`step`).

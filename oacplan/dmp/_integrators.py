@@ -20,7 +20,7 @@ these three instants, which lets one array hold it for a whole rollout.
 
 The functions only use ``+`` and ``*`` on ``s``, so they run unchanged on a state
 (2, D), on a batch of states (T, 2, D), and on the identity (to read off the affine
-map of a linear system, see :mod:`._linear`).
+map of a linear system, see :mod:`._recurrence`).
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@ With :math:`s = (y, \dot{y})` the transformation system (see :mod:`._formulation
 where :math:`b(t) = (K g + s(x(t))) / \tau^2` is the *drive*: the goal pull plus the
 phase-driven input, known in advance in open loop.  Without coupling the system is
 linear time-invariant with a known input, so each integrator step is an affine map and
-the whole rollout is a linear recurrence (:mod:`._linear`).
+the whole rollout is a linear recurrence (:mod:`._recurrence`).
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from ._integrators import ABM_HISTORY, START, Derivative, abm_step, advance, rk4_step
-from ._linear import linear_recurrence
+from ._recurrence import linear_recurrence
 
 Coupling = Callable[[np.ndarray, np.ndarray], np.ndarray]
 

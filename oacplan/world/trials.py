@@ -30,8 +30,7 @@ from pathlib import Path
 
 import numpy as np
 
-from oacplan.dmp import CartesianDMP
-from oacplan.dmp._library import ExampleLibrary
+from oacplan.dmp import CartesianDMP, ExampleLibrary
 from oacplan.world.arm import MAX_OPENING
 from oacplan.world.facts import ON_TABLE, holding, upright
 from oacplan.world.frames import multiply, to_matrix

@@ -14,7 +14,7 @@ from oacplan.dmp import DMP, CartesianDMP, CouplingTerm
 from oacplan.dmp import _orientation, _quaternion as quat
 from oacplan.dmp._cartesian import _chart_tuple
 from oacplan.dmp._integrators import advance
-from oacplan.dmp._linear import linear_recurrence
+from oacplan.dmp._recurrence import linear_recurrence
 
 T = np.linspace(0.0, 1.0, 1001)
 

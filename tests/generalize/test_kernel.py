@@ -77,7 +77,7 @@ def test_equivalent_kernel_reproduces_polynomials_of_its_order(order):
 
 
 def test_best_width_takes_the_middle_of_exact_ties():
-    from oacplan.dmp._library import best_width
+    from oacplan.dmp._example_library import best_width
     widths = np.array([1.0, 2.0, 3.0, 4.0, 5.0])
     assert best_width(widths, np.array([3.0, 2.0, 2.0, 2.0, 4.0])) == 3.0
     assert best_width(widths, np.array([3.0, 2.0, 2.5, 2.0 * (1 + 1e-6), 4.0])) == 2.0
