@@ -22,30 +22,12 @@ from ._io import load, save
 from ._learning import derivatives, solve_weights
 from ._state import DMPState
 from ._trajectory import CartesianTrajectory
-from ._validation import as_samples, as_times, as_vector, choice, positive
+from ._validation import (as_quaternion, as_quaternions, as_samples, as_times, as_vector,
+                          choice, positive)
 
 
 #: The orientation's goal in its own chart.
 _ORIGIN = np.zeros(3)
-
-
-def as_quaternion(q: ArrayLike, name: str) -> np.ndarray:
-    """One quaternion (4,), normalized; zero length or non-finite is a ValueError."""
-    q = as_vector(q, 4, name)
-    norm = float(np.linalg.norm(q))
-    if norm < 1e-9:
-        raise ValueError(f"{name}: expected a non-zero quaternion (w, x, y, z), got {q}")
-    return q / norm
-
-
-def as_quaternions(q: ArrayLike, n_samples: int, name: str) -> np.ndarray:
-    """Quaternions (T, 4), normalized and made sign-continuous (q and -q are one rotation)."""
-    q = as_samples(q, n_samples, name, 4)
-    norms = np.linalg.norm(q, axis=1)
-    if np.any(norms < 1e-9):
-        raise ValueError(f"{name}: expected non-zero quaternions (w, x, y, z), sample "
-                         f"{int(np.argmin(norms))} has length {norms.min():.3g}")
-    return quat.make_continuous(q / norms[:, None])
 
 
 class _PositionOnly(CouplingTerm):

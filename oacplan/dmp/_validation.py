@@ -8,6 +8,8 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
+from . import _quaternion as quat
+
 
 def as_times(t: ArrayLike, name: str = "t", min_samples: int = 3) -> np.ndarray:
     """Sample times as a float array (T,), finite and strictly increasing."""
@@ -67,3 +69,22 @@ def choice(value: str, options: tuple[str, ...], name: str) -> str:
     if value not in options:
         raise ValueError(f"{name}: expected one of {', '.join(map(repr, options))}, got {value!r}")
     return value
+
+
+def as_quaternion(q: ArrayLike, name: str) -> np.ndarray:
+    """One quaternion (4,), normalized; zero length or non-finite is a ValueError."""
+    q = as_vector(q, 4, name)
+    norm = float(np.linalg.norm(q))
+    if norm < 1e-9:
+        raise ValueError(f"{name}: expected a non-zero quaternion (w, x, y, z), got {q}")
+    return q / norm
+
+
+def as_quaternions(q: ArrayLike, n_samples: int, name: str) -> np.ndarray:
+    """Quaternions (T, 4), normalized and made sign-continuous (q and -q are one rotation)."""
+    q = as_samples(q, n_samples, name, 4)
+    norms = np.linalg.norm(q, axis=1)
+    if np.any(norms < 1e-9):
+        raise ValueError(f"{name}: expected non-zero quaternions (w, x, y, z), sample "
+                         f"{int(np.argmin(norms))} has length {norms.min():.3g}")
+    return quat.make_continuous(q / norms[:, None])
