@@ -317,7 +317,7 @@ class Binder:
             # pads): the taught final opening, shifted by how much wider this object is
             # than the kind the teacher grasped.
             body = self.world.bodies[values[binding.variable]]
-            kind = load_kind(body.kind)
+            kind = load_kind(body.kind, self.world.layout.objects_dir)
             return float(demo.gripper[-1] + grip_width(body.shape, body.size)
                          - grip_width(kind.shape, kind.size))
         if binding.kind == "value":

@@ -45,16 +45,22 @@ class Location:
 
 @dataclass(frozen=True)
 class Layout:
-    """A scene layout: the table box and the named locations."""
+    """A scene layout: the table box, the named locations and where the object kinds are."""
 
     table_size: tuple[float, float, float]
     table_center: tuple[float, float]
     locations: dict[str, Location]
     file: str = ""
+    objects_dir: Path = OBJECTS_DIR
 
 
 def load_layout(path=DEFAULT_SCENE) -> Layout:
-    """Read a scene YAML (see ``sim/scenes/table.yaml``)."""
+    """Read a scene YAML (see ``sim/scenes/table.yaml``).
+
+    The object kinds (``KIND.yaml``) are looked up in the scene's ``objects`` folder,
+    relative to the scene file like every path in a file (default ``../objects``), so
+    an installed oacplan finds the assets of the checkout or project that holds the task.
+    """
     path = Path(path)
     if not path.is_file():
         raise InputError(f"scene file {path} does not exist", field="scene")
@@ -78,7 +84,11 @@ def load_layout(path=DEFAULT_SCENE) -> Layout:
         position = np.array(_vector(spot.get("position"), 3, field + ".position", where))
         radius = _vector([spot.get("radius")], 1, field + ".radius", where)[0]
         locations[str(name)] = Location(str(name), position, radius)
-    return Layout(tuple(size), tuple(center), locations, str(path))
+    objects = data.get("objects", "../objects")
+    if not isinstance(objects, str):
+        raise InputError(f"expected a folder path, got {objects!r}", field="objects", **where)
+    return Layout(tuple(size), tuple(center), locations, str(path),
+                  (path.parent / objects).resolve())
 
 
 def _vector(value, count: int, field: str, where: dict) -> list[float]:
@@ -114,7 +124,7 @@ def top_of(placed: Placed) -> float:
     return placed.z + placed.size[0 if placed.kind.shape == "sphere" else -1]
 
 
-def place(spec: ObjectSpec, layout: Layout, objects_dir: Path = OBJECTS_DIR,
+def place(spec: ObjectSpec, layout: Layout, objects_dir: Path | None = None,
           below: dict[str, Placed] | None = None) -> Placed:
     """Check one spec against its asset and the layout; :class:`InputError` if it is bad.
 
@@ -122,6 +132,7 @@ def place(spec: ObjectSpec, layout: Layout, objects_dir: Path = OBJECTS_DIR,
     stands on top of it (a cup on a coaster).
     """
     below = below or {}
+    objects_dir = objects_dir or layout.objects_dir
     field = f"objects.{spec.name}"
     if not isinstance(spec.name, str) or not spec.name:
         raise InputError(f"expected a non-empty object name, got {spec.name!r}", field="objects")
@@ -201,8 +212,9 @@ class World:
 
     def __init__(self, objects: list[ObjectSpec] = (), scene=DEFAULT_SCENE, gui: bool = False,
                  dt: float = 1.0 / 240.0, solver_iterations: int = 20,
-                 objects_dir: Path = OBJECTS_DIR):
+                 objects_dir: Path | None = None):
         self.layout = load_layout(scene)
+        objects_dir = objects_dir or self.layout.objects_dir
         names = [o.name for o in objects]
         duplicates = sorted({n for n in names if names.count(n) > 1})
         if duplicates:

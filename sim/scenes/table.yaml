@@ -6,6 +6,7 @@
 # (m, base frame) and `radius` how far an object's centre may be from it and still be
 # "at" it.  Task files put objects at these spots (or at explicit poses), and an object
 # standing within a spot's radius is `at` that spot in the initial facts.
+objects: ../objects             # the object kinds (KIND.yaml), relative to this file
 table:
   size: [1.2, 1.4, 0.05]        # x, y, thickness (m)
   center: [0.35, 0.0]           # x, y of the table top's centre

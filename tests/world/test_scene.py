@@ -106,3 +106,22 @@ def test_malformed_asset_names_its_file(no_simulator, tmp_path):
     with pytest.raises(InputError) as caught:
         World([ObjectSpec("x", "blob", "home")], objects_dir=tmp_path)
     assert caught.value.file.endswith("blob.yaml") and caught.value.field == "shape"
+
+
+def test_object_kinds_are_found_relative_to_the_scene_file(tmp_path):
+    # An installed oacplan has no sim/ beside its package: the scene file says where the
+    # kinds are.  A copy of the scene elsewhere, with a wider cup kind in its own folder.
+    shipped = load_layout()
+    (tmp_path / "scenes").mkdir()
+    (tmp_path / "kinds").mkdir()
+    text = open(shipped.file, encoding="utf-8").read().replace("objects: ../objects",
+                                                               "objects: ../kinds")
+    (tmp_path / "scenes" / "table.yaml").write_text(text)
+    cup = (shipped.objects_dir / "cup.yaml").read_text()
+    (tmp_path / "kinds" / "cup.yaml").write_text(cup)
+    copied = load_layout(tmp_path / "scenes" / "table.yaml")
+    assert copied.objects_dir == (tmp_path / "kinds").resolve()
+    with World([ObjectSpec("cup", "cup", "spot_a")], scene=copied.file) as world:
+        assert world.bodies["cup"].kind == "cup"
+    with pytest.raises(InputError, match="ball"):
+        World([ObjectSpec("ball", "ball", "spot_a")], scene=copied.file)
