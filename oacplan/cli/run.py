@@ -53,16 +53,24 @@ def run(args) -> int:
             raise InputError(f"cannot write the log: {error.strerror or error}",
                              field="--log") from None
 
+    interactive = sys.stderr.isatty()
+    shown = []
+
     def progress(step: int, action: str, t: float) -> None:
-        print(f"\rstep {step + 1} {action:<16} t = {t:6.2f} s", end="", file=sys.stderr,
-              flush=True)
+        # On a terminal one line rewritten in place; in a log file one line per step.
+        if interactive:
+            print(f"\rstep {step + 1} {action:<16} t = {t:6.2f} s", end="", file=sys.stderr,
+                  flush=True)
+        elif shown[-1:] != [(step, action)]:
+            shown.append((step, action))
+            print(f"step {step + 1} {action} from t = {t:.2f} s", file=sys.stderr, flush=True)
 
     options = RunOptions(seed=args.seed, planner=args.planner, gui=args.gui, log=args.log,
                          video=args.video, perturb=args.perturb, randomize=args.randomize,
                          max_replans=args.max_replans, avoid=not args.no_avoidance,
                          progress=None if args.quiet else progress)
     result = run_task(args.task, options)
-    if not args.quiet:
+    if interactive and not args.quiet:
         print(file=sys.stderr)
     goal = " ".join(("" if v else "NOT ") + k for k, v in result.goal.items())
     if result.success:
