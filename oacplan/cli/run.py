@@ -6,6 +6,7 @@ failed and replanning gave up, interrupted), the reason on stderr; 2 bad input.
 
 from __future__ import annotations
 
+import os
 import sys
 
 from oacplan.errors import InputError
@@ -47,11 +48,11 @@ def run(args) -> int:
     if args.max_replans < 0:
         raise InputError("expected a whole number >= 0", field="--max-replans")
     if args.log:
-        try:
-            open(args.log, "a", encoding="utf-8").close()
-        except OSError as error:
-            raise InputError(f"cannot write the log: {error.strerror or error}",
-                             field="--log") from None
+        # Checked without creating the file: bad input leaves nothing behind.
+        folder = os.path.dirname(os.path.abspath(args.log))
+        if os.path.isdir(args.log) or not os.access(folder, os.W_OK):
+            raise InputError(f"cannot write the log {args.log}: expected a file in a "
+                             "writable folder", field="--log")
 
     interactive = sys.stderr.isatty()
     shown = []
