@@ -18,3 +18,5 @@ locations:
   spot_d:  {position: [0.65,  0.15, 0.0], radius: 0.04}
   spot_e:  {position: [0.35, -0.15, 0.0], radius: 0.04}
   spot_f:  {position: [0.65, -0.05, 0.0], radius: 0.04}
+  # beyond the bottle's home (0.18 m), off the wrist's way to it: water_serving's third cup
+  spot_g:  {position: [0.70, -0.20, 0.0], radius: 0.04}

@@ -107,13 +107,13 @@ def test_loading_is_deterministic(path):
 def test_water_serving_initial_state():
     task = load_task(DOMAINS / "water_serving.yaml")
     init = {str(a) for a in task.problem.init}
-    assert {"(at bottle home)", "(at cup1 spot_a)", "(at cup2 spot_f)", "(at cup3 spot_e)",
+    assert {"(at bottle home)", "(at cup1 spot_a)", "(at cup2 spot_f)", "(at cup3 spot_g)",
             "(filled bottle)", "(hand_empty)", "(pourer bottle)"} <= init
     assert {a for a in init if a.startswith("(clear")} == \
-        {"(clear spot_b)", "(clear spot_c)", "(clear spot_d)"}
-    # the three cups are within pour reach of home (0.304, 0.269, 0.250 m <= 0.32 m)
+        {"(clear spot_b)", "(clear spot_c)", "(clear spot_d)", "(clear spot_e)"}
+    # the three cups are within pour reach of home (0.304, 0.269, 0.180 m <= 0.32 m)
     assert {"(pour_reach home spot_a)", "(pour_reach home spot_f)",
-            "(pour_reach home spot_e)"} <= init
+            "(pour_reach home spot_g)"} <= init
     assert "(filled cup1)" not in init
     assert task.objects["cup1"].position == (0.50, 0.00)
     assert task.objects["bottle"].properties == {"contains": "water"}
