@@ -12,9 +12,7 @@ from oac_helpers import DOMAINS
 
 
 @pytest.fixture
-def main(monkeypatch):
-    # Only this subcommand: the test is about it, not about the others' modules.
-    monkeypatch.setattr(oacplan.cli, "SUBCOMMANDS", ["pddl"])
+def main():
     return oacplan.cli.main
 
 

@@ -1,26 +1,16 @@
-"""Shared fixtures of the planning tests."""
+"""Shared fixtures of the planning tests (paths live in ``planning_paths``)."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-IPC = Path("/work/shared/benchmarks/ipc")
-if not IPC.is_dir():
-    IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
-sys.path.insert(0, str(ROOT))  # the benchmarks package: task generators, peer planners
+import planning_paths  # noqa: F401  (puts the benchmarks package on the path)
 
 
 @pytest.fixture
-def cli(monkeypatch, capsys):
+def cli(capsys):
     """Run ``oacplan plan ...`` in-process: (exit code, stdout, stderr)."""
     import oacplan.cli
-
-    # Only this subcommand: the others belong to other parts of the project.
-    monkeypatch.setattr(oacplan.cli, "SUBCOMMANDS", ["plan"])
 
     def run(*argv: str):
         code = oacplan.cli.main(["plan", *argv])

@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import IPC, ROOT
+from planning_paths import IPC, ROOT
 from test_planning_unsolvable import KEYS
 
 GRIPPER = [str(IPC / "gripper" / "domain.pddl"), str(IPC / "gripper" / "task01.pddl")]

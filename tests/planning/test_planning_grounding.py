@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import itertools
 
-from conftest import IPC
+from planning_paths import IPC
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from test_planning_pddl import DOMAIN, PROBLEM

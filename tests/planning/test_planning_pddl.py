@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from conftest import IPC
+from planning_paths import IPC
 
 from benchmarks import water_serving
 from oacplan.errors import InputError

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from conftest import IPC
+from planning_paths import IPC
 from hypothesis import given, settings
 from hypothesis import strategies as st
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from conftest import IPC
+from planning_paths import IPC
 from hypothesis import given, settings
 from test_planning_grounding import lifted_tasks
 

@@ -47,8 +47,7 @@ def row(table: dict, label: str) -> dict:
     return dict(zip(table["columns"], values))
 
 
-def test_square_report_and_plot(tmp_path, capsys, monkeypatch):
-    monkeypatch.setattr(oacplan.cli, "SUBCOMMANDS", ["reproduce"])
+def test_square_report_and_plot(tmp_path, capsys):
     out = tmp_path / "figures"
     assert oacplan.cli.main(["reproduce", "square", "--json", "--plot", str(out)]) == 0
     report = json.loads(capsys.readouterr().out)
@@ -66,8 +65,7 @@ def test_square_report_and_plot(tmp_path, capsys, monkeypatch):
     assert schaal["speed at corners (m/s)"] < 1e-3            # run to the end: a stop
 
 
-def test_mirroring_command_writes_its_figure(tmp_path, monkeypatch, capsys):
-    monkeypatch.setattr(oacplan.cli, "SUBCOMMANDS", ["reproduce"])
+def test_mirroring_command_writes_its_figure(tmp_path, capsys):
     assert oacplan.cli.main(["reproduce", "mirroring", "--plot", str(tmp_path)]) == 0
     text = capsys.readouterr().out
     assert "Pastor Fig. 2, goal set before onset" in text

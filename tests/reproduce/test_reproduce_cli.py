@@ -10,8 +10,7 @@ import oacplan.cli
 
 
 @pytest.fixture
-def main(monkeypatch):
-    monkeypatch.setattr(oacplan.cli, "SUBCOMMANDS", ["reproduce"])
+def main():
     return oacplan.cli.main
 
 
