@@ -77,6 +77,7 @@ class Monitor:
         self.static = {(a.predicate, *a.args) for a in problem.init
                        if a.predicate not in fluent}
         self.expected: set[Fact] = {(a.predicate, *a.args) for a in problem.init}
+        self.objects: dict[str, str] = dict(problem.objects)
 
     def observe(self) -> set[Fact]:
         return observe(self.world, self.share)
@@ -126,10 +127,17 @@ class Monitor:
                 and f[1] in held}
         return set(observed) | self.static | kept
 
-    def replan_problem(self, state: set[Fact]) -> Problem:
-        """The task's problem with ``state`` as the initial facts."""
+    def replan_problem(self, state: set[Fact], places: dict[str, str] | None = None,
+                       static: set[Fact] = frozenset()) -> Problem:
+        """The task's problem with ``state`` as the initial facts; ``places`` are new
+        objects (name -> type, :mod:`.places`) and ``static`` their static facts."""
         p = self.problem
-        self.expected = set(state)
+        for name in places or {}:            # a place made again replaces its old facts
+            self.static = {f for f in self.static if name not in f[1:]}
+        self.static |= set(static)
+        self.objects = {**self.objects, **(places or {})}
+        state = set(state) | set(static)
+        self.expected = state
         init = {Atom(f[0], tuple(f[1:])) for f in state}
-        return Problem(p.name, p.domain_name, dict(p.objects), init, list(p.goal),
+        return Problem(p.name, p.domain_name, dict(self.objects), init, list(p.goal),
                        list(p.negative_goal))

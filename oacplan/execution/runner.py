@@ -26,6 +26,7 @@ from oacplan.execution.arm_geometry import ArmGeometry
 from oacplan.execution.binding import Binder, Goal
 from oacplan.execution.executor import Executor
 from oacplan.execution.monitor import Monitor, fact_text
+from oacplan.execution.places import stand_in_places, stranded
 from oacplan.execution.runlog import RunLog
 from oacplan.execution.simulation import ScriptedMotions, read_simulation
 from oacplan.oac import load_task
@@ -199,6 +200,9 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
             except NoPlan as failure:
                 timing["planning"] += time.perf_counter() - clock
                 reason = f"no plan: {failure.message}"
+                if replans:
+                    reason += "".join(f"; {where}" for where in
+                                      stranded(run.world, task, monitor.expected))
                 break
             timing["planning"] += time.perf_counter() - clock
             log.write("plan", steps=[str(s) for s in result.steps], cost=result.cost,
@@ -234,7 +238,11 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
             # a hand stuck at an obstacle must leave it before anything else.
             run.executor.go_to(*home)
             state = monitor.world_state()
-            problem = monitor.replan_problem(state)
+            static, places = stand_in_places(run.world, task, state)
+            if places:          # observed again: the new places' at and clear
+                state = monitor.world_state()
+            problem = monitor.replan_problem(state, places, static)
+            state = monitor.expected
             log.write("replan", count=replans, reason=why,
                       init=sorted(fact_text(f) for f in state))
         values = monitor.goal_values()
