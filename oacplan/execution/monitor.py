@@ -132,11 +132,11 @@ class Monitor:
         """The task's problem with ``state`` as the initial facts; ``places`` are new
         objects (name -> type, :mod:`.places`) and ``static`` their static facts."""
         p = self.problem
-        for name in places or {}:            # a place made again replaces its old facts
-            self.static = {f for f in self.static if name not in f[1:]}
-        self.static |= set(static)
+        # a place made again (the object moved on) replaces its old static facts
+        stale = {f for f in self.static for name in places or {} if name in f[1:]}
+        self.static = (self.static - stale) | set(static)
         self.objects = {**self.objects, **(places or {})}
-        state = set(state) | set(static)
+        state = (set(state) - stale) | set(static)
         self.expected = state
         init = {Atom(f[0], tuple(f[1:])) for f in state}
         return Problem(p.name, p.domain_name, dict(self.objects), init, list(p.goal),
