@@ -20,3 +20,8 @@ goal:
   - (filled cup3)
   - (at bottle home)
   - hand_empty
+# One bottle for three cups: a cup is filled with a fifth of the water (6 of 30
+# particles), and each pour lasts as long as pouring 1.4 times that takes
+# (oacplan.execution.pouring); the last pour empties the bottle.
+simulation:
+  fill_share: 0.2

@@ -23,7 +23,8 @@ to the objects.  Binding turns that into a DMP instance:
   (Pastor section IV-B); ``demo`` the demonstrated final one, ``start`` the current one;
 - **gripper**: ``width(?obj)`` closes on the object (to the opening the fingers
   measured on it when taught); ``open``, ``closed``, ``start``;
-- **tau**: the movement's ``duration``.
+- **tau**: the movement's ``duration``; for a pour, the duration that pours the task's
+  share from the water the pourer holds (:mod:`oacplan.execution.pouring`).
 
 Learned DMPs are cached per demonstration file: a plan that pours three times learns the
 pouring movement once.
@@ -43,14 +44,15 @@ from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matr
 from oacplan.world.grasp import approach_direction, grasp_point
 from oacplan.world.objects import load_kind
 from oacplan.world.scene import grip_width
-from oacplan.world.teacher import Demo, read_csv
+from oacplan.execution.pouring import is_pour, past_level, pour_duration, pour_target
+from oacplan.execution.simulation import read_simulation
+from oacplan.world.particles import count_inside
+from oacplan.world.teacher import POUR_SHORT, Demo, read_csv
 from oacplan.world.trials import reach_end
 
-# Where the hand holds a pourer to pour into a cup: this far before the cup's axis along
-# the pouring direction, this high above the table -- the geometry of the teacher's pour
-# (oacplan.world.scripted.pour_waypoints, measured for the shipped bottle held at
-# mid-height and tilted 110 degrees).
-POUR_SHORT = 0.155
+# Where the hand holds a pourer to pour into a cup: POUR_SHORT before the cup's axis
+# along the pouring direction, this high above the table -- the geometry of the
+# teacher's pour (oacplan.world.teacher, oacplan.world.scripted.pour_waypoints).
 POUR_HEIGHT = 0.20
 PLACE_GAP = 0.003       # m above the surface a carried object is set down (as taught)
 
@@ -131,6 +133,9 @@ class Binder:
         self.task = task
         self.world = world
         self.perception = perception
+        self.fill_share = read_simulation(task).fill_share
+        # particles predicted in each pourer after the pours bound so far in this chain
+        self.water: dict[str, int] = {}
 
     # -- learned movements --------------------------------------------------------
 
@@ -244,6 +249,8 @@ class Binder:
     def bind(self, index: int, action: str, args: tuple[str, ...], start: Goal,
              holding: str | None) -> BoundStep:
         """Bind plan step ``index`` starting from ``start`` with ``holding`` in the hand."""
+        if index == 0:          # a new chain: what the pourers hold is perceived anew
+            self.water.clear()
         variant = self.task.variant(action)
         movement = variant.movement
         values = self._parameters(variant, args)
@@ -263,6 +270,8 @@ class Binder:
         # the orientation first unless it is the approach.
         quaternion = self._orientation(orientation_binding, values, start, dmp)
         tau = float(movement.duration)
+        if is_pour(movement) and holding is not None:
+            tau = self._pour_tau(holding, demo, tau)
         position = self.point(movement.goal["position"], values,
                               quaternion if quaternion is not None else start.quaternion,
                               carried, start, demo) + offset
@@ -273,6 +282,17 @@ class Binder:
         return BoundStep(index, action, tuple(args), variant.primitive, movement, dmp, demo,
                          tau, Goal(position, quaternion, gripper), start, offset,
                          obstacles, carried)
+
+    def _pour_tau(self, pourer: str, demo: Demo, taught: float) -> float:
+        """The pour's tau for the task's share: the water perceived in the pourer at the
+        first step of a chain, predicted for the later ones (what the earlier pours left)."""
+        if pourer not in self.water:
+            self.water[pourer] = count_inside(self.world.client, self.world.bodies[pourer],
+                                              self.world.particles, max_speed=None)
+        remaining = self.water[pourer]
+        target = pour_target(self.fill_share, len(self.world.particles), remaining)
+        self.water[pourer] = remaining - target
+        return pour_duration(remaining, target, past_level(demo.orientation), taught)
 
     def approach(self, dmp: CartesianDMP, demo: Demo, start: Goal, goal: np.ndarray,
                  tau: float) -> np.ndarray:

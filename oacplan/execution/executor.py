@@ -30,6 +30,7 @@ from oacplan.dmp import Sequencer
 from oacplan.dmp._dmp import DEFAULT_PHASE_STOP_GAIN
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.binding import BoundStep
+from oacplan.execution.pouring import is_pour
 from oacplan.world.arm import MAX_OPENING
 from oacplan.world.scripted import Script, Waypoint
 from oacplan.world.trials import CLOSING, grip_command
@@ -188,7 +189,9 @@ class Executor:
         world, dt = self.world, self.world.dt
         sequencer = Sequencer()
         for k, bound in enumerate(steps):
-            bound.stop = k + 1 == len(steps) or changes_gripper(steps[k + 1])
+            # a pour comes to rest upright: its water settles, the next tilt starts level
+            bound.stop = (k + 1 == len(steps) or changes_gripper(steps[k + 1])
+                          or is_pour(bound.movement))
             # By phase, not time: under phase stopping a lagging arm is waited for.
             sequencer.append(bound.dmp, tau=bound.tau,
                              switch_phase=END_PHASE if bound.stop else

@@ -28,6 +28,7 @@ from oacplan.errors import InputError
 from oacplan.oac.demonstration import COLUMNS, read_demonstration
 from oacplan.world.facts import filled, hand_empty, holding
 from oacplan.world.objects import ObjectSpec
+from oacplan.world.particles import count_inside
 from oacplan.world.perception import Perception
 from oacplan.world.scene import World
 from oacplan.world.scripted import Script, Waypoint, grasp, grasp_waypoints, pour_waypoints, run
@@ -45,6 +46,20 @@ TEMPO = (0.9, 1.1)              # segment duration scale
 # (0.58, 0.0)); tilted, 17.8 mm of clearance and 0.1-0.3 mm tracking.
 CUP_APPROACH = np.array([0.0, -1.0, -0.15]) / np.hypot(1.0, 0.15)
 BOTTLE_APPROACH = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
+# The pour is a partial one (three cups from one bottle): the bottle is tilted just past
+# level, 94 degrees, so its water rolls out along the wall as a trickle, not in one
+# gush, and the hand tilts it back after POUR_DWELL; its grasp point then stops
+# POUR_SHORT before the cup's axis, where the trickle from the lip lands (measured:
+# every particle that left the bottle lands in the cup).  How much runs out depends on
+# the time past level; the executor scales the pour's duration to pour a share
+# (oacplan.execution.binding.pour_duration).
+POUR_TILT = np.radians(94.0)
+POUR_SHORT = 0.135
+POUR_DURATIONS = (1.5, 1.5, 0.3)    # s: carry over the cup, tilt, hold tilted
+POUR_BACK = 1.0                     # s: tilt back upright
+# s upright over the cup before tilting: a pour generalized to another start reaches the
+# cup by then (its carry bends away from the taught one's; measured 4.7 cm off without)
+POUR_WAIT = 1.0
 
 
 @dataclass(frozen=True)
@@ -185,18 +200,28 @@ class Teacher:
                  ObjectSpec("cup", "cup", tuple(cup))]
         with self._world(specs) as world:
             orientation = grasp(world, "bottle", BOTTLE_APPROACH)
-            carry, tilt, hold = pour_waypoints(orientation, [cup[0], cup[1], 0.0])
-            back = Waypoint(carry.position, carry.orientation, 0.0, 1.5)
-            waypoints = self._vary([carry], keep_last=False) + [tilt, hold, back]
+            carry, tilt, hold = pour_waypoints(orientation, [cup[0], cup[1], 0.0],
+                                               short=POUR_SHORT, tilt=POUR_TILT,
+                                               durations=POUR_DURATIONS)
+            wait = Waypoint(carry.position, carry.orientation, 0.0, POUR_WAIT)
+            back = Waypoint(carry.position, carry.orientation, 0.0, POUR_BACK)
+            waypoints = self._vary([carry], keep_last=False) + [wait, tilt, hold, back]
             demo = self._record(world, waypoints, name, query=tuple(cup))
-            _check(filled(world, "cup", 0.8), f"{name}: the cup was not filled")
+            world.settle(0.3)
+            # partial: a tenth in the cup, at least half left in the bottle (still
+            # rolling back to its bottom, so counted whatever their speed)
+            water = world.particles
+            in_bottle = count_inside(world.client, world.bodies["bottle"], water, None)
+            _check(filled(world, "cup", 0.1) and in_bottle >= 0.5 * len(water),
+                   f"{name}: not a partial pour into the cup")
             return demo
 
     def retreat(self, name: str, bottle=(0.55, -0.30), cup=(0.50, 0.0)) -> Demo:
         """From the pouring posture beside the cup: back home, set the bottle down."""
         with self._world([ObjectSpec("bottle", "bottle", tuple(bottle))]) as world:
             orientation = grasp(world, "bottle", BOTTLE_APPROACH)
-            carry, _, _ = pour_waypoints(orientation, [cup[0], cup[1], 0.0])
+            carry, _, _ = pour_waypoints(orientation, [cup[0], cup[1], 0.0],
+                                         short=POUR_SHORT, tilt=POUR_TILT)
             p, q = world.arm.tcp_pose()
             run(world, Script(p, q, 0.0, [carry]))
             down = grasp_point(world.bodies["bottle"], [bottle[0], bottle[1], 0.0]) + [0, 0, 0.003]
