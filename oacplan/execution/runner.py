@@ -8,7 +8,9 @@ The world is built from the task file's objects (``randomize`` jitters each pose
 its place's radius and turns it about the vertical, seeded, so the plan stays valid);
 after that nothing reads the file's poses again, only perception.  Each plan is bound
 step by step -- the first from the robot's state now, each next one from its
-predecessor's goal -- and run as one sequenced movement (:mod:`.executor`).  When a
+predecessor's goal -- and run as one sequenced movement (:mod:`.executor`), except that
+a step starting far below where its movement was taught to start (a grasp after a
+release) begins a new chain from the start posture (:func:`run_plan`).  When a
 step fails (a check of its effects, or a collision), the world's state becomes the new
 initial state and the planner replans, at most ``max_replans`` times; the hand first
 backs off to its start posture.
@@ -24,7 +26,7 @@ import numpy as np
 
 from oacplan.execution.arm_geometry import ArmGeometry
 from oacplan.execution.binding import Binder, Goal
-from oacplan.execution.executor import Executor
+from oacplan.execution.executor import ChainOutcome, Executor
 from oacplan.execution.monitor import Monitor, fact_text
 from oacplan.execution.places import stand_in_places, stranded
 from oacplan.execution.runlog import RunLog
@@ -36,6 +38,7 @@ from oacplan.world.geometry import GeometryMirror
 from oacplan.world.perception import Perception
 
 MAX_REPLANS = 3
+REPOSITION = 0.10      # m below its taught start from which a step starts from the start posture
 
 
 @dataclass
@@ -153,14 +156,15 @@ class _Run:
         self.world.close()
 
 
-def bind_plan(binder: Binder, world, steps, expected: set) -> list:
+def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0) -> list:
     """Bind every plan step: the first from the robot now, the rest from their
-    predecessor's goal; ``expected`` is the planner's state before the first step."""
+    predecessor's goal; ``expected`` is the planner's state before the first step,
+    ``first`` the first step's index in the plan."""
     arm = world.arm.state()
     start = Goal(arm.position, arm.orientation, arm.opening)
     holding = next((f[1] for f in expected if f[0] == "holding"), None)
     bound = []
-    for index, step in enumerate(steps):
+    for index, step in enumerate(steps, first):
         b = binder.bind(index, step.action, step.args, start, holding)
         bound.append(b)
         start = b.goal
@@ -170,6 +174,46 @@ def bind_plan(binder: Binder, world, steps, expected: set) -> list:
             holding = None
         holding = next((a[1] for a in adds if a[0] == "holding"), holding)
     return bound
+
+
+def far_below_taught_start(bound) -> bool:
+    """Whether a step starts :data:`REPOSITION` or more below where its movement was
+    taught to start (a grasp chained after a release near the table): replayed from
+    there, the taught descent would go into the table."""
+    return bound.start.position[2] < bound.demo.position[0][2] - REPOSITION
+
+
+def run_plan(run: _Run, steps, home, timing: dict) -> ChainOutcome:
+    """Execute a plan as sequenced movements, applying each completed step to the
+    monitor's expected state.
+
+    The plan runs as one chain, except before a step that would start far below its
+    taught start (:func:`far_below_taught_start`): the chain ends before it, the hand
+    goes to the start posture the movements were taught from, and the rest is bound
+    from there.
+    """
+    done = ChainOutcome([])
+    first = 0
+    while first < len(steps):
+        clock = time.perf_counter()
+        bound = bind_plan(run.binder, run.world, steps[first:], run.monitor.expected, first)
+        timing["binding"] += time.perf_counter() - clock
+        end = next((k for k in range(1, len(bound)) if far_below_taught_start(bound[k])),
+                   len(bound))
+        clock = time.perf_counter()
+        outcome = run.executor.run(bound[:end], steps[first:first + end])
+        timing["execution"] += time.perf_counter() - clock
+        for k in outcome.completed:
+            if outcome.failed is None or first + k != outcome.failed:
+                run.monitor.apply(steps[first + k])
+        done.records += outcome.records
+        if outcome.failed is not None:
+            done.failed, done.reason = outcome.failed, outcome.reason
+            return done
+        first += end
+        if first < len(steps):
+            run.executor.go_to(*home)
+    return done
 
 
 def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
@@ -214,15 +258,7 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
                 success = all(values.values())
                 reason = "" if success else "the plan is empty but the goal does not hold"
                 break
-            clock = time.perf_counter()
-            bound = bind_plan(run.binder, run.world, result.steps, monitor.expected)
-            timing["binding"] += time.perf_counter() - clock
-            clock = time.perf_counter()
-            outcome = run.executor.run(bound, result.steps)
-            timing["execution"] += time.perf_counter() - clock
-            for k in outcome.completed:
-                if outcome.failed is None or k != outcome.failed:
-                    monitor.apply(result.steps[k])
+            outcome = run_plan(run, result.steps, home, timing)
             total_steps += len(outcome.records)
             values = monitor.goal_values()
             if outcome.failed is None and all(values.values()):

@@ -1,11 +1,13 @@
-"""Recovery after a failed step: a cup left standing at no named place is grasped again
-from where it stands; one lying on its side is named in the reason (short physical
-runs)."""
+"""Recovery and repositioning: a cup left standing at no named place is grasped again
+from where it stands; one lying on its side is named in the reason; a grasp after a
+release starts from the taught start posture (short physical runs)."""
 
 from __future__ import annotations
 
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.perturb import Fault
+
+from conftest import ROOT
 
 
 
@@ -26,3 +28,18 @@ def test_a_cup_lying_on_its_side_is_named_in_the_reason(move_task):
     fault = Fault("knock", step=2, at=0.9, target="cup")
     result = run_task(move_task, RunOptions(seed=0, faults=[fault]))
     assert not result.success and "cup lying at" in result.reason
+
+
+def test_a_grasp_after_a_release_starts_from_the_taught_start_posture():
+    # Swap the cups (9 steps): each grasp after a release would start 25 cm below the
+    # posture the grasps were taught from, and replay their descent into the table
+    # (the arm stopped following: a timeout).  The chain ends before such a grasp and
+    # the hand goes to the start posture first.  Seed 1, randomized, with its push.
+    result = run_task(ROOT / "domains/swap_coasters.yaml",
+                      RunOptions(seed=1, randomize=True, perturb=True))
+    starts = [r for r in result.records if r["record"] == "step_start"]
+    grasps = [r for r in starts if r["primitive"] == "grasp"]
+    assert len(grasps) == 3
+    taught = grasps[0]["start"]["position"][2]
+    assert all(abs(g["start"]["position"][2] - taught) < 0.02 for g in grasps)
+    assert result.success and result.replans == 0, result.reason
