@@ -1,4 +1,4 @@
-"""Short task files for the execution tests (the shipped scene and library)."""
+"""Fixtures of the execution tests (task-file helpers live in ``execution_tasks``)."""
 
 from __future__ import annotations
 
@@ -6,15 +6,7 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def write_task(directory: Path, name: str, objects: str, goal: str, extra: str = "") -> Path:
-    path = directory / f"{name}.yaml"
-    path.write_text(f"name: {name}\nscene: {ROOT / 'sim/scenes/table.yaml'}\n"
-                    f"library: {ROOT / 'library'}\nobjects:\n{objects}goal:\n{goal}{extra}",
-                    encoding="utf-8")
-    return path
+from execution_tasks import write_task
 
 
 @pytest.fixture

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import write_task
+from execution_tasks import write_task
 from oacplan.errors import InputError
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.perturb import Fault

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from conftest import write_task
+from execution_tasks import write_task
 from oacplan.execution import RunOptions, run_task
 
 

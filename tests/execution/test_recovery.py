@@ -7,7 +7,7 @@ from __future__ import annotations
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.perturb import Fault
 
-from conftest import ROOT
+from execution_tasks import ROOT
 
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from conftest import ROOT, write_task
+from execution_tasks import ROOT, write_task
 from oacplan.execution import RunOptions, run_task
 
 
