@@ -110,7 +110,7 @@ def plot(records: list[dict], directory) -> list[Path]:
     axis.axhline(0.0, color="r", linewidth=0.8)
     axis.set(xlabel="t (s)", ylabel="clearance (mm)",
              title="nearest obstacle (" + ", ".join(sorted(obstacles)) + ")")
-    if steps:
+    if axis.get_legend_handles_labels()[0]:       # a run without obstacles has no curves
         axis.legend(fontsize=7)
     figure.tight_layout()
     figure.savefig(files[1], dpi=100)
