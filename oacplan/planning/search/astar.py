@@ -17,8 +17,7 @@ import heapq
 import math
 from typing import Callable
 
-from oacplan.planning.search.result import (LIMIT, SOLVED, Limits, SearchResult, exhausted,
-                                            trace)
+from oacplan.planning.search.result import Limits, SearchResult, exhausted, finished
 from oacplan.planning.task import Task
 
 
@@ -42,12 +41,9 @@ def astar(task: Task, heuristic: Callable[[int], float], limits: Limits | None =
         if g[state] != g_state:
             continue  # a cheaper path to it was found after this entry was pushed
         expanded += 1
-        if task.is_goal(state):
-            return SearchResult(SOLVED, trace(parent, state), expanded, generated, evaluated)
-        why = limits.hit(expanded)
-        if why:
-            return SearchResult(LIMIT, expanded=expanded, generated=generated,
-                                evaluated=evaluated, message=why)
+        result = finished(task, state, parent, limits, expanded, generated, evaluated)
+        if result:
+            return result
         for o in task.applicable(state):
             op = ops[o]
             succ = op.apply(state)

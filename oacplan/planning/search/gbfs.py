@@ -19,8 +19,7 @@ import heapq
 import math
 
 from oacplan.planning.heuristics import FFHeuristic
-from oacplan.planning.search.result import (LIMIT, SOLVED, Limits, SearchResult, exhausted,
-                                            trace)
+from oacplan.planning.search.result import Limits, SearchResult, exhausted, finished
 from oacplan.planning.task import Task
 
 BOOST = 1000
@@ -45,12 +44,9 @@ def _eager(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
     while heap:
         _, _, state = heapq.heappop(heap)
         expanded += 1
-        if task.is_goal(state):
-            return SearchResult(SOLVED, trace(parent, state), expanded, generated, evaluated)
-        why = limits.hit(expanded)
-        if why:
-            return SearchResult(LIMIT, expanded=expanded, generated=generated,
-                                evaluated=evaluated, message=why)
+        result = finished(task, state, parent, limits, expanded, generated, evaluated)
+        if result:
+            return result
         for o in task.applicable(state):
             succ = ops[o].apply(state)
             generated += 1
@@ -84,13 +80,10 @@ def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
             evaluated += 1
             if h < math.inf:
                 expanded += 1
-                if task.is_goal(state):
-                    return SearchResult(SOLVED, trace(parent, state), expanded, generated,
-                                        evaluated)
-                why = limits.hit(expanded)
-                if why:
-                    return SearchResult(LIMIT, expanded=expanded, generated=generated,
-                                        evaluated=evaluated, message=why)
+                result = finished(task, state, parent, limits, expanded, generated,
+                                  evaluated)
+                if result:
+                    return result
                 if h < best_h:
                     best_h = h
                     turns[1] -= BOOST

@@ -53,6 +53,22 @@ def trace(parent: dict, state) -> list[int]:
     return plan
 
 
+def finished(task, state, parent: dict, limits: Limits, expanded: int, generated: int,
+             evaluated: int) -> SearchResult | None:
+    """The result when the search ends at the state just expanded, or None to go on.
+
+    A goal state is solved (checked first, so a goal found on the last allowed
+    expansion counts); otherwise a hit limit ends the search.
+    """
+    if task.is_goal(state):
+        return SearchResult(SOLVED, trace(parent, state), expanded, generated, evaluated)
+    why = limits.hit(expanded)
+    if why:
+        return SearchResult(LIMIT, expanded=expanded, generated=generated,
+                            evaluated=evaluated, message=why)
+    return None
+
+
 def exhausted(expanded: int, what: str = "states") -> SearchResult:
     return SearchResult(UNSOLVABLE, expanded=expanded,
                         message=f"search space exhausted after {expanded} {what}: "
