@@ -4,8 +4,8 @@ On the same grid of new poses, for the cup's grasp and place:
 
 - one demonstration with its goal moved by the object's (target's) displacement (Pastor,
   section II: ``library/demos/grasp_cup.csv``, ``place_cup.csv``);
-- locally weighted regression over a 3 x 3 grid of demonstrations at the perceived
-  position (Ude, section 3: ``grasp_cup_0..8.csv``, ``place_cup_0..8.csv``).
+- locally weighted regression over the 19 demonstrations of the workspace grid at the perceived
+  position (Ude, section 3: ``grasp_cup_0..18.csv``, ``place_cup_0..18.csv``).
 
 Success is physical: the grasped cup is held and lifted 10 cm; the placed cup stands
 upright on the table within 2 cm of the target, still held.  The miss is the hand's
@@ -28,14 +28,14 @@ import numpy as np
 from oacplan.world.trials import Generalizers, grid_trials
 
 DEMOS = Path(__file__).resolve().parents[1] / "library" / "demos"
-# New poses strictly between the demonstrations' outer rows (the grids of
-# oacplan.world.teacher: grasp x 0.42-0.58, y -0.08-0.08; place x 0.42-0.58, y 0.08-0.24)
-GRIDS = {"grasp_cup": ((0.43, 0.57), (-0.07, 0.07)),
-         "place_cup": ((0.43, 0.57), (0.09, 0.23))}
-# --wide: 4 cm beyond the demonstrations on every side (extrapolation)
-WIDE = {"grasp_cup": ((0.38, 0.62), (-0.12, 0.12)),
-        "place_cup": ((0.38, 0.62), (0.04, 0.28))}
-LABELS = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over 3x3 demos (Ude)"}
+# New poses among the demonstrations (oacplan.world.teacher.GRID: x 0.33-0.67,
+# y -0.31-0.27, the corner x + y / 2 > 0.727 m left out)
+GRIDS = {"grasp_cup": ((0.36, 0.60), (-0.28, 0.12)),
+         "place_cup": ((0.36, 0.60), (-0.28, 0.12))}
+# --wide: 3-4 cm beyond the demonstrations on every side (extrapolation)
+WIDE = {"grasp_cup": ((0.30, 0.64), (-0.34, 0.31)),
+        "place_cup": ((0.30, 0.64), (-0.34, 0.31))}
+LABELS = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over 19 demos (Ude)"}
 
 
 def main() -> None:

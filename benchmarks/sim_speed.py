@@ -14,7 +14,7 @@ Measures, on this machine, headless:
 4. Grasp slip: how far a cup and the full bottle move in the hand over a 3 s hold.
 5. The shipped grasp generalized to a 4 x 4 grid of new cup positions, both kinds side
    by side: one demonstration with its goal moved (Pastor) and locally weighted
-   regression over the 3 x 3 grid of demonstrations (Ude): success rate in the
+   regression over the 19 demonstrations of the workspace grid (Ude): success rate in the
    simulator (cup held and lifted) and distance of the hand from the grasp point when
    the fingers start to close (grasp and place: ``benchmarks/generalization_trials.py``).
 
@@ -196,7 +196,7 @@ def slip(kind: str, spot: str, particles: int) -> float:
 def grasp_grid() -> dict[str, tuple[int, int, float, float]]:
     """Per kind: successes, trials, mean and max miss of the grasp point (mm)."""
     demos = Path(__file__).resolve().parents[1] / "library" / "demos"
-    grid = [(x, y) for x in np.linspace(0.43, 0.57, 4) for y in np.linspace(-0.07, 0.07, 4)]
+    grid = [(x, y) for x in np.linspace(0.36, 0.60, 4) for y in np.linspace(-0.28, 0.12, 4)]
     results = {}
     for kind, outcomes in grid_trials(Generalizers(demos), "grasp_cup", grid).items():
         miss = [o.error_mm for o in outcomes]
@@ -249,7 +249,7 @@ def main() -> None:
 
     print("\n5. grasp generalized to a 4 x 4 grid of new cup positions")
     print(f"   {'kind':<34} {'success':>8} {'hand to grasp point mm mean / max':>34}")
-    labels = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over 3x3 demos (Ude)"}
+    labels = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over 19 demos (Ude)"}
     for kind, (wins, n, mean, worst) in grasp_grid().items():
         print(f"   {labels[kind]:<34} {wins:>3}/{n:<4} {mean:15.1f} / {worst:5.1f}")
 

@@ -9,9 +9,9 @@ objects:
   red_cup:       {type: cup, at: spot_e, colour: [0.85, 0.15, 0.15, 1.0]}
   blue_cup:      {type: cup, at: green_coaster, colour: [0.15, 0.25, 0.9, 1.0]}
   green_coaster: {type: coaster, at: spot_b, colour: [0.15, 0.7, 0.2, 1.0]}
-  # Between the cups and the coaster, as in pick_and_place (and for the same reason not
-  # at (0.425, 0.0): the taught side grasp of a cup at spot_e passes that at 0.1 mm).
-  blue_ball:     {type: ball, position: [0.47, 0.07], size: [0.07], mass: 0.0,
+  # Beside the way from the cups to the coaster, as in pick_and_place (and for the
+  # same reason not on the straight line: the side-grasping arm sweeps that strip).
+  blue_ball:     {type: ball, position: [0.55, 0.04], size: [0.07], mass: 0.0,
                   colour: [0.15, 0.25, 0.9, 1.0]}
 goal:
   - (at red_cup green_coaster)

@@ -8,10 +8,13 @@ library: ../library
 objects:
   red_cup:       {type: cup, at: spot_e, colour: [0.85, 0.15, 0.15, 1.0]}
   green_coaster: {type: coaster, at: spot_b, colour: [0.15, 0.7, 0.2, 1.0]}
-  # On the way from the cup to the coaster, under the carried cup's path; at no named
-  # spot (spot_a is 7.6 cm away).  Not nearer the cup: the hand's taught side grasp of a
-  # cup at spot_e comes within 0.1 mm of (0.425, 0.0) (FCL, scripted teacher grasp).
-  blue_ball:     {type: ball, position: [0.47, 0.07], size: [0.07], mass: 0.0,
+  # Beside the way from the cup to the coaster, at no named spot.  Not on the straight
+  # line between them: the side-grasping arm sweeps all of that strip (PyBullet closest
+  # points over the grasp, place and release of randomized runs: 0 mm or less from
+  # x = 0.40 to 0.48), and a ball there holds the forearm while the hand reaches for the
+  # cup at spot_e -- the arm sticks, then snaps free and knocks the cup over.  Here it
+  # is 4-6 cm from the arm's sweep, inside the avoidance's reach (10 cm).
+  blue_ball:     {type: ball, position: [0.55, 0.04], size: [0.07], mass: 0.0,
                   colour: [0.15, 0.25, 0.9, 1.0]}
 goal:
   - (at red_cup green_coaster)

@@ -18,22 +18,32 @@ delete:
   - (at ?obj ?from)
 # A can is grasped differently from a pen (Pastor Fig. 4): one movement per object type.
 variants:
-  # The cup grasp is generalized from the 3 x 3 grid of demonstrations by locally
-  # weighted regression at the perceived cup position (Ude section 3); the query points
-  # are the cups' (x, y) on the table (oacplan.world.teacher.GRASP_GRID).
+  # The cup grasp is generalized from 19 demonstrations over the arm's workspace by
+  # locally weighted regression at the perceived cup position (Ude section 3); the query
+  # points are the cups' (x, y) on the table (oacplan.world.teacher.GRID).
   cup:
     parameters: {obj: cup}
     movement:
       demos:
-        - {file: ../demos/grasp_cup_0.csv, query: [0.42, -0.08]}
-        - {file: ../demos/grasp_cup_1.csv, query: [0.42, 0.0]}
-        - {file: ../demos/grasp_cup_2.csv, query: [0.42, 0.08]}
-        - {file: ../demos/grasp_cup_3.csv, query: [0.50, -0.08]}
-        - {file: ../demos/grasp_cup_4.csv, query: [0.50, 0.0]}
-        - {file: ../demos/grasp_cup_5.csv, query: [0.50, 0.08]}
-        - {file: ../demos/grasp_cup_6.csv, query: [0.58, -0.08]}
-        - {file: ../demos/grasp_cup_7.csv, query: [0.58, 0.0]}
-        - {file: ../demos/grasp_cup_8.csv, query: [0.58, 0.08]}
+        - {file: ../demos/grasp_cup_0.csv, query: [0.33, -0.31]}
+        - {file: ../demos/grasp_cup_1.csv, query: [0.33, -0.155]}
+        - {file: ../demos/grasp_cup_2.csv, query: [0.33, 0.0]}
+        - {file: ../demos/grasp_cup_3.csv, query: [0.33, 0.14]}
+        - {file: ../demos/grasp_cup_4.csv, query: [0.33, 0.27]}
+        - {file: ../demos/grasp_cup_5.csv, query: [0.45, -0.31]}
+        - {file: ../demos/grasp_cup_6.csv, query: [0.45, -0.155]}
+        - {file: ../demos/grasp_cup_7.csv, query: [0.45, 0.0]}
+        - {file: ../demos/grasp_cup_8.csv, query: [0.45, 0.14]}
+        - {file: ../demos/grasp_cup_9.csv, query: [0.45, 0.27]}
+        - {file: ../demos/grasp_cup_10.csv, query: [0.57, -0.31]}
+        - {file: ../demos/grasp_cup_11.csv, query: [0.57, -0.155]}
+        - {file: ../demos/grasp_cup_12.csv, query: [0.57, 0.0]}
+        - {file: ../demos/grasp_cup_13.csv, query: [0.57, 0.14]}
+        - {file: ../demos/grasp_cup_14.csv, query: [0.57, 0.27]}
+        - {file: ../demos/grasp_cup_15.csv, query: [0.67, -0.24]}
+        - {file: ../demos/grasp_cup_16.csv, query: [0.67, -0.12]}
+        - {file: ../demos/grasp_cup_17.csv, query: [0.67, 0.0]}
+        - {file: ../demos/grasp_cup_18.csv, query: [0.65, 0.15]}
       query: pose(?obj).position
       goal:
         position: pose(?obj).grasp_point

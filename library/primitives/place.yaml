@@ -17,11 +17,34 @@ delete:
   - (lifted_from ?obj ?from)
   - (clear ?to)
 variants:
+  # The cup place is generalized like the cup grasp: LWR over 19 demonstrations, each
+  # setting the cup down at one point of oacplan.world.teacher.GRID (the query: the
+  # target's (x, y)).  One demonstration moved to a far goal (Pastor section II) sets
+  # the cup down still sliding sideways: it tipped at `home` (swap_coasters).
   cup:
     parameters: {obj: cup}
     movement:
-      demo: ../demos/place_cup.csv
-      dmp: ../dmps/place_cup.npz
+      demos:
+        - {file: ../demos/place_cup_0.csv, query: [0.33, -0.31]}
+        - {file: ../demos/place_cup_1.csv, query: [0.33, -0.155]}
+        - {file: ../demos/place_cup_2.csv, query: [0.33, 0.0]}
+        - {file: ../demos/place_cup_3.csv, query: [0.33, 0.14]}
+        - {file: ../demos/place_cup_4.csv, query: [0.33, 0.27]}
+        - {file: ../demos/place_cup_5.csv, query: [0.45, -0.31]}
+        - {file: ../demos/place_cup_6.csv, query: [0.45, -0.155]}
+        - {file: ../demos/place_cup_7.csv, query: [0.45, 0.0]}
+        - {file: ../demos/place_cup_8.csv, query: [0.45, 0.14]}
+        - {file: ../demos/place_cup_9.csv, query: [0.45, 0.27]}
+        - {file: ../demos/place_cup_10.csv, query: [0.57, -0.31]}
+        - {file: ../demos/place_cup_11.csv, query: [0.57, -0.155]}
+        - {file: ../demos/place_cup_12.csv, query: [0.57, 0.0]}
+        - {file: ../demos/place_cup_13.csv, query: [0.57, 0.14]}
+        - {file: ../demos/place_cup_14.csv, query: [0.57, 0.27]}
+        - {file: ../demos/place_cup_15.csv, query: [0.67, -0.24]}
+        - {file: ../demos/place_cup_16.csv, query: [0.67, -0.12]}
+        - {file: ../demos/place_cup_17.csv, query: [0.67, 0.0]}
+        - {file: ../demos/place_cup_18.csv, query: [0.65, 0.15]}
+      query: pose(?to).position
       goal:
         position: pose(?to).top
         orientation: demo

@@ -187,8 +187,11 @@ class Teacher:
             orientation = grasp(world, "obj", CUP_APPROACH, lift=0.003)
             p, _ = world.arm.tcp_pose()
             out = p - 0.10 * CUP_APPROACH + [0.0, 0.0, 0.06]
-            waypoints = self._vary([Waypoint(p, orientation, 0.08, 0.4),
-                                    Waypoint(out, orientation, 0.08, 0.8)])
+            opening, back = self._vary([Waypoint(p, orientation, 0.08, 0.4),
+                                        Waypoint(out, orientation, 0.08, 0.8)])
+            # the hand holds still while the fingers open: a jittered via point here
+            # drifts the palm into the cup it lets go (it tips once held lower)
+            waypoints = [Waypoint(p, orientation, 0.08, opening.duration), back]
             demo = self._record(world, waypoints, name)
             _check(hand_empty(world) and _standing_at(world, "obj", xy),
                    f"{name}: the cup was not let go standing")
@@ -244,31 +247,30 @@ def _check(ok: bool, message: str) -> None:
         raise RuntimeError(f"teacher: {message}")
 
 
-# The grid of cup positions for the generalized grasp (Ude section 3: examples with
-# their query points).  LWR blends the examples sample by sample in phase, so their
-# timing matters ("appropriate only if example trajectories smoothly transition as a
-# function of query points"); with the natural +-10 % tempo of every segment the
-# generalized grasp still closes 0.2-0.3 mm from the grasp point and the place sets the
-# cup down 0.4-1.1 mm from its spot (measured on a 4 x 4 grid between the examples, as
-# with a steady tempo).  The 10-27 mm measured with the level approach, which rested the
-# wrist on the table, are gone with it.
-GRASP_GRID = [(x, y) for x in (0.42, 0.50, 0.58) for y in (-0.08, 0.0, 0.08)]
-# The grid of target spots for the generalized place: the cup lifted at (0.50, 0.00) as
-# by grasp, set down at each spot (the query point).
-PLACE_GRID = [(x, y) for x in (0.42, 0.50, 0.58) for y in (0.08, 0.16, 0.24)]
-GRIDS = {"grasp_cup": GRASP_GRID, "place_cup": PLACE_GRID}
+# The examples of the generalized cup grasp and place (Ude section 3: examples with their
+# query points): a cup standing at each point for the grasp; the cup lifted at
+# (0.50, 0.00) as by grasp and set down at each point for the place.  LWR blends the
+# examples sample by sample in phase, so their timing matters ("appropriate only if
+# example trajectories smoothly transition as a function of query points"); the natural
+# +-10 % tempo of every segment is kept.  The points cover the arm's side-grasp
+# workspace, so that every scene spot (randomized within half its radius) lies among
+# them and the regression interpolates: rows 12-15 cm apart.  The outer row at x = 0.67
+# stops at y = 0: further left the elbow (panda_link4) touches the table in the
+# teacher's grasp (measured at (0.67, 0.12), (0.64, 0.21), (0.61, 0.27), about
+# x + y / 2 > 0.727 m), so that corner holds one example, at spot_d (0.65, 0.15).
+GRID = ([(x, y) for x in (0.33, 0.45, 0.57) for y in (-0.31, -0.155, 0.0, 0.14, 0.27)]
+        + [(0.67, -0.24), (0.67, -0.12), (0.67, 0.0), (0.65, 0.15)])
 # The single cup demonstrations and their query points: the grasp at the cup's home, the
 # place from there to (0.50, 0.15).
 SINGLE = {"grasp_cup": (0.50, 0.0), "place_cup": (0.50, 0.15)}
 
 
 def read_grid(directory, name: str = "grasp_cup") -> list[Demo]:
-    """The ``NAME_K`` demonstrations of ``directory`` with their query points
-    (``name`` one of :data:`GRIDS`)."""
-    grid = GRIDS[name]
-    demos = [read_csv(Path(directory) / f"{name}_{i}.csv") for i in range(len(grid))]
+    """The ``NAME_K`` demonstrations of ``directory`` (``name``: grasp_cup or place_cup)
+    with their query points, the points of :data:`GRID`."""
+    demos = [read_csv(Path(directory) / f"{name}_{i}.csv") for i in range(len(GRID))]
     return [Demo(d.name, d.t, d.position, d.orientation, d.gripper, tuple(q))
-            for d, q in zip(demos, grid)]
+            for d, q in zip(demos, GRID)]
 
 
 def record_library(directory, seed: int = 0) -> list[Demo]:
@@ -287,9 +289,9 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
              teacher.retreat("retreat")]
     grids = Teacher(seed + 1)      # its own stream: the single demonstrations stay put
     demos += [grids.grasp("cup", xy, CUP_APPROACH, f"grasp_cup_{i}")
-              for i, xy in enumerate(GRASP_GRID)]
+              for i, xy in enumerate(GRID)]
     demos += [grids.place("cup", home, xy, CUP_APPROACH, f"place_cup_{i}")
-              for i, xy in enumerate(PLACE_GRID)]
+              for i, xy in enumerate(GRID)]
     for demo in demos:
         write_csv(directory / f"{demo.name}.csv", demo)
     return demos

@@ -34,11 +34,14 @@ def test_examples_reproduce_themselves_at_their_query_points(grasp_cup):
         recorded = read_demonstration(example.file)
         # a perceived position has a z: the leading coordinates are the query
         generalized = grasp_cup.reference([*example.query, 0.0])
-        n = min(len(recorded.t), len(generalized.t))
-        assert abs(len(recorded.t) - len(generalized.t)) <= 2        # tau from the spline
-        assert np.abs(generalized.position[:n] - recorded.position[:n]).max() < 1e-3
+        # LWR is a regression: with a kernel wider than the examples' spacing it blends
+        # the neighbours' paths (their via points vary by 5 mm, their tempo by 10 %), but
+        # where the fingers close and where the movement ends are the example's
+        assert abs(generalized.t[-1] / recorded.t[-1] - 1.0) < 0.05   # tau, eq. 12
+        np.testing.assert_allclose(generalized.position[-1], recorded.position[-1], atol=5e-4)
+        np.testing.assert_allclose(closing_point(generalized), closing_point(recorded),
+                                   atol=2e-3)
         assert abs(generalized.orientation[-1] @ recorded.orientation[-1]) > 1 - 1e-6
-
 
 @pytest.mark.parametrize("xy", [(0.46, 0.04), (0.55, -0.05), (0.44, -0.06)])
 def test_examples_generalize_to_the_grasp_point_between_them(grasp_cup, xy):

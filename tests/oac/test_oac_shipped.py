@@ -10,7 +10,7 @@ from oacplan.errors import InputError
 from oacplan.oac import load_library, load_task
 from oacplan.planning.pddl import domain_text, problem_text
 from oacplan.planning.schema import Atom, validate
-from oacplan.world.teacher import GRASP_GRID
+from oacplan.world.teacher import GRID
 
 from oac_helpers import DOMAINS, LIBRARY, SCENE, where
 
@@ -49,10 +49,10 @@ def test_roles_compile_to_common_ancestor_and_static_precondition():
 def test_movements_are_parsed_and_resolved_against_the_primitive_file():
     library = load_library(LIBRARY)
     grasp_cup = library.variants["grasp_cup"].movement
-    # the cup grasp: LWR over the 3 x 3 grid of demonstrations at the cup's position
+    # the cup grasp: LWR over the demonstrations of the workspace grid at the cup's position
     assert [e.file for e in grasp_cup.examples] == \
-        [(LIBRARY / "demos" / f"grasp_cup_{i}.csv").resolve() for i in range(9)]
-    assert [e.query for e in grasp_cup.examples] == [tuple(q) for q in GRASP_GRID]
+        [(LIBRARY / "demos" / f"grasp_cup_{i}.csv").resolve() for i in range(len(GRID))]
+    assert [e.query for e in grasp_cup.examples] == [tuple(q) for q in GRID]
     assert (grasp_cup.query.variable, grasp_cup.query.attribute) == ("?obj", "position")
     assert grasp_cup.demo is None and grasp_cup.dmp is None
     # the bottle grasp: one demonstration and the DMP learned from it (oacplan learn)
