@@ -17,3 +17,6 @@ goal:
   - (filled cup3)
   - (at bottle home)
   - hand_empty
+# As water_serving: a cup is filled with 15 % of the bottle's 40 particles.
+simulation:
+  fill_share: 0.15

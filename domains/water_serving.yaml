@@ -20,8 +20,8 @@ goal:
   - (filled cup3)
   - (at bottle home)
   - hand_empty
-# One bottle for three cups: a cup is filled with a fifth of the water (6 of 30
-# particles), and each pour lasts as long as pouring 1.4 times that takes
-# (oacplan.execution.pouring); the last pour empties the bottle.
+# One bottle for three cups: a cup is filled with 15 % of the water (6 of the bottle's 40
+# particles); each pour holds the bottle tilted until 8 have left it
+# (oacplan.execution.pouring), so three pours leave water for a top-up.
 simulation:
-  fill_share: 0.2
+  fill_share: 0.15

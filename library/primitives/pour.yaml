@@ -23,4 +23,4 @@ movement:
     position: pose(?cup).pour_point
     orientation: demo
     gripper: start
-  duration: 5.3             # s, the taught pour (a pour binds its own: execution.pouring)
+  duration: 5.3             # s, the taught pour (it holds at full tilt for its water: execution.pouring)

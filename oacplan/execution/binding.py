@@ -23,8 +23,8 @@ to the objects.  Binding turns that into a DMP instance:
   (Pastor section IV-B); ``demo`` the demonstrated final one, ``start`` the current one;
 - **gripper**: ``width(?obj)`` closes on the object (to the opening the fingers
   measured on it when taught); ``open``, ``closed``, ``start``;
-- **tau**: the movement's ``duration``; for a pour, the duration that pours the task's
-  share from the water the pourer holds (:mod:`oacplan.execution.pouring`).
+- **tau**: the movement's ``duration`` (a pour waits at full tilt for its water as it
+  runs: :mod:`oacplan.execution.pouring`).
 
 Learned DMPs are cached per demonstration file: a plan that pours three times learns the
 pouring movement once.
@@ -37,6 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
+from oacplan.execution.pouring import is_pour, pour_goal_offset, tilt_back_time
 from oacplan.dmp import CartesianDMP, ExampleLibrary
 from oacplan.oac.movement import Binding, Movement
 from oacplan.world.arm import MAX_OPENING
@@ -44,9 +45,6 @@ from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matr
 from oacplan.world.grasp import approach_direction, grasp_point
 from oacplan.world.objects import load_kind
 from oacplan.world.scene import grip_width
-from oacplan.execution.pouring import is_pour, past_level, pour_duration, pour_target
-from oacplan.execution.simulation import read_simulation
-from oacplan.world.particles import count_inside
 from oacplan.world.teacher import POUR_SHORT, Demo, read_csv
 from oacplan.world.trials import reach_end
 
@@ -133,9 +131,6 @@ class Binder:
         self.task = task
         self.world = world
         self.perception = perception
-        self.fill_share = read_simulation(task).fill_share
-        # particles predicted in each pourer after the pours bound so far in this chain
-        self.water: dict[str, int] = {}
 
     # -- learned movements --------------------------------------------------------
 
@@ -238,6 +233,21 @@ class Binder:
             return point - POUR_SHORT * u
         raise ValueError(f"pose(?x).{attribute}: not a point")
 
+    def argument(self, bound: BoundStep, variable: str) -> str:
+        """The object a step's primitive ``variable`` (``"?cup"``) is bound to."""
+        return self._parameters(self.task.variant(bound.action), bound.args)[variable]
+
+    def restart(self, bound: BoundStep, start: Goal) -> None:
+        """The step starts from ``start`` (the hand-over state, not the predicted one):
+        a pour's goal correction (:func:`.pouring.pour_goal_offset`) follows it."""
+        if is_pour(bound.movement):
+            # a pour does not close the hand: its offset is the correction alone
+            point = self.goal_position(bound) - bound.offset
+            bound.offset = pour_goal_offset(bound.dmp, tilt_back_time(bound.demo.t,
+                                                                      bound.demo.orientation),
+                                            start.position, point)
+        bound.start = start
+
     def goal_position(self, bound: BoundStep) -> np.ndarray:
         """The step's goal position from the perceived world now (moving goals)."""
         variant = self.task.variant(bound.action)
@@ -249,8 +259,6 @@ class Binder:
     def bind(self, index: int, action: str, args: tuple[str, ...], start: Goal,
              holding: str | None) -> BoundStep:
         """Bind plan step ``index`` starting from ``start`` with ``holding`` in the hand."""
-        if index == 0:          # a new chain: what the pourers hold is perceived anew
-            self.water.clear()
         variant = self.task.variant(action)
         movement = variant.movement
         values = self._parameters(variant, args)
@@ -270,11 +278,13 @@ class Binder:
         # the orientation first unless it is the approach.
         quaternion = self._orientation(orientation_binding, values, start, dmp)
         tau = float(movement.duration)
-        if is_pour(movement) and holding is not None:
-            tau = self._pour_tau(holding, demo, tau)
         position = self.point(movement.goal["position"], values,
                               quaternion if quaternion is not None else start.quaternion,
                               carried, start, demo) + offset
+        if is_pour(movement):
+            correction = pour_goal_offset(dmp, tilt_back_time(demo.t, demo.orientation),
+                                          start.position, position)
+            offset, position = offset + correction, position + correction
         if quaternion is None:     # approach: Pastor IV-B
             quaternion = self.approach(dmp, demo, start, position, tau)
         named = set(args)
@@ -282,17 +292,6 @@ class Binder:
         return BoundStep(index, action, tuple(args), variant.primitive, movement, dmp, demo,
                          tau, Goal(position, quaternion, gripper), start, offset,
                          obstacles, carried)
-
-    def _pour_tau(self, pourer: str, demo: Demo, taught: float) -> float:
-        """The pour's tau for the task's share: the water perceived in the pourer at the
-        first step of a chain, predicted for the later ones (what the earlier pours left)."""
-        if pourer not in self.water:
-            self.water[pourer] = count_inside(self.world.client, self.world.bodies[pourer],
-                                              self.world.particles, max_speed=None)
-        remaining = self.water[pourer]
-        target = pour_target(self.fill_share, len(self.world.particles), remaining)
-        self.water[pourer] = remaining - target
-        return pour_duration(remaining, target, past_level(demo.orientation), taught)
 
     def approach(self, dmp: CartesianDMP, demo: Demo, start: Goal, goal: np.ndarray,
                  tau: float) -> np.ndarray:

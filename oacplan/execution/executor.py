@@ -30,7 +30,7 @@ from oacplan.dmp import Sequencer
 from oacplan.dmp._dmp import DEFAULT_PHASE_STOP_GAIN
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.binding import BoundStep
-from oacplan.execution.pouring import is_pour
+from oacplan.execution.pouring import PourFeedback, is_pour
 from oacplan.world.arm import MAX_OPENING
 from oacplan.world.scripted import Script, Waypoint
 from oacplan.world.trials import CLOSING, grip_command
@@ -160,6 +160,7 @@ class Executor:
         self.recorder = recorder
         self.avoid = avoid
         self.ticks = 0
+        self._pours: dict[int, PourFeedback] = {}    # plan step -> its running pour
 
     def _held(self, bound: BoundStep) -> tuple[str, ...]:
         return (bound.carried,) if bound.carried else ()
@@ -211,22 +212,26 @@ class Executor:
         self._log_start(steps[0], state.state)
         self.motions.start()
         pending: list[tuple[int, float]] = []       # (chain position, deadline)
+        pour = self._pour(steps[0])
         clearances = self._clearances(steps[0])
         next_check = world.time
         while True:
             k = state.index
             bound = steps[k]
             cs = state.state
-            goal = self.binder.goal_position(bound)
-            terms = coupling_terms(clearances, cs.position, bound.tau, cs.linear.phase) \
-                if self.avoid else []
-            if k + 1 < len(steps) and keeps_orientation(steps[k + 1]):
-                # "start": the successor keeps the orientation the hand has when it starts
-                sequencer.set_goal(k + 1, goal_quaternion=cs.quaternion)
             measured = world.arm.state()
-            state = sequencer.step(state, dt, goal_position=goal, coupling=terms or None,
-                                   actual_position=measured.position,
-                                   phase_stop_gain=phase_stop_gain(bound, cs, measured))
+            held = pour is not None and pour.holds(cs.linear.phase, dt)
+            if not held:
+                goal = self.binder.goal_position(bound)
+                terms = coupling_terms(clearances, cs.position, bound.tau,
+                                       cs.linear.phase) if self.avoid else []
+                if k + 1 < len(steps) and keeps_orientation(steps[k + 1]):
+                    # "start": the successor keeps the hand's orientation when it starts
+                    sequencer.set_goal(k + 1, goal_quaternion=cs.quaternion)
+                state = sequencer.step(state, dt, goal_position=goal,
+                                       coupling=terms or None,
+                                       actual_position=measured.position,
+                                       phase_stop_gain=phase_stop_gain(bound, cs, measured))
             if state.index != k:              # switch: step k is done, k + 1 starts
                 record.end_time = world.time
                 record.outcome = "ok"
@@ -234,15 +239,20 @@ class Executor:
                 pending.append((k, world.time + GRACE))
                 outcome.completed.append(k)
                 bound = steps[state.index]
-                bound.start = type(bound.start)(state.state.position.copy(),
-                                                state.state.quaternion.copy(),
-                                                float(state.state.gripper[0]))
+                self.binder.restart(bound, type(bound.start)(state.state.position.copy(),
+                                                             state.state.quaternion.copy(),
+                                                             float(state.state.gripper[0])))
                 record = StepRecord(bound.index, world.time)
                 outcome.records.append(record)
                 self._log_start(bound, state.state)
+                pour = self._pour(bound)
             cs = state.state
-            world.controller.tick(cs.position, cs.quaternion, finger_command(bound, cs),
-                                  cs.velocity, cs.angular_velocity, state=measured)
+            # held: the phase waits, the hand stays where the movement is (at rest there)
+            velocity = (0.0 * cs.velocity, 0.0 * cs.angular_velocity) if held else \
+                (cs.velocity, cs.angular_velocity)
+            quaternion = pour.command(cs.quaternion) if pour is not None else cs.quaternion
+            world.controller.tick(cs.position, quaternion, finger_command(bound, cs),
+                                  *velocity, state=measured)
             world.step()
             self.ticks += 1
             self.motions.tick()
@@ -323,9 +333,27 @@ class Executor:
                             f"{', '.join(check.mismatches)}")
         return None
 
+    def _pour(self, bound: BoundStep) -> PourFeedback | None:
+        """The feedback of a pouring step (None for any other step)."""
+        if not is_pour(bound.movement) or bound.carried is None:
+            return None
+        receptacle = self.binder.argument(bound, bound.movement.goal["position"].variable)
+        self._pours[bound.index] = PourFeedback(self.world, bound.carried, receptacle,
+                                                bound.demo, bound.dmp.linear.alpha_x,
+                                                self.monitor.share)
+        return self._pours[bound.index]
+
     def _end(self, bound: BoundStep, record: StepRecord) -> None:
+        pour = self._pours.pop(bound.index, None)
+        extra = {"pour": pour.summary()} if pour is not None else {}
         self.log.write("step_end", primitive=bound.primitive, action=bound.action,
-                       arguments=list(bound.args), tau=bound.tau, **record.summary())
+                       arguments=list(bound.args), tau=bound.tau, **record.summary(), **extra)
+
+    def back_off(self, position, orientation) -> None:
+        """Go to the start posture's pose before a replan; a closed hand (it may hold
+        a bottle of water) keeps its orientation."""
+        closed = self.world.arm.opening() < MAX_OPENING - CLOSING
+        self.go_to(position, self.world.arm.tcp_pose()[1] if closed else orientation)
 
     def go_to(self, position, orientation, seconds: float = 2.0) -> None:
         """Move the hand to a pose along a minimum-jerk path (backing off to the start

@@ -1,29 +1,25 @@
-"""A partial pour: the duration that lets a share of the water run out of the pourer.
+"""A partial pour, closed on the water delivered: the DMP's phase waits at full tilt.
 
 The taught pour (:data:`oacplan.world.teacher.POUR_TILT`) tilts the bottle just past
-level and back.  The water -- a layer of particles on the bottle's bottom, far below its
-rim -- never lies above the lip line at any tilt below level, and past level all of it
-lies above; so how much runs out is set by *how long* the bottle stays past level,
-not by how far it tilts.  Past level the particles first roll down the wall to the lip
-(the roll time :math:`t_d`), then leave at a rate proportional to those still inside
-(time constant :math:`\\tau_f`): of :math:`n` particles, after :math:`T` seconds past
-level,
+level, holds it there briefly and tilts it back.  The water -- a layer of particles on
+the bottle's bottom, far below its rim -- never lies above the lip line at any tilt
+below level, and past level all of it does; so how much runs out is set by *how long*
+the bottle stays past level, not by how far it tilts (measured: none at 80-90
+degrees, all of it at 93 degrees and more, given time).  Timed open loop, with the
+duration from a first-order outflow model, water_serving succeeded at 9 of 20
+randomized seeds: the pours varied by about 2 particles and a cup's share had no
+margin.
 
-.. math:: k(T) = n \\left(1 - e^{-(T - t_d)/\\tau_f}\\right), \\quad T > t_d
-
-run out.  A DMP run with temporal scaling :math:`\\tau` goes through every part of the
-movement :math:`\\tau` times as slowly (Pastor eq. 1-3: the phase and the transformation
-system are both scaled by :math:`\\tau`), so :math:`T = \\varphi\\,\\tau` with
-:math:`\\varphi` the share of the demonstration spent past level.  To pour :math:`k` of
-:math:`n`:
-
-.. math:: \\tau = \\frac{t_d + \\tau_f \\ln\\!\\big(n / (n - k)\\big)}{\\varphi}
-
-A target that would take longer than :data:`SLOWEST` times the taught pour pours what
-that longest pour does.  The constants are measured in the executor with the shipped bottle, 30 particles and
-the taught pour (see :data:`ROLL_TIME`).  The count :math:`n` is perceived -- the
-particles inside the bottle, :func:`oacplan.world.particles.count_inside` -- or, for a
-later pour of the same bound chain, predicted as what the pours before it left.
+So the pour is closed on the water it has given, as a person pours while watching the
+stream: at the phase where the demonstration starts tilting back, the DMP's phase is
+held -- Pastor's phase stopping (eq. 2 with ``ẋ = -α_x x / (τ (1 + α_px e²))``) with
+the shortfall of water as the error, at its limit ``ẋ = 0`` -- until the particles in
+the cup or falling (:meth:`PourFeedback.delivered`) reach the share plus
+:data:`MARGIN`; then the movement goes on and tilts back.  When the stream stalls the
+hand tilts the pourer further (:data:`STALL`); a pour that has not delivered after
+:data:`MAX_HOLD` seconds (an empty bottle) lets the movement go on, and its effect
+check fails.  Where the hand holds the pourer at the tilt is set by the goal
+(:func:`pour_goal_offset`).
 """
 
 from __future__ import annotations
@@ -31,17 +27,26 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pybullet
 
-# Measured: water_serving's pours, n and k per pour against the time past level.
-ROLL_TIME = 0.64        # s, t_d: from the bottom to the lip at 94 degrees
-OUTFLOW_TIME = 0.39     # s, tau_f
-# Aim at this many times the share: what lands beside the cup, and the model's error.
-MARGIN = 1.4
-# Pour what is left when the target is (nearly) all of it: this many tau_f past t_d.
-EMPTYING = 3.0
-# At most this many times the taught duration: slower, the arm lost track of the pour
-# (measured: tau = 12.9 s for a 5.3 s demonstration knocked the bottle over).
-SLOWEST = 1.6
+from oacplan.world.frames import (error_vector, from_axis_angle, from_pybullet, multiply,
+                                  to_matrix)
+from oacplan.world.particles import contains, count_inside
+
+MAX_HOLD = 4.0          # s at full tilt without reaching the target: give up
+# When the stream stalls (nothing has left the pourer for STALL seconds) the hand tilts
+# the pourer further, at TILT_RATE up to MAX_EXTRA, as a person does; after the hold the
+# extra tilt fades.  Measured: a bottle turned in the hand by a push,
+# or poured from a replanned start, stood at 88-89 degrees and gave 0-3 particles in
+# the whole hold.  The extra fades within the taught tilt back (1 s).
+STALL = 0.3             # s
+TILT_RATE = np.radians(5.0)     # rad/s
+FADE_RATE = np.radians(15.0)    # rad/s
+MAX_EXTRA = np.radians(12.0)    # rad
+# Particles delivered above the share (in the cup or on their way): one may still land
+# beside it.
+MARGIN = 1
+AIRBORNE = 0.02         # m above the table: a particle outside every container is falling
 
 
 def is_pour(movement) -> bool:
@@ -50,37 +55,151 @@ def is_pour(movement) -> bool:
     return movement.goal["position"].attribute == "pour_point"
 
 
-def past_level(quaternions: np.ndarray) -> float:
-    """Share of the samples (T, 4) turned more than 90 degrees from the first one."""
+def tilt_back_time(t: np.ndarray, quaternions: np.ndarray) -> float:
+    """Time (s) of the last sample turned more than 90 degrees from the first one: where
+    the demonstration starts tilting the pourer back."""
     q = np.asarray(quaternions, dtype=float)
     cosine = np.abs(q @ q[0]) / (np.linalg.norm(q, axis=1) * np.linalg.norm(q[0]))
-    angle = 2.0 * np.arccos(np.clip(cosine, 0.0, 1.0))
-    return float(np.mean(angle > np.pi / 2.0))
+    past = np.flatnonzero(2.0 * np.arccos(np.clip(cosine, 0.0, 1.0)) > np.pi / 2.0)
+    if past.size == 0:
+        raise ValueError("quaternions: the pour never tilts past level")
+    return float(np.asarray(t)[past[-1]])
 
 
-def pour_target(share: float, total: int, remaining: int) -> int:
-    """How many particles to pour: :data:`MARGIN` times the share, at most what is left."""
-    return min(remaining, math.ceil(MARGIN * share * total))
+def pour_goal_offset(dmp, hold_time: float, start, pour_point, dt: float = 0.01) -> np.ndarray:
+    r"""Offset of the goal from the pour point that puts the hand at the taught hold pose.
 
+    A pour must hold the pourer over the cup at the *tilt* -- three quarters of the way
+    through its movement -- not only at its end.  Pastor's transformation system
+    (eq. 6: ``τ v̇ = K (g - x) - D v - K (g - x_0) s + K f(s)``) is linear in start and
+    goal, and shifting both by the same vector translates the whole path, so at time
+    ``t_h`` of a movement from ``x_0`` to ``g``
 
-def pour_duration(remaining: int, target: int, share_past_level: float,
-                  taught: float) -> float:
-    """The DMP's tau (s) that pours ``target`` of ``remaining`` particles (module maths),
-    at most :data:`SLOWEST` times the ``taught`` duration (s).
+    .. math:: y(t_h) = Y_h + \Delta x_0 + B(t_h)\,(\Delta g - \Delta x_0),
 
-    Raises
-    ------
-    ValueError
-        If the demonstration never tilts past level, or ``target`` is not in
-        ``[0, remaining]``.
+    with ``Y_h`` the reproduction at ``t_h``, ``Δ`` the shifts from the demonstration's
+    start ``X_0`` and goal ``G`` and ``B(t_h)`` the response at ``t_h`` to a unit goal
+    shift (below 1: the ``K (g - x_0) s`` term has not faded yet).  A pour chained from
+    the previous cup starts 0.2-0.3 m from the taught start, so at the tilt the hand
+    was 1-2 cm off its place relative to the cup (measured; the stream then missed).
+    Asking ``y(t_h) = P + (Y_h - G)`` -- the taught hold pose relative to the pour
+    point ``P`` -- gives the goal
+
+    .. math:: g = G + \Delta x_0 + (P - G - \Delta x_0) / B(t_h)
+
+    returned as ``g - P`` (kept as the step's offset while perception moves ``P``).
     """
-    if share_past_level <= 0.0:
-        raise ValueError("share_past_level: the pour never tilts past level")
-    if not 0 <= target <= remaining:
-        raise ValueError(f"target: expected 0 <= target <= remaining ({remaining}), "
-                         f"got {target}")
-    if remaining - target < 1:
-        past = ROLL_TIME + EMPTYING * OUTFLOW_TIME
-    else:
-        past = ROLL_TIME + OUTFLOW_TIME * math.log(remaining / (remaining - target))
-    return min(past / share_past_level, SLOWEST * taught)
+    start, pour_point = np.asarray(start, dtype=float), np.asarray(pour_point, dtype=float)
+    taught = dmp.rollout(dt=dt)
+    k = min(int(round(hold_time / dt)), len(taught.t) - 1)
+    taught_goal = dmp.linear.goal[:3]
+    unit = dmp.rollout(dt=dt, goal_position=taught_goal + [1.0, 0.0, 0.0])
+    response = float(unit.position[k, 0] - taught.position[k, 0])
+    shift = start - taught.position[0]
+    goal = taught_goal + shift + (pour_point - taught_goal - shift) / response
+    return goal - pour_point
+
+
+class PourFeedback:
+    """Holds a pour at full tilt until ``share`` of the world's water has left the pourer.
+
+    Parameters
+    ----------
+    world : oacplan.world.World
+    pourer : str
+        The held pourer's name.
+    demo
+        The pour's demonstration (``t``, ``orientation``): where the hold is.
+    alpha_x : float
+        The DMP's canonical-system constant: the hold's phase is
+        ``exp(-alpha_x t_back / T)`` for the demonstration's tilt-back time ``t_back``
+        and duration ``T`` (Pastor eq. 2; the same at every tau).
+    share : float
+        The task's fill share (of all particles) a cup needs.
+    """
+
+    def __init__(self, world, pourer: str, receptacle: str, demo, alpha_x: float,
+                 share: float):
+        self.world, self.pourer, self.receptacle = world, pourer, receptacle
+        self.hold_phase = math.exp(-alpha_x * tilt_back_time(demo.t, demo.orientation)
+                                   / float(demo.t[-1]))
+        self.before = self._inside(pourer)
+        needed = math.ceil(share * len(world.particles) - 1e-9)
+        self.target = min(self.before, needed + MARGIN)
+        self.held = 0.0
+        self.released = False
+        self.poured_at_release: int | None = None
+        self.tilt_at_release: float | None = None
+        # the sense of the taught tilt about the hand's z axis (binding: the pourer is
+        # held with that axis horizontal and tilted about it)
+        hold = int(np.searchsorted(demo.t, tilt_back_time(demo.t, demo.orientation)))
+        turn = error_vector(demo.orientation[hold], demo.orientation[0])
+        self.sense = float(np.sign(turn @ to_matrix(demo.orientation[0])[:, 2])) or 1.0
+        self.extra = self.extra_at_release = 0.0    # rad of tilt beyond the movement's
+        self.last_poured, self.stalled = 0, 0.0
+
+    def _inside(self, name: str) -> int:
+        return count_inside(self.world.client, self.world.bodies[name],
+                            self.world.particles, max_speed=None)
+
+    def _tilt(self) -> float:
+        """Degrees between the pourer's axis and the vertical."""
+        _, orientation = pybullet.getBasePositionAndOrientation(
+            self.world.bodies[self.pourer].id, physicsClientId=self.world.client)
+        axis = to_matrix(from_pybullet(orientation))[:, 2]
+        return float(np.degrees(np.arccos(np.clip(axis[2], -1.0, 1.0))))
+
+    def poured(self) -> int:
+        """Particles that have left the pourer since the pour started."""
+        return self.before - self._inside(self.pourer)
+
+    def delivered(self) -> int:
+        """Particles in the receptacle or falling (outside every container, above the
+        table): counted on arrival, the stream would be stopped too late by the
+        particles already on their way; counted on leaving the pourer, the ones that
+        land beside the cup would count (measured: a quarter of them at spot_g)."""
+        world = self.world
+        containers = [b for b in world.bodies.values() if b.shape == "container"]
+        falling = 0
+        for particle in world.particles:
+            p, _ = pybullet.getBasePositionAndOrientation(particle,
+                                                          physicsClientId=world.client)
+            if p[2] > AIRBORNE and not any(contains(world.client, b, p) for b in containers):
+                falling += 1
+        return self._inside(self.receptacle) + falling
+
+    def holds(self, phase: float, dt: float) -> bool:
+        """Whether the DMP's phase is held this tick (it has reached the hold's phase and
+        the target has not left the pourer yet)."""
+        if self.released or phase > self.hold_phase:
+            self.extra = max(0.0, self.extra - FADE_RATE * dt)
+            return False
+        poured, delivered = self.poured(), self.delivered()
+        if delivered >= self.target or self.held >= MAX_HOLD:
+            self.released, self.poured_at_release = True, delivered
+            self.tilt_at_release, self.extra_at_release = self._tilt(), self.extra
+            return False
+        self.held += dt
+        self.stalled = 0.0 if poured > self.last_poured else self.stalled + dt
+        self.last_poured = poured
+        if self.stalled >= STALL:
+            self.extra = min(MAX_EXTRA, self.extra + TILT_RATE * dt)
+        return True
+
+    def command(self, quaternion) -> np.ndarray:
+        """The hand's commanded orientation: the movement's, tilted by the extra tilt
+        about the hand's z axis."""
+        if self.extra <= 0.0:
+            return np.asarray(quaternion, dtype=float)
+        axis = to_matrix(quaternion)[:, 2] * self.sense
+        return multiply(from_axis_angle(axis, self.extra), quaternion)
+
+    def summary(self) -> dict:
+        """What the pour did, for the run log."""
+        return {"pourer": self.pourer, "receptacle": self.receptacle,
+                "in_pourer": self.before, "target": self.target,
+                "delivered_at_release": self.poured_at_release, "poured": self.poured(),
+                "in_receptacle": self._inside(self.receptacle), "held": round(self.held, 4),
+                "tilt_at_release": None if self.tilt_at_release is None
+                else round(self.tilt_at_release, 2),
+                "extra_tilt": round(float(np.degrees(self.extra_at_release)), 2)}

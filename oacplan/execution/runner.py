@@ -272,7 +272,7 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
             replans += 1
             # Back off to the start posture: the movements were taught from there, and
             # a hand stuck at an obstacle must leave it before anything else.
-            run.executor.go_to(*home)
+            run.executor.back_off(*home)
             state = monitor.world_state()
             static, places = stand_in_places(run.world, task, state)
             if places:          # observed again: the new places' at and clear

@@ -72,14 +72,18 @@ def clear(world, place: str) -> bool:
     return not any(at(world, other, place) for other in world.bodies if other != place)
 
 
-def filled(world, name: str, share: float) -> bool:
-    """At least ``share`` (0 < share <= 1) of all particles rest inside container ``name``."""
+def filled(world, name: str, share: float, resting: bool = True) -> bool:
+    """At least ``share`` (0 < share <= 1) of all particles rest inside container ``name``
+    (are inside it, resting or not, with ``resting=False``: a held container's water
+    rolls with the hand)."""
     if not 0.0 < share <= 1.0:
         raise ValueError(f"share: expected 0 < share <= 1, got {share}")
     particles = world.particles
     if not particles:
         return False
-    return count_inside(world.client, world.bodies[name], particles) >= share * len(particles)
+    inside = count_inside(world.client, world.bodies[name], particles,
+                          **({} if resting else {"max_speed": None}))
+    return inside >= share * len(particles)
 
 
 def on(world, name: str, support: str) -> bool:
@@ -120,6 +124,6 @@ def observe(world, share: float = 0.5, supports=None) -> set[tuple[str, ...]]:
     standing = {(n, p) for n in names for p in places if n != p and at(world, n, p)}
     facts.update(("at", n, p) for n, p in standing)
     facts.update(("clear", p) for p in places if not any(q == p for _, q in standing))
-    facts.update(("filled", n) for n in names
-                 if world.bodies[n].shape == "container" and filled(world, n, share))
+    facts.update(("filled", n) for n in names if world.bodies[n].shape == "container"
+                 and filled(world, n, share, resting=("holding", n) not in facts))
     return facts

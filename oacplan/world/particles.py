@@ -58,20 +58,25 @@ def fill_positions(name: str, size, wall: float, count: int, diameter: float, xy
     return np.array(points)
 
 
-def count_inside(client: int, container: Body, particles: list[int],
-                 max_speed: float | None = 0.05) -> int:
-    """How many of ``particles`` are inside ``container`` (resting: slower than ``max_speed``)."""
+def contains(client: int, container: Body, point) -> bool:
+    """Whether ``point`` lies inside ``container``'s inner cylinder (its own frame)."""
     position, orientation = pybullet.getBasePositionAndOrientation(container.id,
                                                                    physicsClientId=client)
     rotation = to_matrix(from_pybullet(orientation))
     # Object frame origin: the bottom centre, com_height below the base frame.
     origin = np.asarray(position) - rotation[:, 2] * container.com_height
+    local = rotation.T @ (np.asarray(point) - origin)
     inner = container.size[0] / 2.0 - container.wall
+    return bool(np.hypot(local[0], local[1]) <= inner and 0.0 <= local[2] <= container.height)
+
+
+def count_inside(client: int, container: Body, particles: list[int],
+                 max_speed: float | None = 0.05) -> int:
+    """How many of ``particles`` are inside ``container`` (resting: slower than ``max_speed``)."""
     inside = 0
     for particle in particles:
         p, _ = pybullet.getBasePositionAndOrientation(particle, physicsClientId=client)
-        local = rotation.T @ (np.asarray(p) - origin)
-        if np.hypot(local[0], local[1]) > inner or not 0.0 <= local[2] <= container.height:
+        if not contains(client, container, p):
             continue
         if max_speed is not None:
             v, _ = pybullet.getBaseVelocity(particle, physicsClientId=client)

@@ -118,7 +118,7 @@ def grasp_waypoints(grasp, orientation, approach, opening: float, standoff: floa
             Waypoint(g + [0.0, 0.0, lift], orientation, 0.0, 1.0)]
 
 
-def pour_waypoints(orientation, cup, side: float = 1.0, short: float = 0.155,
+def pour_waypoints(orientation, cup, side: float = 1.0, short: float = 0.12,
                    height: float = 0.20, tilt: float = np.radians(110.0),
                    durations=(1.5, 1.5, 1.5)) -> list[Waypoint]:
     """Carry a held bottle next to ``cup``, tilt it to pour, hold.
@@ -127,8 +127,9 @@ def pour_waypoints(orientation, cup, side: float = 1.0, short: float = 0.155,
     roll about that axis (the wrist's last joint, the widest range), so the pour
     direction is ``u = side * e_z x z_hand``.  The grasp point stops ``short`` metres
     before the cup's axis along ``u`` at ``height`` above the table: the stream leaves
-    the mouth with the bottle's swing and lands about that far ahead (measured: 0.155 m
-    for the shipped bottle held at mid-height and a 110 degree tilt over 1.5 s).
+    the mouth with the bottle's swing and lands about that far ahead (measured: 0.12 m
+    for the shipped bottle held at mid-height and a 110 degree tilt over 1.5 s: all 30
+    particles in the cup; 0.135 m: 27; 0.18 m: none).
     """
     z_hand = to_matrix(orientation)[:, 2]
     u = side * np.cross([0.0, 0.0, 1.0], z_hand)

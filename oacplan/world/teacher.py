@@ -47,12 +47,14 @@ TEMPO = (0.9, 1.1)              # segment duration scale
 CUP_APPROACH = np.array([0.0, -1.0, -0.15]) / np.hypot(1.0, 0.15)
 BOTTLE_APPROACH = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
 # The pour is a partial one (three cups from one bottle): the bottle is tilted just past
-# level, 94 degrees, so its water rolls out along the wall as a trickle, not in one
-# gush, and the hand tilts it back after POUR_DWELL; its grasp point then stops
-# POUR_SHORT before the cup's axis, where the trickle from the lip lands (measured:
-# every particle that left the bottle lands in the cup).  How much runs out depends on
-# the time past level; the executor scales the pour's duration to pour a share
-# (oacplan.execution.binding.pour_duration).
+# level, 94 degrees, so its water rolls out along the wall as a stream, not in one
+# gush, and the hand tilts it back after the hold; its grasp point then stops
+# POUR_SHORT before the cup's axis, where the stream from the lip lands.  The hold is
+# what pours: measured with 30 particles, 2 in the cup after 0.3 s, 8 after 0.6 s,
+# 21 after 1.0 s.  The demonstration holds briefly; the executor holds the bottle
+# tilted at the end of that hold for as long as its share takes
+# (oacplan.execution.pouring) -- a longer taught hold would pour before the executor
+# can stop it (measured: 22 of 40 with 0.6 s).
 POUR_TILT = np.radians(94.0)
 POUR_SHORT = 0.135
 POUR_DURATIONS = (1.5, 1.5, 0.3)    # s: carry over the cup, tilt, hold tilted
@@ -211,11 +213,11 @@ class Teacher:
             waypoints = self._vary([carry], keep_last=False) + [wait, tilt, hold, back]
             demo = self._record(world, waypoints, name, query=tuple(cup))
             world.settle(0.3)
-            # partial: a tenth in the cup, at least half left in the bottle (still
+            # partial: a twentieth in the cup, at least half left in the bottle (still
             # rolling back to its bottom, so counted whatever their speed)
             water = world.particles
             in_bottle = count_inside(world.client, world.bodies["bottle"], water, None)
-            _check(filled(world, "cup", 0.1) and in_bottle >= 0.5 * len(water),
+            _check(filled(world, "cup", 0.05) and in_bottle >= 0.5 * len(water),
                    f"{name}: not a partial pour into the cup")
             return demo
 

@@ -7,4 +7,4 @@ graspable: true      # the gripper must be able to take it
 mass: 0.30
 friction: 1.0
 colour: [0.2, 0.45, 0.85, 0.6]
-particles: 30        # default number of water spheres when the bottle contains water
+particles: 40        # default number of water spheres when the bottle contains water

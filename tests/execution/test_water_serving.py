@@ -11,14 +11,15 @@ def test_one_cup_is_filled_and_the_bottle_is_back_home(tmp_path):
                       "  bottle: {type: bottle, at: home, contains: water}\n"
                       "  cup1: {type: cup, at: spot_a}\n",
                       "  - (filled cup1)\n  - (at bottle home)\n  - hand_empty\n",
-                      "simulation:\n  fill_share: 0.2\n")
+                      "simulation:\n  fill_share: 0.15\n")
     result = run_task(task, RunOptions(seed=0, max_replans=0))
     assert result.success, result.reason
     plan = next(r for r in result.records if r["record"] == "plan")
     assert [s.split()[0] for s in plan["steps"]] == ["(grasp_bottle", "(pour", "(retreat",
                                                      "(release"]
-    # the facts are read in the simulator: >= 20 % of the particles rest in the cup
-    # (a partial pour of 1.4 times that, oacplan.execution.pouring),
+    # the facts are read in the simulator: >= 15 % of the particles rest in the cup
+    # (the pour held until that and one more were in it or falling,
+    # oacplan.execution.pouring),
     # the bottle stands upright within home's radius, no finger touches anything
     assert result.goal == {"(filled cup1)": True, "(at bottle home)": True,
                            "(hand_empty)": True}
@@ -35,7 +36,7 @@ def test_the_shipped_water_serving_fills_all_three_cups_from_one_bottle():
     assert [s.split()[0] for s in plan["steps"]] == ["(grasp_bottle", "(pour", "(pour",
                                                      "(pour", "(retreat", "(release"]
     # read in the simulator at the end: each cup holds at least the task's fill_share
-    # (0.2: 6 of the 30 particles, oacplan.world.particles.count_inside, resting), so
+    # (0.15: 6 of the 40 particles, oacplan.world.particles.count_inside, resting), so
     # no pour emptied the bottle into one cup; the bottle stands upright at home
     assert result.goal == {"(filled cup1)": True, "(filled cup2)": True,
                            "(filled cup3)": True, "(at bottle home)": True,

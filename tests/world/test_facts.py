@@ -4,7 +4,7 @@ import pybullet
 import pytest
 
 from oacplan.world import ObjectSpec, World
-from oacplan.world.facts import at, clear, observe, on
+from oacplan.world.facts import at, clear, filled, observe, on
 from oacplan.world.frames import from_axis_angle, to_pybullet
 
 pytestmark = pytest.mark.sim
@@ -57,3 +57,14 @@ def test_an_object_placed_on_another_stands_on_it():
         facts = observe(world)
         assert {("at", "cup", "coaster"), ("at", "coaster", "spot_d")} <= facts
         assert ("at", "cup", "spot_d") not in facts and ("clear", "coaster") not in facts
+
+
+def test_water_counts_as_filling_a_container_at_rest_or_moving_with_it():
+    with World([ObjectSpec("bottle", "bottle", "home", particles=10)]) as world:
+        world.step(120)
+        assert filled(world, "bottle", 0.5)
+        for particle in world.particles:       # rolling, as in a hand that carries it
+            pybullet.resetBaseVelocity(particle, [0.2, 0.0, 0.0], [0.0, 0.0, 0.0],
+                                       physicsClientId=world.client)
+        assert not filled(world, "bottle", 0.5)                  # nothing rests
+        assert filled(world, "bottle", 0.5, resting=False)       # but all of it is inside

@@ -29,8 +29,8 @@ def test_objects_stand_where_the_spec_says():
             np.testing.assert_allclose(pose.position[:2], xy, atol=1e-3)
             assert abs(pose.position[2]) < 2e-3, spec.name      # standing on the table top
         # all water is inside the bottle and at rest
-        assert len(world.particles) == 30
-        assert count_inside(world.client, world.bodies["bottle"], world.particles) == 30
+        assert len(world.particles) == 40           # the bottle kind's default
+        assert count_inside(world.client, world.bodies["bottle"], world.particles) == 40
         assert at(world, "bottle", "home") and hand_empty(world)
         facts = observe(world)
         assert ("at", "coaster", "spot_d") in facts and ("filled", "bottle") in facts

@@ -1,0 +1,84 @@
+"""The closed-loop pour: where it holds, the goal that puts the hand over the cup at the
+tilt, and the hold itself on a real bottle of particles."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from execution_tasks import ROOT
+from oacplan.dmp import CartesianDMP
+from oacplan.execution.pouring import (MARGIN, MAX_HOLD, PourFeedback, pour_goal_offset,
+                                       tilt_back_time)
+from oacplan.world import ObjectSpec, World
+from oacplan.world.teacher import POUR_DURATIONS, POUR_TILT, POUR_WAIT, read_csv
+
+DT = 0.01
+
+
+@pytest.fixture(scope="module")
+def pour():
+    demo = read_csv(ROOT / "library" / "demos" / "pour.csv")
+    return demo, CartesianDMP.learn(demo.t, demo.position, demo.orientation,
+                                    demo.gripper[:, None])
+
+
+def test_the_hold_is_where_the_taught_pour_starts_tilting_back(pour):
+    demo, _ = pour
+    # the teacher's script: carry, wait upright, tilt, hold tilted, tilt back; each
+    # segment's duration varies by +-10 % only for the carry
+    carry, tilt, hold = POUR_DURATIONS
+    t_back = tilt_back_time(demo.t, demo.orientation)
+    assert carry * 0.9 + POUR_WAIT + tilt + hold < t_back + 0.05
+    assert t_back < carry * 1.1 + POUR_WAIT + tilt + hold + 0.05
+    q = demo.orientation
+    k = int(np.searchsorted(demo.t, t_back))
+    angle = 2.0 * np.degrees(np.arccos(min(1.0, abs(float(q[k] @ q[0])))))
+    assert 90.0 < angle <= np.degrees(POUR_TILT) + 0.5
+    with pytest.raises(ValueError, match="never tilts past level"):
+        tilt_back_time(demo.t, np.tile(q[0], (len(q), 1)))
+
+
+@pytest.mark.parametrize("start_shift, cup_shift", [((-0.05, 0.30, 0.02), (0.15, 0.0, 0.0)),
+                                                    ((0.10, -0.05, 0.0), (-0.1, 0.25, 0.01))])
+def test_the_corrected_goal_puts_the_hand_at_the_taught_hold_pose(pour, start_shift,
+                                                                  cup_shift):
+    demo, dmp = pour
+    taught = dmp.rollout(dt=DT)
+    k = int(round(tilt_back_time(demo.t, demo.orientation) / DT))
+    goal = dmp.linear.goal[:3]
+    start = taught.position[0] + start_shift
+    pour_point = goal + cup_shift
+    wanted = pour_point + (taught.position[k] - goal)     # the hold pose relative to P
+    # plain goal: off at the tilt by B's shortfall times the shift difference
+    plain = dmp.rollout(dt=DT, start_position=start, goal_position=pour_point)
+    assert np.linalg.norm(plain.position[k] - wanted) > 0.005
+    offset = pour_goal_offset(dmp, demo.t[0] + k * DT, start, pour_point, dt=DT)
+    corrected = dmp.rollout(dt=DT, start_position=start, goal_position=pour_point + offset)
+    np.testing.assert_allclose(corrected.position[k], wanted, atol=1e-9)
+    # where start and goal move together the path only translates: no correction
+    same = pour_goal_offset(dmp, k * DT, taught.position[0] + cup_shift, pour_point, dt=DT)
+    np.testing.assert_allclose(same, 0.0, atol=1e-9)
+
+
+@pytest.mark.sim
+def test_a_hold_waits_for_the_water_and_gives_up_when_none_comes(pour):
+    demo, dmp = pour
+    specs = [ObjectSpec("bottle", "bottle", (0.55, -0.30), particles=30),
+             ObjectSpec("cup", "cup", (0.50, 0.0))]
+    with World(specs) as world:
+        world.settle(0.3)
+        feedback = PourFeedback(world, "bottle", "cup", demo, dmp.linear.alpha_x, 0.2)
+        assert feedback.before == 30 and feedback.target == 6 + MARGIN
+        assert not feedback.holds(feedback.hold_phase * 1.01, world.dt)   # not there yet
+        # the bottle stands upright: nothing leaves it, so the phase is held ...
+        ticks = 0
+        while feedback.holds(feedback.hold_phase, world.dt):
+            world.step()
+            ticks += 1
+        # ... until MAX_HOLD, then the movement goes on with nothing poured
+        assert ticks * world.dt == pytest.approx(MAX_HOLD, abs=2 * world.dt)
+        assert feedback.released and feedback.poured_at_release == 0
+        assert not feedback.holds(0.0, world.dt)
+        summary = feedback.summary()
+        assert summary["in_pourer"] == 30 and summary["in_receptacle"] == 0
