@@ -259,7 +259,7 @@ def _check(ok: bool, message: str) -> None:
 # them and the regression interpolates: rows 12-15 cm apart.  The outer row at x = 0.67
 # stops at y = 0: further left the elbow (panda_link4) touches the table in the
 # teacher's grasp (measured at (0.67, 0.12), (0.64, 0.21), (0.61, 0.27), about
-# x + y / 2 > 0.727 m), so that corner holds one example, at spot_d (0.65, 0.15).
+# x + y / 2 > 0.727 m), so that corner holds one example, at (0.65, 0.15) beyond spot_d.
 GRID = ([(x, y) for x in (0.33, 0.45, 0.57) for y in (-0.31, -0.155, 0.0, 0.14, 0.27)]
         + [(0.67, -0.24), (0.67, -0.12), (0.67, 0.0), (0.65, 0.15)])
 # The single cup demonstrations and their query points: the grasp at the cup's home, the

@@ -15,7 +15,8 @@ locations:
   spot_a:  {position: [0.50,  0.00, 0.0], radius: 0.04}
   spot_b:  {position: [0.50,  0.15, 0.0], radius: 0.04}
   spot_c:  {position: [0.40,  0.25, 0.0], radius: 0.04}
-  spot_d:  {position: [0.65,  0.15, 0.0], radius: 0.04}
+  # not further out: beyond x + y / 2 = 0.727 m the side grasp's elbow meets the table
+  spot_d:  {position: [0.63,  0.17, 0.0], radius: 0.04}
   spot_e:  {position: [0.35, -0.15, 0.0], radius: 0.04}
   spot_f:  {position: [0.65, -0.05, 0.0], radius: 0.04}
   # beyond the bottle's home (0.18 m), off the wrist's way to it: water_serving's third cup

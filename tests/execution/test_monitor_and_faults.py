@@ -14,8 +14,8 @@ from oacplan.execution.simulation import read_simulation
 
 
 def test_moved_cup_is_detected_and_the_replan_recovers(move_task):
-    # After the cup is released at spot_b, someone moves it to spot_d (0.15 m along x).
-    fault = Fault("move", step=2, at=0.9, target="cup", offset=(0.15, 0.0))
+    # After the cup is released at spot_b, someone moves it to spot_d (0.13 m along x).
+    fault = Fault("move", step=2, at=0.9, target="cup", offset=(0.13, 0.02))
     result = run_task(move_task, RunOptions(seed=0, faults=[fault]))
     kinds = [r["record"] for r in result.records]
     assert "perturb" in kinds and "replan" in kinds

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from execution_tasks import write_task
 from oacplan.execution import RunOptions, run_task
 

@@ -71,7 +71,7 @@ def _typed_list(items, what: str, parent: SList, variables: bool,
             if isinstance(type_name, SList):
                 if type_name and type_name[0] == "either":
                     raise type_name.mark.error("'either' types are not supported", what)
-                raise type_name.mark.error(f"expected a type name after '-'", what)
+                raise type_name.mark.error("expected a type name after '-'", what)
             if not pending:
                 raise item.mark.error(f"'-' with no names before it in the {what}", what)
             if types is not None and type_name not in types:
@@ -106,7 +106,7 @@ def _parameters(node, what: str, parent: SList,
 def _atom(node, what: str, parent: SList) -> Atom:
     node = _expect_list(node, f"atom in {what}", parent)
     if not node:
-        raise node.mark.error(f"expected an atom (predicate args...), found ()", what)
+        raise node.mark.error("expected an atom (predicate args...), found ()", what)
     head = _expect_symbol(node[0], f"a predicate name in {what}", node)
     if head in ("and", "or", "not", "=", "forall", "exists", "when", "imply"):
         raise node.mark.error(f"'{head}' is not allowed here, expected an atom", what)
