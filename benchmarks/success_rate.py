@@ -4,7 +4,7 @@ a push on the arm mid-movement).
 
 Usage::
 
-    python benchmarks/success_rate.py [--seeds 20] [--no-perturb] [tasks ...]
+    python benchmarks/success_rate.py [--seeds 20] [--no-perturb | --perturb KIND] [tasks ...]
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ from collections import Counter
 from pathlib import Path
 
 from oacplan.execution import RunOptions, run_task
+from oacplan.execution.perturb import KINDS
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -23,6 +24,8 @@ def main() -> None:
     parser.add_argument("tasks", nargs="*")
     parser.add_argument("--seeds", type=int, default=20)
     parser.add_argument("--no-perturb", action="store_true")
+    parser.add_argument("--perturb", choices=KINDS, default="push",
+                        help="the kind of the drawn fault (default push)")
     args = parser.parse_args()
     tasks = args.tasks or sorted(str(p) for p in (ROOT / "domains").glob("*.yaml"))
     for task in tasks:
@@ -30,7 +33,7 @@ def main() -> None:
         ok = 0
         for seed in range(args.seeds):
             r = run_task(task, RunOptions(seed=seed, randomize=True,
-                                          perturb=not args.no_perturb))
+                                          perturb=None if args.no_perturb else args.perturb))
             ok += r.success
             if not r.success:
                 reasons[r.reason.split(":")[0][:60]] += 1

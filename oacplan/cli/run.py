@@ -30,8 +30,9 @@ def register(subparsers) -> None:
     parser.add_argument("--video", metavar="PATH", help="write a .gif (or .mp4) of the run")
     parser.add_argument("--planner", choices=PLANNERS, default=DEFAULT_PLANNER,
                         help=f"search and heuristic (default {DEFAULT_PLANNER})")
-    parser.add_argument("--perturb", action="store_true",
-                        help="inject a fault: push the arm mid-movement (seeded)")
+    parser.add_argument("--perturb", nargs="?", const="push", metavar="KIND",
+                        help="inject a fault, seeded: push the arm mid-movement (push, the "
+                             "default), move or knock over an object the hand does not hold")
     parser.add_argument("--randomize", action="store_true",
                         help="jitter the objects' poses within their places (seeded)")
     parser.add_argument("--max-replans", type=int, default=3, metavar="N",
@@ -44,7 +45,11 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from oacplan.execution import RunOptions, run_task
+    from oacplan.execution.perturb import KINDS
 
+    if args.perturb is not None and args.perturb not in KINDS:
+        raise InputError(f"expected one of {', '.join(KINDS)}, got {args.perturb!r}",
+                         field="--perturb")
     if args.max_replans < 0:
         raise InputError("expected a whole number >= 0", field="--max-replans")
     if args.log:

@@ -7,23 +7,28 @@ A fault acts once, at a time into a step:
 ``move``   an object teleported by ``offset`` (m) on the table (a cup moved by a person);
 ``knock``  an object tipped over on its side.
 
-With ``random`` (``--perturb``) one push is drawn per run from the seed: the step, the
-time into it and the force's direction.  Explicit faults (tests) are :class:`Fault` s.
+With ``random`` (``--perturb [push|move|knock]``) one fault of that kind is drawn per run
+from the seed: the step (the first or second of the plan), the time into it, and the
+push's direction or the move's; a move or knock acts on a container the hand does not
+hold then, drawn when it acts.  Explicit faults (tests) are :class:`Fault` s.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pybullet
 
 from oacplan.world.arm import TCP_LINK
+from oacplan.world.facts import holding
 from oacplan.world.frames import from_axis_angle, to_pybullet
 from oacplan.world.perception import Perception
 
 PUSH_FORCE = 30.0       # N on the hand
 PUSH_TIME = 0.15        # s
+MOVE_DISTANCE = 0.06    # m a drawn move shifts an object (beyond a place's 4 cm radius)
+KINDS = ("push", "move", "knock")
 
 
 @dataclass(frozen=True)
@@ -41,18 +46,20 @@ class Fault:
 class Perturber:
     """Applies faults as the executor ticks."""
 
-    def __init__(self, world, seed: int, faults=(), random: bool = False, log=None):
+    def __init__(self, world, seed: int, faults=(), random: str | None = None, log=None):
         self.world = world
         self.log = log
         self.faults = list(faults)
-        if random:
-            rng = np.random.default_rng([seed, 7])
-            direction = rng.normal(size=3)
+        self.rng = np.random.default_rng([seed, 7])
+        if random is not None:
+            if random not in KINDS:
+                raise ValueError(f"random: expected one of {', '.join(KINDS)}, got {random!r}")
+            direction = self.rng.normal(size=3)
             direction[2] = 0.0
             direction /= np.linalg.norm(direction)
-            self.faults.append(Fault("push", int(rng.integers(0, 2)),
-                                     float(rng.uniform(0.3, 0.8)),
-                                     direction=tuple(direction)))
+            step, at = int(self.rng.integers(0, 2)), float(self.rng.uniform(0.3, 0.8))
+            self.faults.append(Fault(random, step, at, direction=tuple(direction),
+                                     offset=tuple(MOVE_DISTANCE * direction[:2])))
         self.done: set[int] = set()
         self.pushing: tuple[float, np.ndarray] | None = None
 
@@ -69,20 +76,28 @@ class Perturber:
             else:
                 self.pushing = None
         for k, fault in enumerate(self.faults):
-            if k in self.done or fault.step != step or elapsed < fault.at:
+            if k in self.done or step < fault.step or (step == fault.step
+                                                       and elapsed < fault.at):
                 continue
-            self.done.add(k)
-            self.apply(fault)
+            if self.apply(fault):
+                self.done.add(k)
 
-    def apply(self, fault: Fault) -> None:
+    def apply(self, fault: Fault) -> bool:
+        """Act out ``fault``; False when it must wait (every container is held)."""
         world = self.world
+        if fault.kind in ("move", "knock") and fault.target is None:
+            free = sorted(n for n, b in world.bodies.items()
+                          if b.shape == "container" and not holding(world, n))
+            if not free:
+                return False
+            fault = replace(fault, target=free[int(self.rng.integers(0, len(free)))])
         if self.log is not None:
             self.log.write("perturb", fault=fault.kind, step=fault.step, target=fault.target,
                            offset=list(fault.offset), direction=list(fault.direction))
         if fault.kind == "push":
             self.pushing = (world.time + PUSH_TIME,
                             PUSH_FORCE * np.asarray(fault.direction, dtype=float))
-            return
+            return True
         body = world.bodies[fault.target]
         pose = Perception(world).true_pose(fault.target)
         if fault.kind == "move":
@@ -97,3 +112,4 @@ class Perturber:
                                                  to_pybullet(orientation),
                                                  physicsClientId=world.client)
         pybullet.resetBaseVelocity(body.id, [0, 0, 0], [0, 0, 0], physicsClientId=world.client)
+        return True

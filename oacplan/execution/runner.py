@@ -50,7 +50,7 @@ class RunOptions:
     gui: bool = False
     log: str | Path | None = None
     video: str | Path | None = None
-    perturb: bool = False
+    perturb: str | None = None       # a drawn fault: push, move or knock (perturb.KINDS)
     randomize: bool = False
     max_replans: int = MAX_REPLANS
     avoid: bool = True               # Pastor eq. 10 coupling on (the check runs anyway)
@@ -140,7 +140,7 @@ class _Run:
             from oacplan.execution.video import VideoRecorder
             self.recorder = VideoRecorder(self.world, options.video)
         self.perturber = None
-        if options.perturb or options.faults:
+        if options.perturb is not None or options.faults:
             from oacplan.execution.perturb import Perturber
             self.perturber = Perturber(self.world, options.seed, options.faults,
                                        random=options.perturb, log=self.log)

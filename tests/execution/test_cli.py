@@ -22,6 +22,10 @@ def test_bad_input_exits_2(tmp_path, capsys):
     bad = tmp_path / "bad.jsonl"
     bad.write_text("{not json\n", encoding="utf-8")
     assert main(["show", str(bad)]) == 2
+    capsys.readouterr()
+    assert main(["run", str(tmp_path / "missing.yaml"), "--perturb", "shove"]) == 2
+    err = capsys.readouterr().err
+    assert "--perturb" in err and "push, move, knock" in err and len(err.splitlines()) == 1
 
 
 def test_video_is_an_animated_gif(grasp_task, tmp_path):

@@ -4,11 +4,13 @@ release starts from the taught start posture (short physical runs)."""
 
 from __future__ import annotations
 
+import numpy as np
+import pytest
+
 from oacplan.execution import RunOptions, run_task
-from oacplan.execution.perturb import Fault
+from oacplan.execution.perturb import MOVE_DISTANCE, Fault
 
 from execution_tasks import ROOT
-
 
 
 def test_cup_at_no_place_gets_a_place_and_the_replan_recovers(move_task):
@@ -36,10 +38,25 @@ def test_a_grasp_after_a_release_starts_from_the_taught_start_posture():
     # (the arm stopped following: a timeout).  The chain ends before such a grasp and
     # the hand goes to the start posture first.  Seed 1, randomized, with its push.
     result = run_task(ROOT / "domains/swap_coasters.yaml",
-                      RunOptions(seed=1, randomize=True, perturb=True))
+                      RunOptions(seed=1, randomize=True, perturb="push"))
     starts = [r for r in result.records if r["record"] == "step_start"]
     grasps = [r for r in starts if r["primitive"] == "grasp"]
     assert len(grasps) == 3
     taught = grasps[0]["start"]["position"][2]
     assert all(abs(g["start"]["position"][2] - taught) < 0.02 for g in grasps)
     assert result.success and result.replans == 0, result.reason
+
+
+def test_a_drawn_move_waits_for_a_free_cup_and_the_replan_recovers():
+    # --perturb move, seed 3: a move drawn for plan step 2 (place) finds the only cup in
+    # the hand, waits until the release lets go of it, then moves it 6 cm off the coaster
+    result = run_task(ROOT / "domains/pick_and_place.yaml", RunOptions(seed=3, perturb="move"))
+    fault = next(r for r in result.records if r["record"] == "perturb")
+    assert fault["fault"] == "move" and fault["target"] == "red_cup" and fault["step"] == 1
+    assert np.hypot(*fault["offset"]) == pytest.approx(MOVE_DISTANCE)
+    release = next(r for r in result.records
+                   if r["record"] == "step_start" and r["primitive"] == "release")
+    assert fault["time"] >= release["time"]
+    replan = next(r for r in result.records if r["record"] == "replan")
+    assert "(at red_cup green_coaster)" not in replan["init"]
+    assert result.success and result.replans == 1
