@@ -24,10 +24,12 @@ from oacplan.world.arm import TCP_LINK
 from oacplan.world.facts import holding
 from oacplan.world.frames import from_axis_angle, to_pybullet
 from oacplan.world.perception import Perception
+from oacplan.world.scene import WORKSPACE
 
 PUSH_FORCE = 30.0       # N on the hand
 PUSH_TIME = 0.15        # s
 MOVE_DISTANCE = 0.06    # m a drawn move shifts an object (beyond a place's 4 cm radius)
+HAND_CLEARANCE = 0.03   # m between the arm and an object a drawn move or knock may take
 KINDS = ("push", "move", "knock")
 
 
@@ -82,15 +84,45 @@ class Perturber:
             if self.apply(fault):
                 self.done.add(k)
 
+    def _clear_of_hand(self, name: str) -> bool:
+        """Not held, and the arm at least HAND_CLEARANCE away (a person does not take a
+        cup from between opening fingers)."""
+        world = self.world
+        return not holding(world, name) and not pybullet.getClosestPoints(
+            world.arm.body, world.bodies[name].id, HAND_CLEARANCE, physicsClientId=world.client)
+
+    def _free_offset(self, name: str, offset: np.ndarray) -> np.ndarray | None:
+        """The drawn offset, or it turned by 45 degree steps, that sets ``name`` down on
+        free table: clear of every other object by 1 cm, inside the arm's workspace."""
+        world, seen = self.world, Perception(self.world)
+        body = world.bodies[name]
+        here = seen.true_pose(name).position[:2]
+        others = [(seen.true_pose(n).position[:2], b.radius) for n, b in world.bodies.items()
+                  if n != name]
+        low, high = WORKSPACE
+        for k in range(8):
+            c, s = np.cos(k * np.pi / 4.0), np.sin(k * np.pi / 4.0)
+            turned = np.array([c * offset[0] - s * offset[1], s * offset[0] + c * offset[1]])
+            there = here + turned
+            if low <= float(np.hypot(*there)) <= high and all(
+                    np.linalg.norm(there - p) >= body.radius + r + 0.01 for p, r in others):
+                return turned
+        return None
+
     def apply(self, fault: Fault) -> bool:
         """Act out ``fault``; False when it must wait (every container is held)."""
         world = self.world
         if fault.kind in ("move", "knock") and fault.target is None:
             free = sorted(n for n, b in world.bodies.items()
-                          if b.shape == "container" and not holding(world, n))
+                          if b.shape == "container" and self._clear_of_hand(n))
             if not free:
                 return False
             fault = replace(fault, target=free[int(self.rng.integers(0, len(free)))])
+            if fault.kind == "move":
+                offset = self._free_offset(fault.target, np.asarray(fault.offset))
+                if offset is None:
+                    return False
+                fault = replace(fault, offset=tuple(offset))
         if self.log is not None:
             self.log.write("perturb", fault=fault.kind, step=fault.step, target=fault.target,
                            offset=list(fault.offset), direction=list(fault.direction))

@@ -47,16 +47,18 @@ def test_a_grasp_after_a_release_starts_from_the_taught_start_posture():
     assert result.success and result.replans == 0, result.reason
 
 
-def test_a_drawn_move_waits_for_a_free_cup_and_the_replan_recovers():
-    # --perturb move, seed 3: a move drawn for plan step 2 (place) finds the only cup in
-    # the hand, waits until the release lets go of it, then moves it 6 cm off the coaster
-    result = run_task(ROOT / "domains/pick_and_place.yaml", RunOptions(seed=3, perturb="move"))
+def test_a_drawn_move_during_the_reach_is_followed_by_the_grasp():
+    # --perturb move, seed 5: 0.65 s into the grasp a person moves the cup 6 cm (onto free
+    # table, the hand still far); perception re-binds the grasp's goal, the hand follows
+    result = run_task(ROOT / "domains/pick_and_place.yaml", RunOptions(seed=5, perturb="move"))
     fault = next(r for r in result.records if r["record"] == "perturb")
-    assert fault["fault"] == "move" and fault["target"] == "red_cup" and fault["step"] == 1
-    assert np.hypot(*fault["offset"]) == pytest.approx(MOVE_DISTANCE)
-    release = next(r for r in result.records
-                   if r["record"] == "step_start" and r["primitive"] == "release")
-    assert fault["time"] >= release["time"]
-    replan = next(r for r in result.records if r["record"] == "replan")
-    assert "(at red_cup green_coaster)" not in replan["init"]
-    assert result.success and result.replans == 1
+    assert fault["fault"] == "move" and fault["target"] == "red_cup" and fault["step"] == 0
+    assert np.hypot(*fault["offset"]) == pytest.approx(MOVE_DISTANCE, abs=1e-5)   # logged rounded
+    start = next(r for r in result.records
+                 if r["record"] == "step_start" and r["primitive"] == "grasp")
+    end = next(r for r in result.records
+               if r["record"] == "step_end" and r["primitive"] == "grasp")
+    assert fault["time"] < end["time"]
+    followed = np.subtract(end["path"][-1][1:3], start["goal"]["position"][:2])
+    np.testing.assert_allclose(followed, fault["offset"], atol=0.01)
+    assert result.success and result.replans == 0
