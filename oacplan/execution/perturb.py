@@ -22,7 +22,8 @@ import pybullet
 
 from oacplan.world.arm import TCP_LINK
 from oacplan.world.facts import holding
-from oacplan.world.frames import from_axis_angle, to_pybullet
+from oacplan.world.frames import from_axis_angle, from_pybullet, to_matrix, to_pybullet
+from oacplan.world.particles import contains
 from oacplan.world.perception import Perception
 from oacplan.world.scene import WORKSPACE
 
@@ -140,8 +141,21 @@ class Perturber:
             orientation = from_axis_angle([1.0, 0.0, 0.0], np.pi / 2.0)
         else:
             raise ValueError(f"fault.kind: expected push, move or knock, got {fault.kind!r}")
+        # the water inside goes with its container (the particles are bodies of their own)
+        old_position, old_orientation = pybullet.getBasePositionAndOrientation(
+            body.id, physicsClientId=world.client)
+        water = [p for p in world.particles if contains(world.client, body, pybullet.
+                 getBasePositionAndOrientation(p, physicsClientId=world.client)[0])]
         pybullet.resetBasePositionAndOrientation(body.id, position.tolist(),
                                                  to_pybullet(orientation),
                                                  physicsClientId=world.client)
         pybullet.resetBaseVelocity(body.id, [0, 0, 0], [0, 0, 0], physicsClientId=world.client)
+        turn = to_matrix(orientation) @ to_matrix(from_pybullet(old_orientation)).T
+        for particle in water:
+            p, _ = pybullet.getBasePositionAndOrientation(particle, physicsClientId=world.client)
+            moved = position + turn @ (np.asarray(p) - np.asarray(old_position))
+            pybullet.resetBasePositionAndOrientation(particle, moved.tolist(), [0, 0, 0, 1],
+                                                     physicsClientId=world.client)
+            pybullet.resetBaseVelocity(particle, [0, 0, 0], [0, 0, 0],
+                                       physicsClientId=world.client)
         return True
