@@ -26,26 +26,28 @@ to the objects.  Binding turns that into a DMP instance:
 - **tau**: the movement's ``duration`` (a pour waits at full tilt for its water as it
   runs: :mod:`oacplan.execution.pouring`).
 
-Learned DMPs are cached per demonstration file: a plan that pours three times learns the
-pouring movement once.
+Movements are learned once per process (:class:`oacplan.oac.learned.LearnedMovement`,
+the library's one way to turn a movement section into a DMP): a plan that pours three
+times learns the pouring movement once.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
 from oacplan.execution.pouring import is_pour, pour_goal_offset, tilt_back_time
-from oacplan.dmp import CartesianDMP, ExampleLibrary
+from oacplan.dmp import CartesianDMP
+from oacplan.oac.demonstration import Demonstration
+from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.movement import Binding, Movement
 from oacplan.world.arm import MAX_OPENING
 from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
 from oacplan.world.grasp import approach_direction, grasp_point
 from oacplan.world.objects import load_kind
 from oacplan.world.scene import grip_width
-from oacplan.world.teacher import POUR_SHORT, Demo, read_csv
+from oacplan.world.teacher import POUR_SHORT
 from oacplan.world.trials import reach_end
 
 # Where the hand holds a pourer to pour into a cup: POUR_SHORT before the cup's axis
@@ -100,7 +102,7 @@ class BoundStep:
     primitive: str
     movement: Movement
     dmp: CartesianDMP
-    demo: Demo
+    demo: Demonstration
     tau: float
     goal: Goal
     start: Goal
@@ -124,8 +126,7 @@ class Binder:
         Where object poses come from (never the task file's poses).
     """
 
-    _cache: dict[Path, tuple[CartesianDMP, Demo]] = {}
-    _libraries: dict = {}
+    _learned: dict[tuple, LearnedMovement] = {}     # one per movement, for the process
 
     def __init__(self, task, world, perception):
         self.task = task
@@ -134,55 +135,28 @@ class Binder:
 
     # -- learned movements --------------------------------------------------------
 
-    @classmethod
-    def _demo(cls, path: Path) -> tuple[CartesianDMP, Demo]:
-        """A demonstration file and its DMP, learned once per file."""
-        if path not in cls._cache:
-            demo = read_csv(path)
-            dmp = CartesianDMP.learn(demo.t, demo.position, demo.orientation,
-                                     demo.gripper[:, None])
-            cls._cache[path] = (dmp, demo)
-        return cls._cache[path]
+    def learn(self, movement: Movement,
+              values: dict[str, str]) -> tuple[CartesianDMP, Demonstration]:
+        """The movement's DMP for this step and the demonstration it stands for
+        (:class:`oacplan.oac.learned.LearnedMovement`, learned once per movement).
 
-    def learn(self, movement: Movement, values: dict[str, str]) -> tuple[CartesianDMP, Demo]:
-        """The movement's DMP for this step and the demonstration it stands for.
-
-        ``demo``: learned from the file (cached).  ``dmp``: loaded; its rollout stands
-        for the demonstration.  ``demos``: the examples' position and gripper
-        generalized by LWR at the query point read from the perceived world (Ude
-        section 3), the orientation from the example nearest the query; outside the
-        examples' support, the nearest example alone.
+        ``demos``: generalized at the query point read from the perceived world (Ude
+        section 3); the demonstration it stands for is the nearest example's recording
+        (with the generalized rollout in its place the moving-coaster test's cup missed
+        the coaster; not traced further).  Outside the examples' kernel
+        support, the nearest example alone (generalized by its goal, Pastor section II).
         """
-        if movement.dmp is not None and movement.dmp.is_file():
-            if movement.dmp not in self._cache:
-                dmp = CartesianDMP.load(str(movement.dmp))
-                r = dmp.rollout(dt=1.0 / 480.0)
-                self._cache[movement.dmp] = (dmp, Demo(movement.dmp.stem, r.t, r.position,
-                                                       r.quaternion, r.gripper[:, 0]))
-            return self._cache[movement.dmp]
-        if movement.demo is not None:
-            return self._demo(movement.demo)
-        library = self._libraries.get(movement.examples)
-        if library is None:
-            library = ExampleLibrary(n_basis=50, formulation="pastor")
-            for example in movement.examples:
-                demo = self._demo(example.file)[1]
-                library.add(example.query, demo.t,
-                            np.column_stack([demo.position, demo.gripper]))
-            self._libraries[movement.examples] = library
+        key = (movement.demo, movement.dmp, movement.examples)
+        if key not in self._learned:
+            self._learned[key] = LearnedMovement(movement)
+        learned = self._learned[key]
+        if learned.query_size is None:
+            return learned.dmp(), learned.reference()
         query = self.point(movement.query, values, np.array([1.0, 0, 0, 0]), None, None, None)
-        query = query[:len(movement.examples[0].query)]
-        nearest = min(movement.examples,
-                      key=lambda e: np.linalg.norm(np.asarray(e.query) - query))
-        example, demo = self._demo(nearest.file)
         try:
-            linear = library.generalize(query)
+            return learned.dmp(query), learned.nearest(query)[1]
         except ValueError:
-            # Outside every example's kernel support LWR has nothing to blend: the
-            # nearest example generalizes by its goal alone (Pastor section II).
-            return example, demo
-        return (CartesianDMP(linear, example.orientation_weights, example.start_quaternion,
-                             example.goal_quaternion), demo)
+            return learned.nearest(query)
 
     # -- goals ----------------------------------------------------------------------
 
@@ -190,7 +164,7 @@ class Binder:
         return {"?" + name: arg for name, arg in zip(variant.parameters, args)}
 
     def point(self, binding: Binding, values: dict[str, str], orientation: np.ndarray,
-              carried: str | None, start: Goal, demo: Demo) -> np.ndarray:
+              carried: str | None, start: Goal, demo: Demonstration) -> np.ndarray:
         """The bound point of a position binding, from the perceived world now."""
         if binding.kind == "value":
             return np.asarray(binding.value, dtype=float)
@@ -293,7 +267,7 @@ class Binder:
                          tau, Goal(position, quaternion, gripper), start, offset,
                          obstacles, carried)
 
-    def approach(self, dmp: CartesianDMP, demo: Demo, start: Goal, goal: np.ndarray,
+    def approach(self, dmp: CartesianDMP, demo: Demonstration, start: Goal, goal: np.ndarray,
                  tau: float) -> np.ndarray:
         """Hand orientation along the approach of the propagated movement (Pastor IV-B).
 
@@ -330,7 +304,7 @@ class Binder:
             return np.asarray(binding.value, dtype=float)
         return self.perception.pose(values[binding.variable]).orientation
 
-    def _gripper(self, binding: Binding, values, current: float, demo: Demo) -> float:
+    def _gripper(self, binding: Binding, values, current: float, demo: Demonstration) -> float:
         if binding.kind == "width":
             # The fingers measure more than the object's width when closed on it (their
             # pads): the taught final opening, shifted by how much wider this object is

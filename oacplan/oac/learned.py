@@ -77,6 +77,14 @@ class LearnedMovement:
         return CartesianDMP(library.generalize(q), orientation.orientation_weights,
                             orientation.start_quaternion, orientation.goal_quaternion)
 
+    def nearest(self, query: ArrayLike) -> tuple[CartesianDMP, Demonstration]:
+        """The example nearest ``query``: its DMP (fitted whole) and its recording -- what
+        stands in where the query lies outside every example's kernel support."""
+        q = self._query(query)
+        self._library_of_examples()
+        index = int(np.argmin([np.linalg.norm(point - q) for point, _ in self._examples]))
+        return self._orientation(index), self._examples[index][1]
+
     def reference(self, query: ArrayLike | None = None) -> Demonstration:
         """The movement as recorded (or as it would be recorded at ``query``)."""
         if self.query_size is None:
