@@ -59,9 +59,11 @@ class StepRecord:
     nearest: str | None = None
     path: list[list[float]] = field(default_factory=list)
     clearance: list[list[float]] = field(default_factory=list)
+    pour: PourFeedback | None = None        # a pouring step's feedback
 
     def summary(self) -> dict:
         e = np.asarray(self.errors) if self.errors else np.zeros(1)
+        extra = {"pour": self.pour.summary()} if self.pour is not None else {}
         return {"step": self.index, "outcome": self.outcome,
                 "tracking_error": {"rms": float(np.sqrt(np.mean(e ** 2))),
                                    "max": float(np.max(e))},
@@ -69,7 +71,7 @@ class StepRecord:
                 else float(self.min_clearance),
                 "nearest_obstacle": self.nearest,
                 "duration": float((self.end_time or self.start_time) - self.start_time),
-                "path": self.path, "clearance": self.clearance}
+                "path": self.path, "clearance": self.clearance, **extra}
 
 
 @dataclass
@@ -160,7 +162,6 @@ class Executor:
         self.recorder = recorder
         self.avoid = avoid
         self.ticks = 0
-        self._pours: dict[int, PourFeedback] = {}    # plan step -> its running pour
 
     def _held(self, bound: BoundStep) -> tuple[str, ...]:
         return (bound.carried,) if bound.carried else ()
@@ -212,7 +213,7 @@ class Executor:
         self._log_start(steps[0], state.state)
         self.motions.start()
         pending: list[tuple[int, float]] = []       # (chain position, deadline)
-        pour = self._pour(steps[0])
+        record.pour = pour = self._pour(steps[0])
         clearances = self._clearances(steps[0])
         next_check = world.time
         while True:
@@ -245,11 +246,11 @@ class Executor:
                 record = StepRecord(bound.index, world.time)
                 outcome.records.append(record)
                 self._log_start(bound, state.state)
-                pour = self._pour(bound)
+                record.pour = pour = self._pour(bound)
             cs = state.state
             # held: the phase waits, the hand stays where the movement is (at rest there)
-            velocity = (0.0 * cs.velocity, 0.0 * cs.angular_velocity) if held else \
-                (cs.velocity, cs.angular_velocity)
+            velocity = (np.zeros(3), np.zeros(3)) if held else (cs.velocity,
+                                                                cs.angular_velocity)
             quaternion = pour.command(cs.quaternion) if pour is not None else cs.quaternion
             world.controller.tick(cs.position, quaternion, finger_command(bound, cs),
                                   *velocity, state=measured)
@@ -338,16 +339,12 @@ class Executor:
         if not is_pour(bound.movement) or bound.carried is None:
             return None
         receptacle = self.binder.argument(bound, bound.movement.goal["position"].variable)
-        self._pours[bound.index] = PourFeedback(self.world, bound.carried, receptacle,
-                                                bound.demo, bound.dmp.linear.alpha_x,
-                                                self.monitor.share)
-        return self._pours[bound.index]
+        return PourFeedback(self.world, bound.carried, receptacle, bound.demo,
+                            bound.dmp.linear.alpha_x, self.monitor.share)
 
     def _end(self, bound: BoundStep, record: StepRecord) -> None:
-        pour = self._pours.pop(bound.index, None)
-        extra = {"pour": pour.summary()} if pour is not None else {}
         self.log.write("step_end", primitive=bound.primitive, action=bound.action,
-                       arguments=list(bound.args), tau=bound.tau, **record.summary(), **extra)
+                       arguments=list(bound.args), tau=bound.tau, **record.summary())
 
     def back_off(self, position, orientation) -> None:
         """Go to the start posture's pose before a replan; a closed hand (it may hold

@@ -121,8 +121,8 @@ class PourFeedback:
     def __init__(self, world, pourer: str, receptacle: str, demo, alpha_x: float,
                  share: float):
         self.world, self.pourer, self.receptacle = world, pourer, receptacle
-        self.hold_phase = math.exp(-alpha_x * tilt_back_time(demo.t, demo.orientation)
-                                   / float(demo.t[-1]))
+        t_back = tilt_back_time(demo.t, demo.orientation)
+        self.hold_phase = math.exp(-alpha_x * t_back / float(demo.t[-1]))
         self.before = self._inside(pourer)
         needed = math.ceil(share * len(world.particles) - 1e-9)
         self.target = min(self.before, needed + MARGIN)
@@ -132,7 +132,7 @@ class PourFeedback:
         self.tilt_at_release: float | None = None
         # the sense of the taught tilt about the hand's z axis (binding: the pourer is
         # held with that axis horizontal and tilted about it)
-        hold = int(np.searchsorted(demo.t, tilt_back_time(demo.t, demo.orientation)))
+        hold = int(np.searchsorted(demo.t, t_back))
         turn = error_vector(demo.orientation[hold], demo.orientation[0])
         self.sense = float(np.sign(turn @ to_matrix(demo.orientation[0])[:, 2])) or 1.0
         self.extra = self.extra_at_release = 0.0    # rad of tilt beyond the movement's

@@ -22,7 +22,7 @@ import numpy as np
 import pybullet
 
 from oacplan.world.arm import FINGER_JOINTS
-from oacplan.world.particles import count_inside
+from oacplan.world.particles import RESTING, count_inside
 from oacplan.world.perception import Perception
 from oacplan.world.frames import to_matrix
 
@@ -82,7 +82,7 @@ def filled(world, name: str, share: float, resting: bool = True) -> bool:
     if not particles:
         return False
     inside = count_inside(world.client, world.bodies[name], particles,
-                          **({} if resting else {"max_speed": None}))
+                          max_speed=RESTING if resting else None)
     return inside >= share * len(particles)
 
 

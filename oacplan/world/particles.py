@@ -70,8 +70,11 @@ def contains(client: int, container: Body, point) -> bool:
     return bool(np.hypot(local[0], local[1]) <= inner and 0.0 <= local[2] <= container.height)
 
 
+RESTING = 0.05      # m/s: a particle slower than this rests
+
+
 def count_inside(client: int, container: Body, particles: list[int],
-                 max_speed: float | None = 0.05) -> int:
+                 max_speed: float | None = RESTING) -> int:
     """How many of ``particles`` are inside ``container`` (resting: slower than ``max_speed``)."""
     inside = 0
     for particle in particles:
