@@ -14,20 +14,25 @@ start terms cancel there (that is why eq. 6 has the start term), but the damping
 handed-over velocity is not cancelled, and the predecessor's own acceleration is not
 taken over.  With :math:`D = 2\sqrt{K} = 25` this is an acceleration jump of tens of
 m/s^2 for a hand-over at 1 m/s.  The successor therefore also takes over the
-acceleration: its forcing weights are offset by one constant :math:`\delta` per DOF,
+acceleration: the weights of its *leading* basis functions -- those centred in its first
+:data:`RELAX` seconds -- are offset by one constant per DOF, scaled so that the forcing
+value at phase 1 changes by :math:`\delta`,
 
 .. math::
 
-    w_i \to w_i + \delta \quad\Longrightarrow\quad f(x) \to f(x) + \delta x
+    w_i \to w_i + \frac{\sum_k \Psi_k(1)}{\sum_{j < n} \Psi_j(1)}\,\delta
+    \quad (i < n), \qquad
+    f(1) \to f(1) + \delta,
 
-(the normalized basis of Ude eq. 5 sums to one), chosen so that
-:math:`\ddot{y}_\mathrm{succ}(0) = \ddot{y}_\mathrm{pred}(t_s)`.  The added term
-:math:`\delta x` has the form of Pastor's start term :math:`K (g - y_0) x`: it vanishes
-with the phase, so the successor still converges to its goal (Pastor's guarantee for
-bounded weights) and it leaves no trace of the hand-over by the end of the segment.
-Because it is a weight offset, the successor is an ordinary DMP: its open-loop rollout
-is the core's vectorized one, and goal changes, coupling terms and phase stopping act
-on it as on any DMP.  The input :math:`s` is linear in :math:`f`, so
+chosen so that :math:`\ddot{y}_\mathrm{succ}(0) = \ddot{y}_\mathrm{pred}(t_s)`.  The
+added term fades with those basis functions, within about :data:`RELAX` seconds of the
+switch, whatever the successor's tau: the predecessor's acceleration (a lift braking
+at its end) is continued, not carried through the successor's whole movement.  (A
+constant offset of every weight, :math:`f \to f + \delta x`, decays only with the
+phase: handed from a braking lift, -3 m/s^2 into a 5.3 s pour, it carried the hand
+18 cm down.)  Because it is a weight offset, the successor is an ordinary DMP: its
+open-loop rollout is the core's vectorized one, and goal changes, coupling terms and
+phase stopping act on it as on any DMP.  The input :math:`s` is linear in :math:`f`, so
 :math:`\delta = \tau^2 (\ddot{y}_\mathrm{pred} - \ddot{y}_0) / (\partial s / \partial f)`
 with :math:`\partial s / \partial f = K` (``"pastor"``), :math:`1` (``"ude"``),
 :math:`g - y_0` (``"schaal"``; where that is zero the forcing term cannot act and the
@@ -44,6 +49,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ._basis import basis_matrix
 from ._cartesian import CartesianDMP, CartesianState
 from ._coupling import coupling_acceleration
 from ._dmp import DMP
@@ -70,6 +76,11 @@ def start_of(state: DMPState | CartesianState) -> dict:
                 "start_angular_velocity": state.angular_velocity,
                 "start_gripper_velocity": lin.yd[3:]}
     return {"start": state.y, "start_velocity": state.yd}
+
+
+#: s after the switch within which the taken-over acceleration fades (the leading basis
+#: functions' span; at least the first basis function).
+RELAX = 0.2
 
 
 @dataclass(frozen=True)
@@ -118,6 +129,16 @@ def offset(formulation: str, stiffness: float, e0: np.ndarray, tau: float,
     return np.where(usable, mismatch / np.where(usable, slope, 1.0), 0.0)
 
 
+def leading(base: DMP, tau: float) -> np.ndarray:
+    """Weight profile (N,) over the basis functions centred in the first :data:`RELAX`
+    seconds, scaled so that it adds exactly 1 to the forcing value at phase 1."""
+    times = -np.log(base.centres) / base.alpha_x * tau      # when each centre is passed
+    profile = (times <= RELAX).astype(float)
+    profile[0] = 1.0
+    at_start = basis_matrix(np.ones(1), base.centres, base.widths)[0]
+    return profile / float(at_start @ profile)
+
+
 def take_over(dmp: DMP | CartesianDMP, tau: float | None, goal: dict, target: Target,
               coupling) -> tuple[DMP | CartesianDMP, DMPState | CartesianState, np.ndarray]:
     """``dmp`` (a segment with temporal scaling ``tau`` and ``goal`` keywords) with the
@@ -134,13 +155,15 @@ def take_over(dmp: DMP | CartesianDMP, tau: float | None, goal: dict, target: Ta
     base = linear_part(dmp)
     delta = offset(base.formulation, base.stiffness, lin.goal - lin.start, lin.tau,
                     target.acceleration - extra - lin.ydd)
+    profile = leading(base, lin.tau)[:, None]
     parameters = dmp.parameters()
-    parameters["weights"] = parameters["weights"] + delta
+    parameters["weights"] = parameters["weights"] + profile * delta
     if isinstance(dmp, CartesianDMP):
         e0 = -CartesianDMP._chart(first.start_quaternion, first.goal_quaternion)
         rotation = offset(base.formulation, base.stiffness, e0, lin.tau,
                            target.angular_acceleration - first.angular_acceleration)
-        parameters["orientation_weights"] = parameters["orientation_weights"] + rotation
+        parameters["orientation_weights"] = (parameters["orientation_weights"]
+                                             + profile * rotation)
     successor = type(dmp).from_parameters(parameters)
     state = successor.initial_state(tau=tau, **goal, **target.start)
     total = replace(linear_state(state), ydd=linear_state(state).ydd + extra)

@@ -269,7 +269,7 @@ class Sequencer:
         if total < 1:
             raise ValueError(f"duration: expected at least one step of dt = {h}, "
                              f"got {duration}")
-        pieces, switches, done, extra = [], [], 0, None
+        pieces, switches, done, extra, target = [], [], 0, None, None
         for k, segment in enumerate(self.segments):
             if k > 0:
                 dmp, _, extra = take_over(segment.dmp, segment.tau, segment.goal, target,

@@ -15,6 +15,7 @@ import pytest
 
 from chains import CORNERS, DT, TAU, hand_made_chain, jump, primitive, smooth_floor
 from oacplan.dmp import Sequencer
+from oacplan.dmp._handover import RELAX
 from oacplan.reproduce._minimum_jerk import minimum_jerk
 
 
@@ -67,6 +68,28 @@ def test_successor_starts_with_the_predecessors_acceleration(formulation):
                 switches += 1
             state = new
         assert state.switch_times == pytest.approx((0.6, 1.2, 1.8))
+
+
+@pytest.mark.parametrize("formulation", ["pastor", "ude"])
+def test_a_taken_over_acceleration_fades_within_relax_whatever_the_successors_tau(formulation):
+    """A fast segment handed over while braking hard, into a ten times slower one: the
+    successor starts with the predecessor's acceleration and continues it for about
+    RELAX seconds only -- the braking is an impulse of about mismatch x RELAX, not carried
+    through the successor's whole movement (an offset fading with the phase, as
+    exp(-alpha_x t / tau), would change the velocity by about ten times more)."""
+    dmp = primitive(formulation)
+    seq = Sequencer()
+    seq.append(dmp, goal=[1.0, 0.0], tau=0.5, switch_time=0.4)
+    seq.append(dmp, goal=[1.0, 1.0], tau=5.0)
+    out = seq.rollout(DT, start=[0.0, 0.0])
+    s = int(out.switches[0])
+    y, yd, ydd = out.trajectory.y, out.trajectory.yd, out.trajectory.ydd
+    alone = dmp.rollout(DT, start=y[s], goal=[1.0, 1.0], start_velocity=yd[s], tau=5.0)
+    n = min(len(alone.y), len(y) - s)
+    mismatch = np.abs(ydd[s] - alone.ydd[0]).max()
+    assert mismatch > 5.0                                    # m/s^2: a hard brake
+    assert np.abs(yd[s:s + n] - alone.yd[:n]).max() <= mismatch * RELAX
+    assert np.abs(y[s:s + n] - alone.y[:n]).max() <= mismatch * RELAX ** 2
 
 
 def test_position_and_velocity_alone_jump_by_the_damping_of_the_velocity():
