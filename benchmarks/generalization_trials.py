@@ -1,11 +1,14 @@
 """The two kinds of generalized movement side by side, in the simulator (issue 5).
 
-On the same grid of new poses, for the cup's grasp and place:
+On the same grid of new poses, for the grasp and place of the cup and of the bottle:
 
 - one demonstration with its goal moved by the object's (target's) displacement (Pastor,
-  section II: ``library/demos/grasp_cup.csv``, ``place_cup.csv``);
-- locally weighted regression over the 19 demonstrations of the workspace grid at the perceived
-  position (Ude, section 3: ``grasp_cup_0..18.csv``, ``place_cup_0..18.csv``).
+  section II: ``library/demos/grasp_cup.csv``, ``place_cup.csv``, ``grasp_bottle.csv``,
+  ``place_bottle.csv``);
+- locally weighted regression over the demonstrations of the workspace grid at the
+  perceived position (Ude, section 3: ``grasp_cup_0..18.csv``, ``place_cup_0..18.csv``
+  over ``GRID``; ``grasp_bottle_0..10.csv``, ``place_bottle_0..10.csv`` over
+  ``BOTTLE_GRID``).
 
 Success is physical: the grasped cup is held and lifted 10 cm; the placed cup stands
 upright on the table within 2 cm of the target, still held.  The miss is the hand's
@@ -29,13 +32,18 @@ from oacplan.world.trials import Generalizers, grid_trials
 
 DEMOS = Path(__file__).resolve().parents[1] / "library" / "demos"
 # New poses among the demonstrations (oacplan.world.teacher.GRID: x 0.33-0.67,
-# y -0.31-0.27, the corner x + y / 2 > 0.727 m left out)
+# y -0.31-0.27; BOTTLE_GRID: x 0.42-0.66, y -0.30-0.15; the corner x + y / 2 > 0.727 m
+# left out of both)
 GRIDS = {"grasp_cup": ((0.36, 0.60), (-0.28, 0.12)),
-         "place_cup": ((0.36, 0.60), (-0.28, 0.12))}
+         "place_cup": ((0.36, 0.60), (-0.28, 0.12)),
+         "grasp_bottle": ((0.45, 0.63), (-0.27, 0.12)),
+         "place_bottle": ((0.45, 0.63), (-0.27, 0.12))}
 # --wide: 3-4 cm beyond the demonstrations on every side (extrapolation)
 WIDE = {"grasp_cup": ((0.30, 0.64), (-0.34, 0.31)),
-        "place_cup": ((0.30, 0.64), (-0.34, 0.31))}
-LABELS = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over 19 demos (Ude)"}
+        "place_cup": ((0.30, 0.64), (-0.34, 0.31)),
+        "grasp_bottle": ((0.38, 0.66), (-0.34, 0.19)),
+        "place_bottle": ((0.38, 0.66), (-0.34, 0.19))}
+LABELS = {"pastor": "one demo, goal moved (Pastor)", "ude": "LWR over the grid (Ude)"}
 
 
 def main() -> None:

@@ -4,7 +4,8 @@ a push on the arm mid-movement).
 
 Usage::
 
-    python benchmarks/success_rate.py [--seeds 20] [--no-perturb | --perturb KIND] [tasks ...]
+    python benchmarks/success_rate.py [--seeds 20] [--no-perturb | --perturb KIND] [--why]
+                                      [tasks ...]
 """
 
 from __future__ import annotations
@@ -26,6 +27,8 @@ def main() -> None:
     parser.add_argument("--no-perturb", action="store_true")
     parser.add_argument("--perturb", choices=KINDS, default="push",
                         help="the kind of the drawn fault (default push)")
+    parser.add_argument("--why", action="store_true",
+                        help="print each failed seed with its whole reason")
     args = parser.parse_args()
     tasks = args.tasks or sorted(str(p) for p in (ROOT / "domains").glob("*.yaml"))
     for task in tasks:
@@ -37,6 +40,8 @@ def main() -> None:
             ok += r.success
             if not r.success:
                 reasons[r.reason.split(":")[0][:60]] += 1
+                if args.why:
+                    print(f"  {Path(task).stem} seed {seed}: {r.reason}", flush=True)
         print(f"{Path(task).stem:<22} {ok}/{args.seeds} = {100.0 * ok / args.seeds:5.1f} %"
               + (f"  failures: {dict(reasons)}" if reasons else ""), flush=True)
 

@@ -50,11 +50,24 @@ variants:
         orientation: approach
         gripper: width(?obj)
       duration: 2.0
+  # The bottle's grasp likewise, over 11 demonstrations where a bottle may stand to be
+  # poured from (oacplan.world.teacher.BOTTLE_GRID), all with its diagonal approach.
   bottle:
     parameters: {obj: bottle}
     movement:
-      demo: ../demos/grasp_bottle.csv
-      dmp: ../dmps/grasp_bottle.npz
+      demos:
+        - {file: ../demos/grasp_bottle_0.csv, query: [0.42, -0.3]}
+        - {file: ../demos/grasp_bottle_1.csv, query: [0.42, -0.15]}
+        - {file: ../demos/grasp_bottle_2.csv, query: [0.42, 0.0]}
+        - {file: ../demos/grasp_bottle_3.csv, query: [0.42, 0.15]}
+        - {file: ../demos/grasp_bottle_4.csv, query: [0.55, -0.3]}
+        - {file: ../demos/grasp_bottle_5.csv, query: [0.55, -0.15]}
+        - {file: ../demos/grasp_bottle_6.csv, query: [0.55, 0.0]}
+        - {file: ../demos/grasp_bottle_7.csv, query: [0.55, 0.15]}
+        - {file: ../demos/grasp_bottle_8.csv, query: [0.66, -0.3]}
+        - {file: ../demos/grasp_bottle_9.csv, query: [0.66, -0.15]}
+        - {file: ../demos/grasp_bottle_10.csv, query: [0.66, 0.0]}
+      query: pose(?obj).position
       goal:
         position: pose(?obj).grasp_point
         orientation: approach

@@ -23,6 +23,12 @@ from oacplan.dmp import CouplingTerm, ObstacleAvoidance
 from oacplan.execution.arm_geometry import Clearance
 
 INFLUENCE = 0.10        # m: nearer obstacles couple into the movement
+# m: a grasp's approach couples only what it is about to touch: it must arrive where and
+# as it was bound, and a hand turned aside by a cup it passes closes off the object's
+# axis and tilts it in the fingers (measured in serve_far: the bottle grasped at spot_a,
+# the hand passing 21-28 mm from the cup at spot_c, sat 5.8 degrees over in the hand,
+# and its pours ran out in gushes; with this influence, 0.0 degrees)
+GRASP_INFLUENCE = 0.02
 GAMMA = 500.0           # half Pastor's 1000 (section II-C): the Panda follows less
 FALLOFF = 0.02          # m, distance falloff of the term (see ObstacleAvoidance)
 BETA = 1.0              # 1/rad, angular falloff: steering peaks 57 degrees off the heading,
@@ -51,9 +57,10 @@ class BoundedAvoidance(CouplingTerm):
 
 
 def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float = 1.0,
-                   gamma: float = GAMMA, falloff: float = FALLOFF, beta: float = BETA,
+                   influence: float = INFLUENCE, gamma: float = GAMMA,
+                   falloff: float = FALLOFF, beta: float = BETA,
                    limit: float = LIMIT) -> list[CouplingTerm]:
-    """Eq. 10 terms for the obstacles within :data:`INFLUENCE` of the arm (bounded).
+    """Eq. 10 terms for the obstacles within ``influence`` of the arm (bounded).
 
     The term fades with the phase (linearly below FADE_PHASE): near its
     goal the movement must arrive where it was bound to (a grasp beside an obstacle),
@@ -62,7 +69,7 @@ def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float = 
     y = np.asarray(tcp, dtype=float)
     terms = []
     for c in clearances:
-        if c.distance >= INFLUENCE:
+        if c.distance >= influence:
             continue
         gap = c.on_obstacle - c.on_arm
         if np.linalg.norm(gap) < 1e-6:       # touching: no direction to turn away from

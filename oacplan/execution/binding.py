@@ -47,13 +47,12 @@ from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matr
 from oacplan.world.grasp import approach_direction, grasp_point
 from oacplan.world.objects import load_kind
 from oacplan.world.scene import grip_width
-from oacplan.world.teacher import POUR_SHORT
+from oacplan.world.teacher import POUR_HEIGHT, POUR_SHORT
 from oacplan.world.trials import reach_end
 
-# Where the hand holds a pourer to pour into a cup: POUR_SHORT before the cup's axis
-# along the pouring direction, this high above the table -- the geometry of the
+# Where the hand holds a pourer to pour into a cup (POUR_SHORT before the cup's axis
+# along the pouring direction, POUR_HEIGHT above the table) is the geometry of the
 # teacher's pour (oacplan.world.teacher, oacplan.world.scripted.pour_waypoints).
-POUR_HEIGHT = 0.20
 PLACE_GAP = 0.003       # m above the surface a carried object is set down (as taught)
 
 

@@ -28,7 +28,7 @@ import numpy as np
 
 from oacplan.dmp import Sequencer
 from oacplan.dmp._dmp import DEFAULT_PHASE_STOP_GAIN
-from oacplan.execution.avoidance import coupling_terms
+from oacplan.execution.avoidance import GRASP_INFLUENCE, INFLUENCE, coupling_terms
 from oacplan.execution.binding import BoundStep
 from oacplan.execution.pouring import PourFeedback, is_pour
 from oacplan.world.arm import MAX_OPENING
@@ -89,6 +89,13 @@ def changes_gripper(bound: BoundStep) -> bool:
     binding = bound.movement.goal.get("gripper")
     return binding is not None and (binding.kind != "keyword"
                                     or binding.value in ("open", "closed"))
+
+
+def closes_on_object(bound: BoundStep) -> bool:
+    """Whether a step closes the open hand on an object (a grasp: its avoidance couples
+    only obstacles within :data:`.avoidance.GRASP_INFLUENCE`)."""
+    return (bound.start.gripper >= MAX_OPENING - CLOSING
+            and bound.goal.gripper < MAX_OPENING - CLOSING)
 
 
 def keeps_orientation(bound: BoundStep) -> bool:
@@ -224,8 +231,9 @@ class Executor:
             held = pour is not None and pour.holds(cs.linear.phase, dt)
             if not held:
                 goal = self.binder.goal_position(bound)
-                terms = coupling_terms(clearances, cs.position, bound.tau,
-                                       cs.linear.phase) if self.avoid else []
+                terms = coupling_terms(clearances, cs.position, bound.tau, cs.linear.phase,
+                                       GRASP_INFLUENCE if closes_on_object(bound) else
+                                       INFLUENCE) if self.avoid else []
                 if k + 1 < len(steps) and keeps_orientation(steps[k + 1]):
                     # "start": the successor keeps the hand's orientation when it starts
                     sequencer.set_goal(k + 1, goal_quaternion=cs.quaternion)

@@ -6,8 +6,8 @@ CSV, saves it to ``LIBRARY/dmps/NAME[_VARIANT].npz`` and points the primitive's 
 at it::
 
     movement:
-      demo: ../demos/grasp_bottle.csv    # what it was learned from (provenance)
-      dmp: ../dmps/grasp_bottle.npz      # the learned DMP
+      demo: ../demos/pour.csv    # what it was learned from (provenance)
+      dmp: ../dmps/pour.npz      # the learned DMP
       goal: ...
 
 The primitive file is *edited*, not rewritten: the new ``demo`` and ``dmp`` values

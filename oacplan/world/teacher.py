@@ -46,17 +46,19 @@ TEMPO = (0.9, 1.1)              # segment duration scale
 # (0.58, 0.0)); tilted, 17.8 mm of clearance and 0.1-0.3 mm tracking.
 CUP_APPROACH = np.array([0.0, -1.0, -0.15]) / np.hypot(1.0, 0.15)
 BOTTLE_APPROACH = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
+BOTTLE_HOME = (0.55, -0.30)
 # The pour is a partial one (three cups from one bottle): the bottle is tilted just past
 # level, 94 degrees, so its water rolls out along the wall as a stream, not in one
 # gush, and the hand tilts it back after the hold; its grasp point then stops
-# POUR_SHORT before the cup's axis, where the stream from the lip lands.  The hold is
-# what pours: measured with 30 particles, 2 in the cup after 0.3 s, 8 after 0.6 s,
-# 21 after 1.0 s.  The demonstration holds briefly; the executor holds the bottle
-# tilted at the end of that hold for as long as its share takes
+# POUR_SHORT before the cup's axis, POUR_HEIGHT above the table, where the stream from
+# the lip lands.  The hold is what pours: measured with 30 particles, 2 in the cup after
+# 0.3 s, 8 after 0.6 s, 21 after 1.0 s.  The demonstration holds briefly; the executor
+# holds the bottle tilted at the end of that hold for as long as its share takes
 # (oacplan.execution.pouring) -- a longer taught hold would pour before the executor
 # can stop it (measured: 22 of 40 with 0.6 s).
 POUR_TILT = np.radians(94.0)
 POUR_SHORT = 0.135
+POUR_HEIGHT = 0.20
 POUR_DURATIONS = (1.5, 1.5, 0.3)    # s: carry over the cup, tilt, hold tilted
 POUR_BACK = 1.0                     # s: tilt back upright
 # s upright over the cup before tilting: a pour generalized to another start reaches the
@@ -199,15 +201,15 @@ class Teacher:
                    f"{name}: the cup was not let go standing")
             return demo
 
-    def pour(self, name: str, bottle=(0.55, -0.30), cup=(0.50, 0.0)) -> Demo:
+    def pour(self, name: str, bottle=BOTTLE_HOME, cup=(0.50, 0.0)) -> Demo:
         """From the bottle lifted at home: to the cup, tilt until it runs, tilt back."""
         specs = [ObjectSpec("bottle", "bottle", tuple(bottle), particles=30),
                  ObjectSpec("cup", "cup", tuple(cup))]
         with self._world(specs) as world:
             orientation = grasp(world, "bottle", BOTTLE_APPROACH)
             carry, tilt, hold = pour_waypoints(orientation, [cup[0], cup[1], 0.0],
-                                               short=POUR_SHORT, tilt=POUR_TILT,
-                                               durations=POUR_DURATIONS)
+                                               short=POUR_SHORT, height=POUR_HEIGHT,
+                                               tilt=POUR_TILT, durations=POUR_DURATIONS)
             wait = Waypoint(carry.position, carry.orientation, 0.0, POUR_WAIT)
             back = Waypoint(carry.position, carry.orientation, 0.0, POUR_BACK)
             waypoints = self._vary([carry], keep_last=False) + [wait, tilt, hold, back]
@@ -221,12 +223,13 @@ class Teacher:
                    f"{name}: not a partial pour into the cup")
             return demo
 
-    def retreat(self, name: str, bottle=(0.55, -0.30), cup=(0.50, 0.0)) -> Demo:
+    def retreat(self, name: str, bottle=BOTTLE_HOME, cup=(0.50, 0.0)) -> Demo:
         """From the pouring posture beside the cup: back home, set the bottle down."""
         with self._world([ObjectSpec("bottle", "bottle", tuple(bottle))]) as world:
             orientation = grasp(world, "bottle", BOTTLE_APPROACH)
             carry, _, _ = pour_waypoints(orientation, [cup[0], cup[1], 0.0],
-                                         short=POUR_SHORT, tilt=POUR_TILT)
+                                         short=POUR_SHORT, height=POUR_HEIGHT,
+                                         tilt=POUR_TILT)
             p, q = world.arm.tcp_pose()
             run(world, Script(p, q, 0.0, [carry]))
             down = grasp_point(world.bodies["bottle"], [bottle[0], bottle[1], 0.0]) + [0, 0, 0.003]
@@ -262,17 +265,31 @@ def _check(ok: bool, message: str) -> None:
 # x + y / 2 > 0.727 m), so that corner holds one example, at (0.65, 0.15) beyond spot_d.
 GRID = ([(x, y) for x in (0.33, 0.45, 0.57) for y in (-0.31, -0.155, 0.0, 0.14, 0.27)]
         + [(0.67, -0.24), (0.67, -0.12), (0.67, 0.0), (0.65, 0.15)])
-# The single cup demonstrations and their query points: the grasp at the cup's home, the
-# place from there to (0.50, 0.15).
-SINGLE = {"grasp_cup": (0.50, 0.0), "place_cup": (0.50, 0.15)}
+# The examples of the generalized bottle grasp and place: where a bottle stands to be
+# poured from -- its home, and any spot within pour reach of the cups (serve_far moves
+# it) -- 11-15 cm apart over x 0.42-0.66, y -0.30-0.15, home one of them.  Every one is
+# taught with the bottle's diagonal approach; the corner (0.66, 0.15) lies beyond the
+# elbow's table limit.
+BOTTLE_GRID = [(x, y) for x in (0.42, 0.55, 0.66) for y in (-0.30, -0.15, 0.0, 0.15)
+               if x + y / 2.0 < 0.727]
+# The single demonstrations of the grids' movements and their query points (Pastor's
+# one-demonstration baseline of the generalization trials, oacplan.world.trials): the
+# cup's grasp at its home and place from there to (0.50, 0.15); the bottle's grasp at
+# its home and place from there to (0.45, -0.25).
+SINGLE = {"grasp_cup": (0.50, 0.0), "place_cup": (0.50, 0.15),
+          "grasp_bottle": BOTTLE_HOME, "place_bottle": (0.45, -0.25)}
+APPROACH = {"cup": CUP_APPROACH, "bottle": BOTTLE_APPROACH}
+GRIDS = {"grasp_cup": GRID, "place_cup": GRID,
+         "grasp_bottle": BOTTLE_GRID, "place_bottle": BOTTLE_GRID}
 
 
 def read_grid(directory, name: str = "grasp_cup") -> list[Demo]:
-    """The ``NAME_K`` demonstrations of ``directory`` (``name``: grasp_cup or place_cup)
-    with their query points, the points of :data:`GRID`."""
-    demos = [read_csv(Path(directory) / f"{name}_{i}.csv") for i in range(len(GRID))]
+    """The ``NAME_K`` demonstrations of ``directory`` (``name`` a key of :data:`GRIDS`)
+    with their query points."""
+    grid = GRIDS[name]
+    demos = [read_csv(Path(directory) / f"{name}_{i}.csv") for i in range(len(grid))]
     return [Demo(d.name, d.t, d.position, d.orientation, d.gripper, tuple(q))
-            for d, q in zip(demos, GRID)]
+            for d, q in zip(demos, grid)]
 
 
 def record_library(directory, seed: int = 0) -> list[Demo]:
@@ -282,9 +299,9 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
     teacher = Teacher(seed)
     home = SINGLE["grasp_cup"]
     demos = [teacher.grasp("cup", home, CUP_APPROACH, "grasp_cup"),
-             teacher.grasp("bottle", (0.55, -0.30), BOTTLE_APPROACH, "grasp_bottle"),
+             teacher.grasp("bottle", BOTTLE_HOME, BOTTLE_APPROACH, "grasp_bottle"),
              teacher.place("cup", home, SINGLE["place_cup"], CUP_APPROACH, "place_cup"),
-             teacher.place("bottle", (0.55, -0.30), (0.45, -0.25), BOTTLE_APPROACH,
+             teacher.place("bottle", BOTTLE_HOME, SINGLE["place_bottle"], BOTTLE_APPROACH,
                            "place_bottle"),
              teacher.release("release"),
              teacher.pour("pour"),
@@ -294,6 +311,11 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
               for i, xy in enumerate(GRID)]
     demos += [grids.place("cup", home, xy, CUP_APPROACH, f"place_cup_{i}")
               for i, xy in enumerate(GRID)]
+    bottles = Teacher(seed + 2)
+    demos += [bottles.grasp("bottle", xy, BOTTLE_APPROACH, f"grasp_bottle_{i}")
+              for i, xy in enumerate(BOTTLE_GRID)]
+    demos += [bottles.place("bottle", BOTTLE_HOME, xy, BOTTLE_APPROACH, f"place_bottle_{i}")
+              for i, xy in enumerate(BOTTLE_GRID)]
     for demo in demos:
         write_csv(directory / f"{demo.name}.csv", demo)
     return demos

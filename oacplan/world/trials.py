@@ -39,7 +39,7 @@ from oacplan.world.objects import ObjectSpec
 from oacplan.world.perception import Perception
 from oacplan.world.scene import World
 from oacplan.world.scripted import grasp
-from oacplan.world.teacher import CUP_APPROACH, SINGLE, Demo, read_csv, read_grid
+from oacplan.world.teacher import APPROACH, SINGLE, Demo, read_csv, read_grid
 
 PRELOAD = 0.015       # m narrower than a closing target, so the fingers press
 CLOSING = 0.002       # m below the initial opening at which the fingers count as closing
@@ -172,8 +172,9 @@ class Outcome:
 
 
 class Generalizers:
-    """The shipped cup demonstrations, read once: the single ones (Pastor) and the grids
-    with their LWR libraries (Ude)."""
+    """The shipped demonstrations of the generalized movements (cup and bottle, grasp
+    and place), read once: the single ones (Pastor) and the grids with their LWR
+    libraries (Ude)."""
 
     def __init__(self, directory):
         directory = Path(directory)
@@ -183,41 +184,48 @@ class Generalizers:
     def samples(self, primitive: str, kind: str, xy, dt: float, start=None):
         demo, (x0, y0) = self.single[primitive], SINGLE[primitive]
         shift = (xy[0] - x0, xy[1] - y0)
-        if primitive == "grasp_cup":
+        if primitive.startswith("grasp_"):
             return (pastor_grasp(demo, shift, dt) if kind == "pastor"
                     else ude_grasp(self.libraries[primitive], demo, xy, dt))
         return (pastor_place(demo, shift, start, dt) if kind == "pastor"
                 else ude_place(self.libraries[primitive], demo, xy, start, dt))
 
 
-def grasp_trial(generalizers: Generalizers, kind: str, xy) -> Outcome:
-    """Grasp a cup standing at ``xy`` with the ``kind`` ("pastor" or "ude") movement."""
-    with World([ObjectSpec("cup", "cup", tuple(xy))]) as world:
-        target = grasp_point(world.bodies["cup"], Perception(world).true_pose("cup").position)
-        samples = generalizers.samples("grasp_cup", kind, xy, world.dt)
+def _object(primitive: str) -> str:
+    """The object kind a trial's primitive acts on (``grasp_cup``: ``cup``)."""
+    return primitive.split("_", 1)[1]
+
+
+def grasp_trial(generalizers: Generalizers, primitive: str, kind: str, xy) -> Outcome:
+    """Grasp the object of ``primitive`` (``grasp_cup``, ``grasp_bottle``) standing at
+    ``xy`` with the ``kind`` ("pastor" or "ude") movement."""
+    name = _object(primitive)
+    with World([ObjectSpec(name, name, tuple(xy))]) as world:
+        target = grasp_point(world.bodies[name], Perception(world).true_pose(name).position)
+        samples = generalizers.samples(primitive, kind, xy, world.dt)
         end = reach_end(samples[4])
         follow(world, *(s[:end] for s in samples), hold=0.0)
         miss = np.linalg.norm(world.arm.tcp_pose()[0] - target)
         follow(world, *(s[end:] for s in samples))
-        return Outcome(kind, tuple(xy), bool(grasp_succeeded(world, "cup")), miss * 1e3)
+        return Outcome(kind, tuple(xy), bool(grasp_succeeded(world, name)), miss * 1e3)
 
 
-def place_trial(generalizers: Generalizers, kind: str, xy) -> Outcome:
-    """Lift a cup from where the place demonstrations start, set it down at ``xy``."""
-    with World([ObjectSpec("cup", "cup", SINGLE["grasp_cup"])]) as world:
-        grasp(world, "cup", CUP_APPROACH)
+def place_trial(generalizers: Generalizers, primitive: str, kind: str, xy) -> Outcome:
+    """Lift the object of ``primitive`` (``place_cup``, ``place_bottle``) from where
+    its place demonstrations start, set it down at ``xy``."""
+    name = _object(primitive)
+    with World([ObjectSpec(name, name, SINGLE[f"grasp_{name}"])]) as world:
+        grasp(world, name, APPROACH[name])
         start = world.arm.tcp_pose()
-        follow(world, *generalizers.samples("place_cup", kind, xy, world.dt, start))
-        position = Perception(world).true_pose("cup").position
+        follow(world, *generalizers.samples(primitive, kind, xy, world.dt, start))
+        position = Perception(world).true_pose(name).position
         miss = np.linalg.norm(position[:2] - np.asarray(xy))
-        return Outcome(kind, tuple(xy), place_succeeded(world, "cup", xy), miss * 1e3)
-
-
-TRIALS = {"grasp_cup": grasp_trial, "place_cup": place_trial}
+        return Outcome(kind, tuple(xy), place_succeeded(world, name, xy), miss * 1e3)
 
 
 def grid_trials(generalizers: Generalizers, primitive: str, grid,
                 kinds=("pastor", "ude")) -> dict[str, list[Outcome]]:
-    """Every kind's trial of ``primitive`` ("grasp_cup" or "place_cup") at every pose."""
-    trial = TRIALS[primitive]
-    return {kind: [trial(generalizers, kind, xy) for xy in grid] for kind in kinds}
+    """Every kind's trial of ``primitive`` (a key of
+    :data:`oacplan.world.teacher.SINGLE`) at every pose."""
+    trial = grasp_trial if primitive.startswith("grasp_") else place_trial
+    return {kind: [trial(generalizers, primitive, kind, xy) for xy in grid] for kind in kinds}

@@ -14,7 +14,9 @@ locations:
   home:    {position: [0.55, -0.30, 0.0], radius: 0.04}
   spot_a:  {position: [0.50,  0.00, 0.0], radius: 0.04}
   spot_b:  {position: [0.50,  0.15, 0.0], radius: 0.04}
-  spot_c:  {position: [0.40,  0.25, 0.0], radius: 0.04}
+  # the bottle grasp at spot_a sweeps its hand (0.2 m wide) 0.11 m either side of the
+  # line x + y = 0.5 behind it: spot_c keeps 0.16 m from it (0.40, 0.25 was knocked)
+  spot_c:  {position: [0.45,  0.27, 0.0], radius: 0.04}
   # not further out: beyond x + y / 2 = 0.727 m the side grasp's elbow meets the table
   spot_d:  {position: [0.63,  0.17, 0.0], radius: 0.04}
   spot_e:  {position: [0.35, -0.15, 0.0], radius: 0.04}

@@ -8,6 +8,7 @@ import pytest
 from execution_tasks import write_task
 from oacplan.errors import InputError
 from oacplan.execution import RunOptions, run_task
+from oacplan.execution.avoidance import GRASP_INFLUENCE
 from oacplan.execution.perturb import Fault
 from oacplan.oac import load_task
 from oacplan.execution.simulation import read_simulation
@@ -55,15 +56,37 @@ def test_simulation_section_errors_point_at_the_line(tmp_path):
     assert str(error.value).startswith(f"{task}:10:")
 
 
-def test_avoidance_keeps_the_arm_clear_of_the_same_ball(tmp_path):
-    # The scene of the collision test with Pastor eq. 10 coupled in: the FCL clearance
-    # stays positive all along (the grasp itself then misses: the ball is in the way).
-    task = write_task(tmp_path, "blocked",
-                      "  cup: {type: cup, at: spot_a}\n"
-                      "  ball: {type: ball, position: [0.50, 0.075], size: [0.06], mass: 0.0}\n",
-                      "  - (holding cup)\n")
-    result = run_task(task, RunOptions(seed=0, max_replans=0))
-    assert not [r for r in result.records if r["record"] == "collision"]
-    end = next(r for r in result.records if r["record"] == "step_end")
-    assert end["min_clearance"] > 0.01 and end["nearest_obstacle"] == "ball"
-    assert all(c > 0.0 for _, c in end["clearance"])
+def test_avoidance_keeps_a_carried_cup_clear_of_a_ball_in_its_way(tmp_path):
+    # A fixed ball 0.14 m across halfway along the carry from spot_a to spot_g: without
+    # Pastor eq. 10 coupled in, the carried cup hits it; with it, the FCL clearance of
+    # arm and cup stays positive all along.
+    def run(avoid):
+        task = write_task(tmp_path, "carry", "  cup: {type: cup, at: spot_a}\n"
+                          "  ball: {type: ball, position: [0.60, -0.10], size: [0.14], "
+                          "mass: 0.0}\n", "  - (at cup spot_g)\n")
+        return run_task(task, RunOptions(seed=0, max_replans=0, avoid=avoid))
+    blind = run(False)
+    assert [(r["part"], r["obstacle"]) for r in blind.records
+            if r["record"] == "collision"] == [("cup", "ball")]
+    avoided = run(True)
+    assert not [r for r in avoided.records if r["record"] == "collision"]
+    place = [r for r in avoided.records if r["record"] == "step_end"][1]
+    assert place["action"] == "place_cup" and place["nearest_obstacle"] == "ball"
+    assert all(c > 0.0 for _, c in place["clearance"])
+
+
+def test_a_grasp_couples_only_what_it_is_about_to_touch(tmp_path):
+    # A ball 0.14 m across 2.8 mm from the arm on the cup grasp's way in: the grasp's
+    # coupling (within GRASP_INFLUENCE) keeps it 10 mm clear, and the cup is still
+    # held; an obstacle it passes farther off does not turn its approach.
+    def grasp(avoid):
+        task = write_task(tmp_path, "near", "  cup: {type: cup, at: spot_a}\n"
+                          "  ball: {type: ball, position: [0.425, -0.075], size: [0.14], "
+                          "mass: 0.0}\n", "  - (holding cup)\n")
+        result = run_task(task, RunOptions(seed=0, max_replans=0, avoid=avoid))
+        end = next(r for r in result.records if r["record"] == "step_end")
+        return result, end["min_clearance"]
+    _, blind = grasp(False)
+    result, coupled = grasp(True)
+    assert blind < GRASP_INFLUENCE and coupled > blind + 0.005
+    assert result.success

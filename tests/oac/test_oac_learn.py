@@ -54,18 +54,32 @@ def test_learn_fits_the_demonstration_and_inserts_the_dmp_line(workspace):
     assert movement.dmp == learned.dmp and movement.demo == learned.demo
 
 
+def bottle_grasp_from_one_demo(workspace) -> str:
+    """The shipped grasp.yaml with the bottle's examples replaced by one demonstration
+    (every shipped variant is generalized from examples); returns the edited text."""
+    path = workspace.root / "library" / "primitives" / "grasp.yaml"
+    text = path.read_text()
+    start = text.index("    parameters: {obj: bottle}\n    movement:\n") + len(
+        "    parameters: {obj: bottle}\n    movement:\n")
+    end = text.index("      goal:", start)
+    text = text[:start] + "      demo: ../demos/grasp_bottle_4.csv\n" + text[end:]
+    path.write_text(text)
+    return text
+
+
 def test_learn_into_a_variant_with_another_demo_and_basis(workspace):
     library = workspace.root / "library"
+    before = bottle_grasp_from_one_demo(workspace)
     demo = workspace.write("elsewhere/new_grasp.csv",
-                           (library / "demos" / "grasp_bottle.csv").read_text())
+                           (library / "demos" / "grasp_bottle_4.csv").read_text())
     learn_movement(demo, library, "grasp", "bottle", n_basis=20)
     text = (library / "primitives" / "grasp.yaml").read_text()
     assert "      demo: ../../elsewhere/new_grasp.csv\n      dmp: ../dmps/grasp_bottle.npz\n" \
         in text
     assert CartesianDMP.load(library / "dmps" / "grasp_bottle.npz").linear.n_basis == 20
     # the other variant and the comments are untouched
-    shipped = (LIBRARY / "primitives" / "grasp.yaml").read_text()
-    assert text.replace("../../elsewhere/new_grasp.csv", "../demos/grasp_bottle.csv") == shipped
+    assert text.replace("../../elsewhere/new_grasp.csv", "../demos/grasp_bottle_4.csv"
+                        ).replace("      dmp: ../dmps/grasp_bottle.npz\n", "") == before
     # a refit of the library keeps the basis chosen for this movement
     learn_library(library)
     assert CartesianDMP.load(library / "dmps" / "grasp_bottle.npz").linear.n_basis == 20

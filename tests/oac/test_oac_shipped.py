@@ -10,7 +10,7 @@ from oacplan.errors import InputError
 from oacplan.oac import load_library, load_task
 from oacplan.planning.pddl import domain_text, problem_text
 from oacplan.planning.schema import Atom, validate
-from oacplan.world.teacher import GRID
+from oacplan.world.teacher import BOTTLE_GRID, GRID
 
 from oac_helpers import DOMAINS, LIBRARY, SCENE, where
 
@@ -55,10 +55,13 @@ def test_movements_are_parsed_and_resolved_against_the_primitive_file():
     assert [e.query for e in grasp_cup.examples] == [tuple(q) for q in GRID]
     assert (grasp_cup.query.variable, grasp_cup.query.attribute) == ("?obj", "position")
     assert grasp_cup.demo is None and grasp_cup.dmp is None
-    # the bottle grasp: one demonstration and the DMP learned from it (oacplan learn)
+    # the bottle grasp likewise, over the spots a bottle may stand at
     grasp_bottle = library.variants["grasp_bottle"].movement
-    assert grasp_bottle.demo == (LIBRARY / "demos" / "grasp_bottle.csv").resolve()
-    assert grasp_bottle.dmp == (LIBRARY / "dmps" / "grasp_bottle.npz").resolve()
+    assert [e.query for e in grasp_bottle.examples] == [tuple(q) for q in BOTTLE_GRID]
+    # the pour: one demonstration and the DMP learned from it (oacplan learn)
+    pour = library.variants["pour"].movement
+    assert pour.demo == (LIBRARY / "demos" / "pour.csv").resolve()
+    assert pour.dmp == (LIBRARY / "dmps" / "pour.npz").resolve()
     assert grasp_cup.duration == 2.0
     position = grasp_cup.goal["position"]
     assert (position.kind, position.variable, position.attribute) == \

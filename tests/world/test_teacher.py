@@ -57,9 +57,10 @@ def test_a_demonstration_that_bumps_the_table_is_refused():
 def test_the_shipped_demonstrations_are_the_seeded_teachers(tmp_path):
     # the first recording of each of record_library's teachers, byte for byte
     from pathlib import Path
-    from oacplan.world.teacher import CUP_APPROACH, GRID, SINGLE
+    from oacplan.world.teacher import APPROACH, BOTTLE_GRID, GRID, SINGLE
     shipped = Path(__file__).resolve().parents[2] / "library" / "demos"
-    for teacher, xy, name in ((Teacher(0), SINGLE["grasp_cup"], "grasp_cup"),
-                              (Teacher(1), GRID[0], "grasp_cup_0")):
-        write_csv(tmp_path / f"{name}.csv", teacher.grasp("cup", xy, CUP_APPROACH, name))
+    for teacher, kind, xy, name in ((Teacher(0), "cup", SINGLE["grasp_cup"], "grasp_cup"),
+                                    (Teacher(1), "cup", GRID[0], "grasp_cup_0"),
+                                    (Teacher(2), "bottle", BOTTLE_GRID[0], "grasp_bottle_0")):
+        write_csv(tmp_path / f"{name}.csv", teacher.grasp(kind, xy, APPROACH[kind], name))
         assert (tmp_path / f"{name}.csv").read_bytes() == (shipped / f"{name}.csv").read_bytes()

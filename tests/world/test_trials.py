@@ -75,3 +75,15 @@ def test_both_kinds_grasp_and_place_on_a_grid_of_new_poses(primitive, grid):
     # LWR interpolates examples recorded around the pose: it misses by less than moving
     # one demonstration's goal (which drags its interior along only partly)
     assert max(o.error_mm for o in results["ude"]) < 2.0
+
+
+@pytest.mark.sim
+def test_the_bottle_grasp_away_from_home_needs_the_examples():
+    # physical truth at a spot between the examples, 0.3 m from the bottle's home: LWR
+    # over the bottle's grid closes on the bottle (held and lifted) within 2 mm; the home
+    # demonstration with its goal moved drags its approach along only partly, and its
+    # hand closes far off the grasp point (measured: 209 mm, the bottle pushed away)
+    results = grid_trials(Generalizers(DEMOS), "grasp_bottle", [(0.45, -0.01)])
+    ude, pastor = results["ude"][0], results["pastor"][0]
+    assert ude.success and ude.error_mm < 2.0
+    assert not pastor.success and pastor.error_mm > 10.0
