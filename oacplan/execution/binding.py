@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from oacplan.execution.pouring import is_pour, pour_goal_offset, tilt_back_time
+from oacplan.execution.pouring import full_tilt_time, is_pour, pour_goal_offset
 from oacplan.dmp import CartesianDMP
 from oacplan.oac.demonstration import Demonstration
 from oacplan.oac.learned import LearnedMovement
@@ -216,9 +216,8 @@ class Binder:
         if is_pour(bound.movement):
             # a pour does not close the hand: its offset is the correction alone
             point = self.goal_position(bound) - bound.offset
-            bound.offset = pour_goal_offset(bound.dmp, tilt_back_time(bound.demo.t,
-                                                                      bound.demo.orientation),
-                                            start.position, point)
+            hold = full_tilt_time(bound.demo.t, bound.demo.orientation)
+            bound.offset = pour_goal_offset(bound.dmp, hold, start.position, point)
         bound.start = start
 
     def goal_position(self, bound: BoundStep) -> np.ndarray:
@@ -255,7 +254,7 @@ class Binder:
                               quaternion if quaternion is not None else start.quaternion,
                               carried, start, demo) + offset
         if is_pour(movement):
-            correction = pour_goal_offset(dmp, tilt_back_time(demo.t, demo.orientation),
+            correction = pour_goal_offset(dmp, full_tilt_time(demo.t, demo.orientation),
                                           start.position, position)
             offset, position = offset + correction, position + correction
         if quaternion is None:     # approach: Pastor IV-B

@@ -34,6 +34,7 @@ from oacplan.world.frames import (error_vector, from_axis_angle, from_pybullet, 
 from oacplan.world.particles import contains, count_inside
 
 MAX_HOLD = 4.0          # s at full tilt without reaching the target: give up
+FULL_TILT = np.radians(0.5)     # rad below the largest taught tilt that still counts as it
 # When the stream stalls (nothing has left the pourer for STALL seconds) the hand tilts
 # the pourer further, at TILT_RATE up to MAX_EXTRA, as a person does; after the hold the
 # extra tilt fades.  Measured: a bottle turned in the hand by a push,
@@ -55,15 +56,22 @@ def is_pour(movement) -> bool:
     return movement.goal["position"].attribute == "pour_point"
 
 
-def tilt_back_time(t: np.ndarray, quaternions: np.ndarray) -> float:
-    """Time (s) of the last sample turned more than 90 degrees from the first one: where
-    the demonstration starts tilting the pourer back."""
+def full_tilt_time(t: np.ndarray, quaternions: np.ndarray) -> float:
+    """Time (s) of the last sample within :data:`FULL_TILT` of the demonstration's largest
+    turn from its first sample, past level: where it starts tilting the pourer back.
+
+    The hold is there, at the taught full tilt, not where the tilt back crosses level
+    again: held at 90 degrees, a bottle with 25 particles or fewer stalled, the extra
+    tilt then started it as a gush and most of it landed short of the cup (measured in
+    serve_far: 23 poured, 2 in the cup); held at full tilt, serve_far 19/20 and
+    water_serving 20/20 (from 19/20 each), with no stall.
+    """
     q = np.asarray(quaternions, dtype=float)
     cosine = np.abs(q @ q[0]) / (np.linalg.norm(q, axis=1) * np.linalg.norm(q[0]))
-    past = np.flatnonzero(2.0 * np.arccos(np.clip(cosine, 0.0, 1.0)) > np.pi / 2.0)
-    if past.size == 0:
+    turn = 2.0 * np.arccos(np.clip(cosine, 0.0, 1.0))
+    if turn.max() <= np.pi / 2.0:
         raise ValueError("quaternions: the pour never tilts past level")
-    return float(np.asarray(t)[past[-1]])
+    return float(np.asarray(t)[np.flatnonzero(turn >= turn.max() - FULL_TILT)[-1]])
 
 
 def pour_goal_offset(dmp, hold_time: float, start, pour_point, dt: float = 0.01) -> np.ndarray:
@@ -121,7 +129,7 @@ class PourFeedback:
     def __init__(self, world, pourer: str, receptacle: str, demo, alpha_x: float,
                  share: float):
         self.world, self.pourer, self.receptacle = world, pourer, receptacle
-        t_back = tilt_back_time(demo.t, demo.orientation)
+        t_back = full_tilt_time(demo.t, demo.orientation)
         self.hold_phase = math.exp(-alpha_x * t_back / float(demo.t[-1]))
         self.before = self._inside(pourer)
         needed = math.ceil(share * len(world.particles) - 1e-9)

@@ -8,8 +8,8 @@ import pytest
 
 from execution_tasks import ROOT
 from oacplan.dmp import CartesianDMP
-from oacplan.execution.pouring import (MARGIN, MAX_HOLD, PourFeedback, pour_goal_offset,
-                                       tilt_back_time)
+from oacplan.execution.pouring import (MARGIN, MAX_HOLD, PourFeedback, full_tilt_time,
+                                       pour_goal_offset)
 from oacplan.world import ObjectSpec, World
 from oacplan.world.teacher import POUR_DURATIONS, POUR_TILT, POUR_WAIT, read_csv
 
@@ -28,15 +28,17 @@ def test_the_hold_is_where_the_taught_pour_starts_tilting_back(pour):
     # the teacher's script: carry, wait upright, tilt, hold tilted, tilt back; each
     # segment's duration varies by +-10 % only for the carry
     carry, tilt, hold = POUR_DURATIONS
-    t_back = tilt_back_time(demo.t, demo.orientation)
+    t_back = full_tilt_time(demo.t, demo.orientation)
     assert carry * 0.9 + POUR_WAIT + tilt + hold < t_back + 0.05
     assert t_back < carry * 1.1 + POUR_WAIT + tilt + hold + 0.05
     q = demo.orientation
     k = int(np.searchsorted(demo.t, t_back))
     angle = 2.0 * np.degrees(np.arccos(min(1.0, abs(float(q[k] @ q[0])))))
-    assert 90.0 < angle <= np.degrees(POUR_TILT) + 0.5
+    # at the taught full tilt, not where the tilt back crosses level
+    assert np.degrees(POUR_TILT) - 0.6 < angle <= np.degrees(POUR_TILT) + 0.5
+    assert angle > 2.0 * np.degrees(np.arccos(min(1.0, abs(float(q[k + 48] @ q[0])))))
     with pytest.raises(ValueError, match="never tilts past level"):
-        tilt_back_time(demo.t, np.tile(q[0], (len(q), 1)))
+        full_tilt_time(demo.t, np.tile(q[0], (len(q), 1)))
 
 
 @pytest.mark.parametrize("start_shift, cup_shift", [((-0.05, 0.30, 0.02), (0.15, 0.0, 0.0)),
@@ -45,7 +47,7 @@ def test_the_corrected_goal_puts_the_hand_at_the_taught_hold_pose(pour, start_sh
                                                                   cup_shift):
     demo, dmp = pour
     taught = dmp.rollout(dt=DT)
-    k = int(round(tilt_back_time(demo.t, demo.orientation) / DT))
+    k = int(round(full_tilt_time(demo.t, demo.orientation) / DT))
     goal = dmp.linear.goal[:3]
     start = taught.position[0] + start_shift
     pour_point = goal + cup_shift
