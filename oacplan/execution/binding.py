@@ -87,7 +87,8 @@ class BoundStep:
     start : Goal
         The start the goal was bound from (predicted for later steps of a chain).
     obstacles : list of str
-        Objects this step must stay clear of: all but its arguments and what is held.
+        Objects this step must stay clear of: all but its arguments and what is held,
+        and a pour's receptacle too.
     carried : str or None
         The object the hand carries during the step.
     stop : bool
@@ -259,7 +260,11 @@ class Binder:
             offset, position = offset + correction, position + correction
         if quaternion is None:     # approach: Pastor IV-B
             quaternion = self.approach(dmp, demo, start, position, tau)
-        named = set(args)
+        # A pour's receptacle is an obstacle of it too: chained from the previous pour
+        # (5 cm below the taught start), eq. 6's start term dips and bends the carry --
+        # measured: the bottle's bottom 2 cm below the rim, 5 cm from the cup's axis
+        named = set(args) - ({values[movement.goal["position"].variable]}
+                             if is_pour(movement) else set())
         obstacles = [n for n in self.world.bodies if n not in named and n != holding]
         return BoundStep(index, action, tuple(args), variant.primitive, movement, dmp, demo,
                          tau, Goal(position, quaternion, gripper), start, offset,

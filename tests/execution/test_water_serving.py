@@ -42,3 +42,8 @@ def test_the_shipped_water_serving_fills_all_three_cups_from_one_bottle():
                            "(filled cup3)": True, "(at bottle home)": True,
                            "(hand_empty)": True}
     assert result.replans == 0
+    # each pour keeps clear of every cup, the one it pours into included (its carry,
+    # chained from the previous pour, dips: oacplan.execution.binding)
+    pours = [r for r in result.records if r["record"] == "step_start" and r["action"] == "pour"]
+    assert all(set(r["obstacles"]) == {"cup1", "cup2", "cup3"} for r in pours)
+    assert not [r for r in result.records if r["record"] == "collision"]
