@@ -37,8 +37,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from oacplan.execution.pouring import full_tilt_time, is_pour, pour_goal_offset
 from oacplan.dmp import CartesianDMP
+from oacplan.execution.pouring import full_tilt_time, is_pour, pour_goal_offset
 from oacplan.oac.demonstration import Demonstration
 from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.movement import Binding, Movement

@@ -23,7 +23,7 @@ import pybullet
 from oacplan.world.arm import TCP_LINK
 from oacplan.world.facts import holding
 from oacplan.world.frames import from_axis_angle, from_pybullet, to_matrix, to_pybullet
-from oacplan.world.particles import contains
+from oacplan.world.particles import inside, positions
 from oacplan.world.perception import Perception
 from oacplan.world.scene import WORKSPACE
 
@@ -144,8 +144,8 @@ class Perturber:
         # the water inside goes with its container (the particles are bodies of their own)
         old_position, old_orientation = pybullet.getBasePositionAndOrientation(
             body.id, physicsClientId=world.client)
-        water = [p for p in world.particles if contains(world.client, body, pybullet.
-                 getBasePositionAndOrientation(p, physicsClientId=world.client)[0])]
+        water = [p for p, yes in zip(world.particles, inside(
+            world.client, body, positions(world.client, world.particles))) if yes]
         pybullet.resetBasePositionAndOrientation(body.id, position.tolist(),
                                                  to_pybullet(orientation),
                                                  physicsClientId=world.client)

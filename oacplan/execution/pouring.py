@@ -31,7 +31,7 @@ import pybullet
 
 from oacplan.world.frames import (error_vector, from_axis_angle, from_pybullet, multiply,
                                   to_matrix)
-from oacplan.world.particles import contains, count_inside
+from oacplan.world.particles import count_inside, inside, positions
 
 MAX_HOLD = 4.0          # s at full tilt without reaching the target: give up
 FULL_TILT = np.radians(0.5)     # rad below the largest taught tilt that still counts as it
@@ -167,13 +167,12 @@ class PourFeedback:
         particles already on their way; counted on leaving the pourer, the ones that
         land beside the cup would count (measured: a quarter of them at spot_g)."""
         world = self.world
-        containers = [b for b in world.bodies.values() if b.shape == "container"]
-        falling = 0
-        for particle in world.particles:
-            p, _ = pybullet.getBasePositionAndOrientation(particle,
-                                                          physicsClientId=world.client)
-            if p[2] > AIRBORNE and not any(contains(world.client, b, p) for b in containers):
-                falling += 1
+        points = positions(world.client, world.particles)
+        contained = np.zeros(len(points), dtype=bool)
+        for body in world.bodies.values():
+            if body.shape == "container":
+                contained |= inside(world.client, body, points)
+        falling = int(np.sum((points[:, 2] > AIRBORNE) & ~contained))
         return self._inside(self.receptacle) + falling
 
     def holds(self, phase: float, dt: float) -> bool:

@@ -72,17 +72,14 @@ class LearnedMovement:
             return self._single_source()[0]
         q = self._query(query)
         library = self._library_of_examples()
-        nearest = int(np.argmin([np.linalg.norm(point - q) for point, _ in self._examples]))
-        orientation = self._orientation(nearest)
+        orientation = self._orientation(self._nearest_index(q))
         return CartesianDMP(library.generalize(q), orientation.orientation_weights,
                             orientation.start_quaternion, orientation.goal_quaternion)
 
     def nearest(self, query: ArrayLike) -> tuple[CartesianDMP, Demonstration]:
         """The example nearest ``query``: its DMP (fitted whole) and its recording -- what
         stands in where the query lies outside every example's kernel support."""
-        q = self._query(query)
-        self._library_of_examples()
-        index = int(np.argmin([np.linalg.norm(point - q) for point, _ in self._examples]))
+        index = self._nearest_index(self._query(query))
         return self._orientation(index), self._examples[index][1]
 
     def reference(self, query: ArrayLike | None = None) -> Demonstration:
@@ -102,6 +99,10 @@ class LearnedMovement:
             raise ValueError(f"query: expected at least {self.query_size} finite coordinates, "
                              f"got {np.asarray(query).tolist()}")
         return q[:self.query_size]
+
+    def _nearest_index(self, q: np.ndarray) -> int:
+        self._library_of_examples()
+        return int(np.argmin([np.linalg.norm(point - q) for point, _ in self._examples]))
 
     def _single_source(self) -> tuple[CartesianDMP, Demonstration]:
         if self._single is None:

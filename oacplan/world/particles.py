@@ -58,16 +58,24 @@ def fill_positions(name: str, size, wall: float, count: int, diameter: float, xy
     return np.array(points)
 
 
-def contains(client: int, container: Body, point) -> bool:
-    """Whether ``point`` lies inside ``container``'s inner cylinder (its own frame)."""
+def positions(client: int, particles: list[int]) -> np.ndarray:
+    """The particles' centres (n, 3)."""
+    return np.array([pybullet.getBasePositionAndOrientation(p, physicsClientId=client)[0]
+                     for p in particles]).reshape(-1, 3)
+
+
+def inside(client: int, container: Body, points) -> np.ndarray:
+    """Which of ``points`` (n, 3) lie inside ``container``'s inner cylinder (n,) bool;
+    the container's pose is read once."""
     position, orientation = pybullet.getBasePositionAndOrientation(container.id,
                                                                    physicsClientId=client)
     rotation = to_matrix(from_pybullet(orientation))
     # Object frame origin: the bottom centre, com_height below the base frame.
     origin = np.asarray(position) - rotation[:, 2] * container.com_height
-    local = rotation.T @ (np.asarray(point) - origin)
+    local = (np.asarray(points, dtype=float).reshape(-1, 3) - origin) @ rotation
     inner = container.size[0] / 2.0 - container.wall
-    return bool(np.hypot(local[0], local[1]) <= inner and 0.0 <= local[2] <= container.height)
+    return ((np.hypot(local[:, 0], local[:, 1]) <= inner)
+            & (local[:, 2] >= 0.0) & (local[:, 2] <= container.height))
 
 
 RESTING = 0.05      # m/s: a particle slower than this rests
@@ -76,14 +84,8 @@ RESTING = 0.05      # m/s: a particle slower than this rests
 def count_inside(client: int, container: Body, particles: list[int],
                  max_speed: float | None = RESTING) -> int:
     """How many of ``particles`` are inside ``container`` (resting: slower than ``max_speed``)."""
-    inside = 0
-    for particle in particles:
-        p, _ = pybullet.getBasePositionAndOrientation(particle, physicsClientId=client)
-        if not contains(client, container, p):
-            continue
-        if max_speed is not None:
-            v, _ = pybullet.getBaseVelocity(particle, physicsClientId=client)
-            if np.linalg.norm(v) > max_speed:
-                continue
-        inside += 1
-    return inside
+    within = inside(client, container, positions(client, particles))
+    if max_speed is None:
+        return int(within.sum())
+    return sum(1 for particle, yes in zip(particles, within) if yes and np.linalg.norm(
+        pybullet.getBaseVelocity(particle, physicsClientId=client)[0]) <= max_speed)

@@ -173,22 +173,27 @@ class Outcome:
 
 class Generalizers:
     """The shipped demonstrations of the generalized movements (cup and bottle, grasp
-    and place), read once: the single ones (Pastor) and the grids with their LWR
-    libraries (Ude)."""
+    and place), each read when first used: the single one (Pastor) and the grid with
+    its LWR library (Ude)."""
 
     def __init__(self, directory):
-        directory = Path(directory)
-        self.single = {name: read_csv(directory / f"{name}.csv") for name in SINGLE}
-        self.libraries = {name: ude_library(read_grid(directory, name)) for name in SINGLE}
+        self.directory = Path(directory)
+        self._read: dict[str, tuple[Demo, ExampleLibrary]] = {}
+
+    def _of(self, primitive: str) -> tuple[Demo, ExampleLibrary]:
+        if primitive not in self._read:
+            self._read[primitive] = (read_csv(self.directory / f"{primitive}.csv"),
+                                     ude_library(read_grid(self.directory, primitive)))
+        return self._read[primitive]
 
     def samples(self, primitive: str, kind: str, xy, dt: float, start=None):
-        demo, (x0, y0) = self.single[primitive], SINGLE[primitive]
+        (demo, library), (x0, y0) = self._of(primitive), SINGLE[primitive]
         shift = (xy[0] - x0, xy[1] - y0)
         if primitive.startswith("grasp_"):
             return (pastor_grasp(demo, shift, dt) if kind == "pastor"
-                    else ude_grasp(self.libraries[primitive], demo, xy, dt))
+                    else ude_grasp(library, demo, xy, dt))
         return (pastor_place(demo, shift, start, dt) if kind == "pastor"
-                else ude_place(self.libraries[primitive], demo, xy, start, dt))
+                else ude_place(library, demo, xy, start, dt))
 
 
 def _object(primitive: str) -> str:
