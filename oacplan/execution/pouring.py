@@ -20,6 +20,13 @@ hand tilts the pourer further (:data:`STALL`); a pour that has not delivered aft
 :data:`MAX_HOLD` seconds (an empty bottle) lets the movement go on, and its effect
 check fails.  Where the hand holds the pourer at the tilt is set by the goal
 (:func:`pour_goal_offset`).
+
+The movement is the hand's, taught with the pourer upright in it; a pourer that sits
+turned in the hand (a grasp turned by the obstacle coupling, or closed on a bottle that
+was moved while the hand came in: 3-9 degrees, measured) pours that much earlier or
+later, and the pour gushes or stalls.  So the hand's command is turned by the pourer's
+measured attitude in the hand (:meth:`PourFeedback.command`): the pourer, not the
+hand, follows the taught tilt.
 """
 
 from __future__ import annotations
@@ -39,11 +46,21 @@ FULL_TILT = np.radians(0.5)     # rad below the largest taught tilt that still c
 # the pourer further, at TILT_RATE up to MAX_EXTRA, as a person does; after the hold the
 # extra tilt fades.  Measured: a bottle turned in the hand by a push,
 # or poured from a replanned start, stood at 88-89 degrees and gave 0-3 particles in
-# the whole hold.  The extra fades within the taught tilt back (1 s).
+# the whole hold.
 STALL = 0.3             # s
 TILT_RATE = np.radians(5.0)     # rad/s
-FADE_RATE = np.radians(15.0)    # rad/s
 MAX_EXTRA = np.radians(12.0)    # rad
+# At the release the hand first tilts the pourer back by QUICK_BACK at QUICK_RATE (the
+# Panda's wrist, joint 7, turns at most 2.6 rad/s), on top of the taught tilt back, whose
+# start from rest is slow: the water layer slides on and leaves the pourer for 0.2 s
+# after the release (measured, water_serving: 3-10 particles after a target of 7).
+# Measured on water_serving seeds 0, 1, 9 and 18 with the push: pours of 9-17 particles
+# become 8-15, and 9 and 18 no longer run dry.  Then the extra fades at FADE_RATE: gone
+# 0.6 s after the release, before the taught movement ends (0.9 s), so the next step
+# starts from the movement's own orientation.
+QUICK_BACK = np.radians(15.0)   # rad
+QUICK_RATE = np.radians(150.0)  # rad/s
+FADE_RATE = np.radians(30.0)    # rad/s
 # Particles delivered above the share (in the cup or on their way): one may still land
 # beside it.
 MARGIN = 1
@@ -129,6 +146,15 @@ class PourFeedback:
     def __init__(self, world, pourer: str, receptacle: str, demo, alpha_x: float,
                  share: float):
         self.world, self.pourer, self.receptacle = world, pourer, receptacle
+        # the pourer's axis in the hand frame: as taught (upright at the demonstration's
+        # start) and as held now
+        taught = to_matrix(demo.orientation[0]).T @ np.array([0.0, 0.0, 1.0])
+        held = to_matrix(world.arm.tcp_pose()[1]).T @ self._axis()
+        normal = np.cross(held, taught)
+        size = float(np.linalg.norm(normal))
+        self.taught_axis = taught
+        self.turn_axis = normal / size if size > 1e-9 else np.array([1.0, 0.0, 0.0])
+        self.turn = math.atan2(size, float(held @ taught))     # rad, from held to taught
         t_back = full_tilt_time(demo.t, demo.orientation)
         self.hold_phase = math.exp(-alpha_x * t_back / float(demo.t[-1]))
         self.before = self._inside(pourer)
@@ -144,18 +170,22 @@ class PourFeedback:
         turn = error_vector(demo.orientation[hold], demo.orientation[0])
         self.sense = float(np.sign(turn @ to_matrix(demo.orientation[0])[:, 2])) or 1.0
         self.extra = self.extra_at_release = 0.0    # rad of tilt beyond the movement's
+        self.tilting_back = False                   # from the release to QUICK_BACK
         self.last_poured, self.stalled = 0, 0.0
 
     def _inside(self, name: str) -> int:
         return count_inside(self.world.client, self.world.bodies[name],
                             self.world.particles, max_speed=None)
 
-    def _tilt(self) -> float:
-        """Degrees between the pourer's axis and the vertical."""
+    def _axis(self) -> np.ndarray:
+        """The pourer's axis (its z) in the world frame."""
         _, orientation = pybullet.getBasePositionAndOrientation(
             self.world.bodies[self.pourer].id, physicsClientId=self.world.client)
-        axis = to_matrix(from_pybullet(orientation))[:, 2]
-        return float(np.degrees(np.arccos(np.clip(axis[2], -1.0, 1.0))))
+        return to_matrix(from_pybullet(orientation))[:, 2]
+
+    def _tilt(self) -> float:
+        """Degrees between the pourer's axis and the vertical."""
+        return float(np.degrees(np.arccos(np.clip(self._axis()[2], -1.0, 1.0))))
 
     def poured(self) -> int:
         """Particles that have left the pourer since the pour started."""
@@ -178,13 +208,19 @@ class PourFeedback:
     def holds(self, phase: float, dt: float) -> bool:
         """Whether the DMP's phase is held this tick (it has reached the hold's phase and
         the target has not left the pourer yet)."""
+        if self.tilting_back:
+            self.extra -= QUICK_RATE * dt
+            self.tilting_back = self.extra > self.extra_at_release - QUICK_BACK
         if self.released or phase > self.hold_phase:
-            self.extra = max(0.0, self.extra - FADE_RATE * dt)
+            if not self.tilting_back:
+                self.extra = math.copysign(max(0.0, abs(self.extra) - FADE_RATE * dt),
+                                           self.extra)
             return False
         poured, delivered = self.poured(), self.delivered()
         if delivered >= self.target or self.held >= MAX_HOLD:
             self.released, self.poured_at_release = True, delivered
             self.tilt_at_release, self.extra_at_release = self._tilt(), self.extra
+            self.tilting_back = True
             return False
         self.held += dt
         self.stalled = 0.0 if poured > self.last_poured else self.stalled + dt
@@ -194,17 +230,31 @@ class PourFeedback:
         return True
 
     def command(self, quaternion) -> np.ndarray:
-        """The hand's commanded orientation: the movement's, tilted by the extra tilt
-        about the hand's z axis."""
-        if self.extra <= 0.0:
-            return np.asarray(quaternion, dtype=float)
-        axis = to_matrix(quaternion)[:, 2] * self.sense
-        return multiply(from_axis_angle(axis, self.extra), quaternion)
+        r"""The hand's commanded orientation: the movement's ``R``, turned so that the
+        pourer's held axis ``a`` goes where the taught axis ``a₀`` would, then tilted by
+        the extra tilt about the hand's z axis.
+
+        The turn is by ``w θ`` about the world axis ``R (a × a₀)/|a × a₀|``, ``θ`` the
+        angle from ``a`` to ``a₀`` (at ``w = 1``, ``R' a = R a₀``), with
+        ``w = sin² min(φ, π/2)`` for the taught pourer's tilt ``φ`` under ``R``: none
+        upright, where every pour starts and ends (so chained steps meet without a jump
+        in orientation), all of it from level on, where the water runs.
+        """
+        q = np.asarray(quaternion, dtype=float)
+        rotation = to_matrix(q)
+        tilt = math.acos(float(np.clip((rotation @ self.taught_axis)[2], -1.0, 1.0)))
+        weight = math.sin(min(tilt, math.pi / 2.0)) ** 2
+        q = multiply(from_axis_angle(rotation @ self.turn_axis, weight * self.turn), q)
+        if self.extra == 0.0:
+            return q
+        axis = to_matrix(q)[:, 2] * self.sense
+        return multiply(from_axis_angle(axis, self.extra), q)
 
     def summary(self) -> dict:
         """What the pour did, for the run log."""
         return {"pourer": self.pourer, "receptacle": self.receptacle,
                 "in_pourer": self.before, "target": self.target,
+                "turned_in_hand": round(float(np.degrees(self.turn)), 2),
                 "delivered_at_release": self.poured_at_release, "poured": self.poured(),
                 "in_receptacle": self._inside(self.receptacle), "held": round(self.held, 4),
                 "tilt_at_release": None if self.tilt_at_release is None

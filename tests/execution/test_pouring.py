@@ -4,13 +4,15 @@ tilt, and the hold itself on a real bottle of particles."""
 from __future__ import annotations
 
 import numpy as np
+import pybullet
 import pytest
 
 from execution_tasks import ROOT
 from oacplan.dmp import CartesianDMP
-from oacplan.execution.pouring import (MARGIN, MAX_HOLD, PourFeedback, full_tilt_time,
-                                       pour_goal_offset)
+from oacplan.execution.pouring import (FADE_RATE, MARGIN, MAX_HOLD, QUICK_BACK, QUICK_RATE,
+                                       PourFeedback, full_tilt_time, pour_goal_offset)
 from oacplan.world import ObjectSpec, World
+from oacplan.world.frames import from_pybullet, to_matrix
 from oacplan.world.teacher import POUR_DURATIONS, POUR_TILT, POUR_WAIT, read_csv
 
 DT = 0.01
@@ -84,3 +86,50 @@ def test_a_hold_waits_for_the_water_and_gives_up_when_none_comes(pour):
         assert not feedback.holds(0.0, world.dt)
         summary = feedback.summary()
         assert summary["in_pourer"] == 30 and summary["in_receptacle"] == 0
+        # at the release the pourer is tilted back quickly by QUICK_BACK, then that fades
+        quick = int(np.ceil(QUICK_BACK / QUICK_RATE / world.dt))
+        extras = []
+        for _ in range(quick + int(np.ceil(QUICK_BACK / FADE_RATE / world.dt)) + 2):
+            feedback.holds(0.0, world.dt)
+            extras.append(feedback.extra)
+        # (from the extra tilt it had reached: the upright bottle stalled)
+        assert feedback.extra_at_release > 0.0
+        assert min(extras) <= feedback.extra_at_release - QUICK_BACK + 1e-9
+        assert int(np.argmin(extras)) <= quick
+        assert extras[-1] == 0.0 and np.all(np.diff(extras[int(np.argmin(extras)):]) >= 0.0)
+        # gone before the taught movement ends: the next step starts from its orientation
+        t_back = full_tilt_time(demo.t, demo.orientation)
+        assert len(extras) * world.dt < demo.t[-1] - t_back
+
+
+@pytest.mark.sim
+def test_the_hand_is_turned_so_that_the_pourer_tilts_as_taught(pour):
+    demo, dmp = pour
+    specs = [ObjectSpec("bottle", "bottle", (0.55, -0.30), particles=0),
+             ObjectSpec("cup", "cup", (0.50, 0.0))]
+    with World(specs) as world:
+        world.settle(0.1)
+        feedback = PourFeedback(world, "bottle", "cup", demo, dmp.linear.alpha_x, 0.2)
+        # the bottle's axis in the hand frame now, against the taught one (upright at
+        # the demonstration's start)
+        _, bottle = pybullet.getBasePositionAndOrientation(world.bodies["bottle"].id,
+                                                           physicsClientId=world.client)
+        held = to_matrix(world.arm.tcp_pose()[1]).T @ to_matrix(from_pybullet(bottle))[:, 2]
+        up = np.array([0.0, 0.0, 1.0])
+        taught = to_matrix(demo.orientation[0]).T @ up
+        assert np.degrees(np.arccos(held @ taught)) > 10.0      # far from the taught grasp
+        # upright, where every pour starts and ends: the movement's own orientation
+        np.testing.assert_allclose(feedback.command(demo.orientation[0]),
+                                   demo.orientation[0], atol=1e-12)
+        # past level: the held axis goes where the taught one would
+        k = int(np.searchsorted(demo.t, full_tilt_time(demo.t, demo.orientation)))
+        full = demo.orientation[k]
+        np.testing.assert_allclose(to_matrix(feedback.command(full)) @ held,
+                                   to_matrix(full) @ taught, atol=1e-9)
+        # and in between, continuously
+        turns = [np.degrees(np.arccos(np.clip(to_matrix(feedback.command(q)) @ held
+                                              @ (to_matrix(q) @ taught), -1.0, 1.0)))
+                 for q in demo.orientation[:k + 1]]
+        assert turns[0] == pytest.approx(np.degrees(np.arccos(held @ taught)))
+        assert turns[-1] == pytest.approx(0.0, abs=1e-6)
+        assert np.max(np.abs(np.diff(turns))) < 0.05 * turns[0]

@@ -2,16 +2,21 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from execution_tasks import ROOT, write_task
 from oacplan.execution import RunOptions, run_task
+from oacplan.execution.perturb import Fault
+from oacplan.world.teacher import POUR_TILT
+
+ONE_CUP = ("  bottle: {type: bottle, at: home, contains: water}\n"
+           "  cup1: {type: cup, at: spot_a}\n",
+           "  - (filled cup1)\n  - (at bottle home)\n  - hand_empty\n",
+           "simulation:\n  fill_share: 0.15\n")
 
 
 def test_one_cup_is_filled_and_the_bottle_is_back_home(tmp_path):
-    task = write_task(tmp_path, "serve_one",
-                      "  bottle: {type: bottle, at: home, contains: water}\n"
-                      "  cup1: {type: cup, at: spot_a}\n",
-                      "  - (filled cup1)\n  - (at bottle home)\n  - hand_empty\n",
-                      "simulation:\n  fill_share: 0.15\n")
+    task = write_task(tmp_path, "serve_one", *ONE_CUP)
     result = run_task(task, RunOptions(seed=0, max_replans=0))
     assert result.success, result.reason
     plan = next(r for r in result.records if r["record"] == "plan")
@@ -25,6 +30,22 @@ def test_one_cup_is_filled_and_the_bottle_is_back_home(tmp_path):
                            "(hand_empty)": True}
     assert result.replans == 0
 
+
+def test_a_bottle_turned_in_the_hand_is_poured_at_the_taught_tilt(tmp_path):
+    """Moved 6 cm while the hand comes in, the bottle is grasped turned in the hand; the
+    pour turns the hand by as much (oacplan.execution.pouring), so the bottle -- not
+    the hand -- tilts as taught, and the water does not gush."""
+    task = write_task(tmp_path, "serve_one", *ONE_CUP)
+    fault = Fault("move", step=0, at=0.9, target="bottle", offset=(-0.056, -0.022))
+    result = run_task(task, RunOptions(seed=0, max_replans=0, faults=[fault]))
+    assert result.success, result.reason
+    pour = next(r["pour"] for r in result.records
+                if r["record"] == "step_end" and r["action"] == "pour")
+    assert pour["turned_in_hand"] > 3.0           # what the grasp left: this test's case
+    # the bottle's own tilt when the stream had given the target: at the taught full
+    # tilt, less the bottle's sag in the fingers (uncorrected: 95.6-97.6 degrees)
+    assert np.degrees(POUR_TILT) - 3.0 < pour["tilt_at_release"] < np.degrees(POUR_TILT)
+    assert pour["poured"] <= 2 * pour["target"]
 
 
 def test_the_shipped_water_serving_fills_all_three_cups_from_one_bottle():
