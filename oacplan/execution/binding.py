@@ -23,8 +23,9 @@ to the objects.  Binding turns that into a DMP instance:
   (Pastor section IV-B); ``demo`` the demonstrated final one, ``start`` the current one;
 - **gripper**: ``width(?obj)`` closes on the object (to the opening the fingers
   measured on it when taught); ``open``, ``closed``, ``start``;
-- **tau**: the movement's ``duration`` (a pour waits at full tilt for its water as it
-  runs: :mod:`oacplan.execution.pouring`).
+- **tau**: the movement's ``duration``, or longer where that would ask the hand to move
+  faster than the arm can follow (:func:`shortest_tau`; a pour also waits at full tilt
+  for its water as it runs: :mod:`oacplan.execution.pouring`).
 
 Movements are learned once per process (:class:`oacplan.oac.learned.LearnedMovement`,
 the library's one way to turn a movement section into a DMP): a plan that pours three
@@ -54,6 +55,30 @@ from oacplan.world.trials import reach_end
 # along the pouring direction, POUR_HEIGHT above the table) is the geometry of the
 # teacher's pour (oacplan.world.teacher, oacplan.world.scripted.pour_waypoints).
 PLACE_GAP = 0.003       # m above the surface a carried object is set down (as taught)
+# The fastest a movement may ask the hand to turn and move.  Measured at the start
+# posture (oacplan.world.control): the joint speeds saturate at about 3.2 rad/s of hand
+# rotation; 15 % is left to the feedback.  Translation: Franka's documented Cartesian
+# limit, 1.7 m/s, likewise.  The cup grasp taught in 5.5 s and run in its 2.0 s turned
+# the hand at 4.8 rad/s: the arm lagged the movement by 14 cm and 45 degrees.
+MAX_TURN_RATE = 2.7     # rad/s
+MAX_SPEED = 1.5         # m/s
+
+
+def shortest_tau(demo: Demonstration) -> float:
+    """The shortest duration (s) at which the demonstration's peak speed and turn rate
+    stay within :data:`MAX_SPEED` and :data:`MAX_TURN_RATE` (a DMP run at ``tau``
+    scales the taught velocities by ``T / tau``)."""
+    dt = np.diff(demo.t)
+    speed = np.linalg.norm(np.diff(demo.position, axis=0), axis=1) / dt
+    # the angle between samples, 2 asin |vector part of q_{k+1} q_k*|: well conditioned
+    # when small (2 acos |q_{k+1} . q_k| is not: the demonstrations' 6 decimals alone
+    # read as 0.7 rad/s)
+    w, v = demo.orientation[:, :1], demo.orientation[:, 1:]
+    relative = w[:-1] * v[1:] - w[1:] * v[:-1] - np.cross(v[1:], v[:-1])
+    turn_rate = 2.0 * np.arcsin(np.minimum(1.0, np.linalg.norm(relative, axis=1))) / dt
+    duration = float(demo.t[-1] - demo.t[0])
+    return duration * max(float(speed.max()) / MAX_SPEED,
+                          float(turn_rate.max()) / MAX_TURN_RATE)
 
 
 @dataclass(frozen=True)
@@ -250,7 +275,7 @@ class Binder:
         # The pour point depends on the orientation; the approach on the position: bind
         # the orientation first unless it is the approach.
         quaternion = self._orientation(orientation_binding, values, start, dmp)
-        tau = float(movement.duration)
+        tau = max(float(movement.duration), shortest_tau(demo))
         position = self.point(movement.goal["position"], values,
                               quaternion if quaternion is not None else start.quaternion,
                               carried, start, demo) + offset

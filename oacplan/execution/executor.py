@@ -237,9 +237,10 @@ class Executor:
                 if k + 1 < len(steps) and keeps_orientation(steps[k + 1]):
                     # "start": the successor keeps the hand's orientation when it starts
                     sequencer.set_goal(k + 1, goal_quaternion=cs.quaternion)
+                # where the movement has the hand: less the pour's shift for its pourer
+                actual = measured.position - (pour.shift if pour is not None else 0.0)
                 state = sequencer.step(state, dt, goal_position=goal,
-                                       coupling=terms or None,
-                                       actual_position=measured.position,
+                                       coupling=terms or None, actual_position=actual,
                                        phase_stop_gain=phase_stop_gain(bound, cs, measured))
             if state.index != k:              # switch: step k is done, k + 1 starts
                 record.end_time = world.time
@@ -259,8 +260,9 @@ class Executor:
             # held: the phase waits, the hand stays where the movement is (at rest there)
             velocity = (np.zeros(3), np.zeros(3)) if held else (cs.velocity,
                                                                 cs.angular_velocity)
-            quaternion = pour.command(cs.quaternion) if pour is not None else cs.quaternion
-            world.controller.tick(cs.position, quaternion, finger_command(bound, cs),
+            position, quaternion = (pour.command(cs.position, cs.quaternion)
+                                    if pour is not None else (cs.position, cs.quaternion))
+            world.controller.tick(position, quaternion, finger_command(bound, cs),
                                   *velocity, state=measured)
             world.step()
             self.ticks += 1
@@ -270,7 +272,7 @@ class Executor:
             if self.recorder is not None:
                 self.recorder.tick()
             tcp = world.arm.tcp_pose()[0]
-            record.errors.append(float(np.linalg.norm(cs.position - tcp)))
+            record.errors.append(float(np.linalg.norm(position - tcp)))
             clearances = self._clearances(bound)
             nearest = min(clearances, key=lambda c: c.distance, default=None)
             if nearest is not None and nearest.distance < record.min_clearance:

@@ -16,7 +16,8 @@ number rather than in the middle of a run.  Format::
         position: pose(?obj).grasp_point   # pose(?x).ATTR | relative | [x, y, z]
         orientation: approach              # approach | demo | start | pose(?x).orientation | [w, x, y, z]
         gripper: width(?obj)               # width(?x) | open | closed | start | number (m)
-      duration: 2.0                  # tau (s)
+      duration: 2.0                  # tau (s); binding runs it slower where the arm
+                                     # could not follow (execution.binding.shortest_tau)
 
 ``dmp`` may go with ``demo``: then the DMP is the one learned from that demonstration
 (``oacplan learn`` writes both), the demonstration stays for its provenance and for what

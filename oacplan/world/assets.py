@@ -52,12 +52,13 @@ class Body:
         return self.size[0] / 2.0 if self.shape != "box" else max(self.size[:2]) / 2.0
 
 
-def _container_pieces(diameter: float, height: float, wall: float, segments: int):
+def _container_pieces(diameter: float, height: float, wall: float, bottom: float,
+                      segments: int):
     """(shape kwargs, position, orientation xyzw) for the bottom and each wall segment."""
     radius = diameter / 2.0
     width = 2.0 * radius * math.tan(math.pi / segments)
-    pieces = [(dict(shapeType=pybullet.GEOM_CYLINDER, radius=radius, length=wall),
-               [0.0, 0.0, wall / 2.0], [0, 0, 0, 1])]
+    pieces = [(dict(shapeType=pybullet.GEOM_CYLINDER, radius=radius, length=bottom),
+               [0.0, 0.0, bottom / 2.0], [0, 0, 0, 1])]
     # The walls end LIFT above the bottom face: standing flat, only the disc touches the
     # table (half the contacts, half the physics' cost); tilted by more than a degree the
     # walls' edges touch too and keep a cylinder-on-cylinder contact from rocking over.
@@ -78,7 +79,7 @@ def build_body(client: int, name: str, kind: Kind, size, colour, mass: float,
     if shape == "container":
         diameter, height = size
         com = 0.35 * height          # low centre of mass: a cup stands stably
-        pieces = _container_pieces(diameter, height, kind.wall, kind.segments)
+        pieces = _container_pieces(diameter, height, kind.wall, kind.bottom, kind.segments)
         shifted = [[p[0], p[1], p[2] - com] for _, p, _ in pieces]
         orientations = [o for _, _, o in pieces]
         shapes = dict(shapeTypes=[a["shapeType"] for a, _, _ in pieces],

@@ -70,6 +70,7 @@ class Kind:
     friction: float
     colour: tuple[float, float, float, float]
     wall: float = 0.004
+    bottom: float = 0.004
     segments: int = 12
     particles: int = 0
     graspable: bool = False
@@ -97,6 +98,8 @@ def load_kind(kind: str, directory: Path = OBJECTS_DIR) -> Kind:
                   colour=_numbers(data.get("colour", [0.7, 0.7, 0.7, 1.0]), 4, path, "colour"))
     if shape == "container":
         fields["wall"] = _number(data.get("wall", 0.004), path, "wall", minimum=1e-4)
+        fields["bottom"] = _number(data.get("bottom", fields["wall"]), path, "bottom",
+                                   minimum=1e-4)
         fields["segments"] = int(_number(data.get("segments", 12), path, "segments", minimum=3))
         if fields["segments"] > 15:
             raise InputError("at most 15 wall segments (PyBullet crashes on more than 16 "

@@ -17,8 +17,8 @@ from oacplan.world.assets import Body
 from oacplan.world.frames import from_pybullet, to_matrix
 
 
-def fill_positions(name: str, size, wall: float, count: int, diameter: float, xy,
-                   yaw: float) -> np.ndarray:
+def fill_positions(name: str, size, wall: float, bottom: float, count: int, diameter: float,
+                   xy, yaw: float) -> np.ndarray:
     """World positions (count, 3) of ``count`` spheres stacked in a container.
 
     Parameters
@@ -26,7 +26,7 @@ def fill_positions(name: str, size, wall: float, count: int, diameter: float, xy
     name : str
         The container's name (for the error message).
     size : (outer diameter, height)
-    wall : float
+    wall, bottom : float
         Wall and bottom thickness.
 
     Raises
@@ -43,17 +43,17 @@ def fill_positions(name: str, size, wall: float, count: int, diameter: float, xy
     grid = [(i * pitch, j * pitch) for i in range(-n, n + 1) for j in range(-n, n + 1)
             if np.hypot(i * pitch, j * pitch) <= reach]
     layers = int(np.ceil(count / len(grid)))
-    top = wall + diameter / 2.0 + (layers - 1) * pitch
+    top = bottom + diameter / 2.0 + (layers - 1) * pitch
     if not grid or top + diameter / 2.0 > size[1]:
         raise InputError(f"{count} particles of {diameter} m do not fit in {name!r} "
                          f"({len(grid)} per layer, room for "
-                         f"{len(grid) * int((size[1] - wall) // pitch)})",
+                         f"{len(grid) * int((size[1] - bottom) // pitch)})",
                          field=f"objects.{name}.particles")
     c, s = np.cos(yaw), np.sin(yaw)
     points = []
     for k in range(count):
         gx, gy = grid[k % len(grid)]
-        z = wall + diameter / 2.0 + 0.002 + (k // len(grid)) * pitch
+        z = bottom + diameter / 2.0 + 0.002 + (k // len(grid)) * pitch
         points.append([xy[0] + c * gx - s * gy, xy[1] + s * gx + c * gy, z])
     return np.array(points)
 

@@ -182,7 +182,8 @@ def place(spec: ObjectSpec, layout: Layout, objects_dir: Path | None = None,
                          f"(at most {MAX_OPENING - GRIP_CLEARANCE:.3f} m)", field=f"{field}.size")
     if particles:
         water = load_kind("water", objects_dir)
-        fill_positions(spec.name, size, kind.wall, particles, water.size[0], xy, 0.0)
+        fill_positions(spec.name, size, kind.wall, kind.bottom, particles, water.size[0], xy,
+                       0.0)
     return Placed(spec, kind, xy, z, tuple(size), colour, mass, particles)
 
 
@@ -244,8 +245,9 @@ class World:
                               float(p.spec.yaw), p.z)
             self.bodies[p.spec.name] = body
             if p.particles:
-                points = fill_positions(p.spec.name, p.size, p.kind.wall, p.particles,
-                                        water.size[0], p.xy, float(p.spec.yaw)) + [0, 0, p.z]
+                points = fill_positions(p.spec.name, p.size, p.kind.wall, p.kind.bottom,
+                                        p.particles, water.size[0], p.xy,
+                                        float(p.spec.yaw)) + [0, 0, p.z]
                 self.water[p.spec.name] = build_particles(self.client, water, points)
         self.settle()
 

@@ -18,6 +18,10 @@ def test_cup_on_the_moving_coaster_without_touching_the_ball():
     assert not [r for r in result.records if r["record"] == "collision"]
     ends = [r for r in result.records if r["record"] == "step_end"]
     assert [r["primitive"] for r in ends] == ["grasp", "place", "release"]
+    # the arm follows each movement: the grasp runs no faster than the arm turns the
+    # hand (oacplan.execution.binding.shortest_tau; at its 2 s it lagged 14 cm behind)
+    assert ends[0]["tau"] > 2.0
+    assert all(r["tracking_error"]["max"] < 0.01 for r in ends)
     # FCL clearance between the arm (and the carried cup) and the ball, every sample
     for r in ends:
         assert r["min_clearance"] > 0.0

@@ -1,7 +1,10 @@
 """The closed-loop pour: where it holds, the goal that puts the hand over the cup at the
-tilt, and the hold itself on a real bottle of particles."""
+tilt, the hold itself on a real bottle of particles, the quick tilt back and the hand
+moved by the pourer's pose in it."""
 
 from __future__ import annotations
+
+from contextlib import contextmanager
 
 import numpy as np
 import pybullet
@@ -65,14 +68,21 @@ def test_the_corrected_goal_puts_the_hand_at_the_taught_hold_pose(pour, start_sh
     np.testing.assert_allclose(same, 0.0, atol=1e-9)
 
 
+@contextmanager
+def _standing_bottle(demo, dmp, particles: int, settle: float):
+    """A world with a bottle of ``particles`` standing at home and a cup at spot_a, and
+    the pour's feedback on them (share 0.2)."""
+    specs = [ObjectSpec("bottle", "bottle", (0.55, -0.30), particles=particles),
+             ObjectSpec("cup", "cup", (0.50, 0.0))]
+    with World(specs) as world:
+        world.settle(settle)
+        yield world, PourFeedback(world, "bottle", "cup", demo, dmp.linear.alpha_x, 0.2)
+
+
 @pytest.mark.sim
 def test_a_hold_waits_for_the_water_and_gives_up_when_none_comes(pour):
     demo, dmp = pour
-    specs = [ObjectSpec("bottle", "bottle", (0.55, -0.30), particles=30),
-             ObjectSpec("cup", "cup", (0.50, 0.0))]
-    with World(specs) as world:
-        world.settle(0.3)
-        feedback = PourFeedback(world, "bottle", "cup", demo, dmp.linear.alpha_x, 0.2)
+    with _standing_bottle(demo, dmp, particles=30, settle=0.3) as (world, feedback):
         assert feedback.before == 30 and feedback.target == 6 + MARGIN
         assert not feedback.holds(feedback.hold_phase * 1.01, world.dt)   # not there yet
         # the bottle stands upright: nothing leaves it, so the phase is held ...
@@ -103,31 +113,37 @@ def test_a_hold_waits_for_the_water_and_gives_up_when_none_comes(pour):
 
 
 @pytest.mark.sim
-def test_the_hand_is_turned_so_that_the_pourer_tilts_as_taught(pour):
+def test_the_hand_is_moved_so_that_the_pourer_pours_as_taught(pour):
     demo, dmp = pour
-    specs = [ObjectSpec("bottle", "bottle", (0.55, -0.30), particles=0),
-             ObjectSpec("cup", "cup", (0.50, 0.0))]
-    with World(specs) as world:
-        world.settle(0.1)
-        feedback = PourFeedback(world, "bottle", "cup", demo, dmp.linear.alpha_x, 0.2)
-        # the bottle's axis in the hand frame now, against the taught one (upright at
-        # the demonstration's start)
-        _, bottle = pybullet.getBasePositionAndOrientation(world.bodies["bottle"].id,
-                                                           physicsClientId=world.client)
-        held = to_matrix(world.arm.tcp_pose()[1]).T @ to_matrix(from_pybullet(bottle))[:, 2]
-        up = np.array([0.0, 0.0, 1.0])
-        taught = to_matrix(demo.orientation[0]).T @ up
-        assert np.degrees(np.arccos(held @ taught)) > 10.0      # far from the taught grasp
-        # upright, where every pour starts and ends: the movement's own orientation
-        np.testing.assert_allclose(feedback.command(demo.orientation[0]),
-                                   demo.orientation[0], atol=1e-12)
-        # past level: the held axis goes where the taught one would
+    with _standing_bottle(demo, dmp, particles=0, settle=0.1) as (world, feedback):
+        # the bottle's axis and bottom centre in the hand frame now, against the taught
+        # ones (upright at the demonstration's start, held at the grasp point: half its
+        # height up the axis); here the hand is nowhere near the bottle
+        body = world.bodies["bottle"]
+        position, bottle = pybullet.getBasePositionAndOrientation(body.id,
+                                                                  physicsClientId=world.client)
+        axis = to_matrix(from_pybullet(bottle))[:, 2]
+        tcp, hand = world.arm.tcp_pose()
+        held = to_matrix(hand).T @ axis
+        bottom = to_matrix(hand).T @ (np.asarray(position) - body.com_height * axis - tcp)
+        taught = to_matrix(demo.orientation[0]).T @ np.array([0.0, 0.0, 1.0])
+        taught_bottom = -0.5 * body.height * taught
+        assert np.degrees(np.arccos(held @ taught)) > 10.0
+        p = np.array([0.4, -0.1, 0.2])
+        # upright, where every pour starts and ends: the movement's own pose
+        p0, q0 = feedback.command(p, demo.orientation[0])
+        np.testing.assert_allclose(q0, demo.orientation[0], atol=1e-12)
+        np.testing.assert_allclose(p0, p, atol=1e-12)
+        # past level: the held bottle's axis and bottom go where the taught ones would
         k = int(np.searchsorted(demo.t, full_tilt_time(demo.t, demo.orientation)))
         full = demo.orientation[k]
-        np.testing.assert_allclose(to_matrix(feedback.command(full)) @ held,
-                                   to_matrix(full) @ taught, atol=1e-9)
+        pk, qk = feedback.command(p, full)
+        np.testing.assert_allclose(to_matrix(qk) @ held, to_matrix(full) @ taught, atol=1e-9)
+        np.testing.assert_allclose(pk + to_matrix(qk) @ bottom,
+                                   p + to_matrix(full) @ taught_bottom, atol=1e-9)
+        np.testing.assert_allclose(feedback.shift, pk - p, atol=1e-12)
         # and in between, continuously
-        turns = [np.degrees(np.arccos(np.clip(to_matrix(feedback.command(q)) @ held
+        turns = [np.degrees(np.arccos(np.clip(to_matrix(feedback.command(p, q)[1]) @ held
                                               @ (to_matrix(q) @ taught), -1.0, 1.0)))
                  for q in demo.orientation[:k + 1]]
         assert turns[0] == pytest.approx(np.degrees(np.arccos(held @ taught)))
