@@ -34,11 +34,12 @@ times learns the pouring movement once.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from oacplan.dmp import CartesianDMP
+from oacplan.execution.held import HeldPose
 from oacplan.execution.pouring import full_tilt_time, is_pour, pour_goal_offset
 from oacplan.oac.demonstration import Demonstration
 from oacplan.oac.learned import LearnedMovement
@@ -140,6 +141,23 @@ class BoundStep:
         return "(" + " ".join((self.action, *self.args)) + ")"
 
 
+def sets_down(bound: BoundStep) -> bool:
+    """Whether the step sets its carried object down (its goal is a ``top``)."""
+    return bound.carried is not None and bound.movement.goal["position"].attribute == "top"
+
+
+def set_down_upright(world, bound: BoundStep) -> None:
+    """Move a place's goal so that the carried object, as it sits in the hand now, ends
+    upright where the taught place sets it (:class:`~oacplan.execution.held.HeldPose`,
+    at full weight: the goal moves before the movement does).  Measured at
+    swap_coasters with a cup moved 6 cm: grasped 14 degrees over, set down as taught it
+    landed on its edge and fell."""
+    position, quaternion = HeldPose(world, bound.carried, bound.demo.orientation[-1]).hand(
+        bound.goal.position, bound.goal.quaternion)
+    bound.offset = bound.offset + (position - bound.goal.position)
+    bound.goal = replace(bound.goal, position=position, quaternion=quaternion)
+
+
 class Binder:
     """Binds plan steps of a task to DMP instances in a world.
 
@@ -238,13 +256,17 @@ class Binder:
 
     def restart(self, bound: BoundStep, start: Goal) -> None:
         """The step starts from ``start`` (the hand-over state, not the predicted one):
-        a pour's goal correction (:func:`.pouring.pour_goal_offset`) follows it."""
+        a pour's goal correction (:func:`.pouring.pour_goal_offset`) follows it, and a
+        place's goal is moved by the carried object's pose in the hand now
+        (:func:`set_down_upright`)."""
         if is_pour(bound.movement):
             # a pour does not close the hand: its offset is the correction alone
             point = self.goal_position(bound) - bound.offset
             hold = full_tilt_time(bound.demo.t, bound.demo.orientation)
             bound.offset = pour_goal_offset(bound.dmp, hold, start.position, point)
         bound.start = start
+        if sets_down(bound):
+            set_down_upright(self.world, bound)
 
     def goal_position(self, bound: BoundStep) -> np.ndarray:
         """The step's goal position from the perceived world now (moving goals)."""

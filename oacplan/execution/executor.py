@@ -29,7 +29,7 @@ import numpy as np
 from oacplan.dmp import Sequencer
 from oacplan.dmp._dmp import DEFAULT_PHASE_STOP_GAIN
 from oacplan.execution.avoidance import GRASP_INFLUENCE, INFLUENCE, coupling_terms
-from oacplan.execution.binding import BoundStep
+from oacplan.execution.binding import BoundStep, set_down_upright, sets_down
 from oacplan.execution.pouring import PourFeedback, is_pour
 from oacplan.world.arm import MAX_OPENING
 from oacplan.world.scripted import Script, Waypoint
@@ -196,6 +196,8 @@ class Executor:
         """Run ``steps`` (bound, in order) as one movement; ``plan_steps`` are the
         planner's steps (their effects are checked)."""
         world, dt = self.world, self.world.dt
+        if sets_down(steps[0]):         # it holds the object now: see how
+            set_down_upright(world, steps[0])
         sequencer = Sequencer()
         for k, bound in enumerate(steps):
             # a pour comes to rest upright: its water settles, the next tilt starts level
@@ -239,7 +241,10 @@ class Executor:
                     sequencer.set_goal(k + 1, goal_quaternion=cs.quaternion)
                 # where the movement has the hand: less the pour's shift for its pourer
                 actual = measured.position - (pour.shift if pour is not None else 0.0)
+                # a place's orientation goal moved at its switch (binding.set_down_upright)
                 state = sequencer.step(state, dt, goal_position=goal,
+                                       goal_quaternion=bound.goal.quaternion
+                                       if sets_down(bound) else None,
                                        coupling=terms or None, actual_position=actual,
                                        phase_stop_gain=phase_stop_gain(bound, cs, measured))
             if state.index != k:              # switch: step k is done, k + 1 starts

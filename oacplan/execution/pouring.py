@@ -26,8 +26,8 @@ turned in the hand (a grasp turned by the obstacle coupling, or closed on a bott
 was moved while the hand came in: 3-9 degrees, measured) pours that much earlier or
 later, and the pour gushes or stalls; one that sits shifted in the hand (1 cm, measured)
 pours beside the cup.  So the hand's command is turned and shifted by the pourer's
-measured pose in the hand (:meth:`PourFeedback.command`): the pourer, not the hand,
-follows the taught pour.
+measured pose in the hand (:mod:`oacplan.execution.held`, :meth:`PourFeedback.command`):
+the pourer, not the hand, follows the taught pour.
 """
 
 from __future__ import annotations
@@ -39,7 +39,7 @@ import pybullet
 
 from oacplan.world.frames import (error_vector, from_axis_angle, from_pybullet, multiply,
                                   to_matrix)
-from oacplan.world.grasp import grasp_point
+from oacplan.execution.held import HeldPose
 from oacplan.world.particles import count_inside, inside, positions
 
 MAX_HOLD = 4.0          # s at full tilt without reaching the target: give up
@@ -148,23 +148,7 @@ class PourFeedback:
     def __init__(self, world, pourer: str, receptacle: str, demo, alpha_x: float,
                  share: float):
         self.world, self.pourer, self.receptacle = world, pourer, receptacle
-        # the pourer's axis and bottom centre in the hand frame: as taught (upright at
-        # the demonstration's start, held at its grasp point) and as held now
-        body = world.bodies[pourer]
-        taught = to_matrix(demo.orientation[0]).T @ np.array([0.0, 0.0, 1.0])
-        tcp, hand = world.arm.tcp_pose()
-        position, orientation = pybullet.getBasePositionAndOrientation(
-            body.id, physicsClientId=world.client)
-        rotation = to_matrix(from_pybullet(orientation))
-        held = to_matrix(hand).T @ rotation[:, 2]
-        self.held_bottom = to_matrix(hand).T @ (np.asarray(position) - body.com_height
-                                                * rotation[:, 2] - tcp)
-        self.taught_bottom = -grasp_point(body, np.zeros(3))[2] * taught
-        normal = np.cross(held, taught)
-        size = float(np.linalg.norm(normal))
-        self.taught_axis = taught
-        self.turn_axis = normal / size if size > 1e-9 else np.array([1.0, 0.0, 0.0])
-        self.turn = math.atan2(size, float(held @ taught))     # rad, from held to taught
+        self.in_hand = HeldPose(world, pourer, demo.orientation[0])
         self.shift = np.zeros(3)        # m the last command moved the hand
         t_back = full_tilt_time(demo.t, demo.orientation)
         self.hold_phase = math.exp(-alpha_x * t_back / float(demo.t[-1]))
@@ -241,36 +225,30 @@ class PourFeedback:
         return True
 
     def command(self, position, quaternion) -> tuple[np.ndarray, np.ndarray]:
-        r"""The hand's commanded pose: the movement's ``(p, R)`` moved so that the pourer
-        as held goes where the pourer held as taught would, then tilted by the extra
-        tilt about the hand's z axis.
+        """The hand's commanded pose: the movement's, moved so that the pourer as held
+        follows the taught pour (:class:`~oacplan.execution.held.HeldPose`), then tilted
+        by the extra tilt about the hand's z axis.
 
-        With the pourer's axis ``a`` and bottom ``b`` in the hand frame as held and
-        ``a₀``, ``b₀`` as taught, ``R`` is turned by ``w θ`` about the world axis
-        ``R (a × a₀)/|a × a₀|`` (``θ`` the angle from ``a`` to ``a₀``) into ``R'``, and
-        ``p' = p + w (R b₀ - R' b)``; at ``w = 1``, ``R' a = R a₀`` and
-        ``p' + R' b = p + R b₀``: the pourer's pose is the taught one.  The weight is
-        ``w = sin² min(φ, π/2)`` for the taught pourer's tilt ``φ`` under ``R``: none
-        upright, where every pour starts and ends (so chained steps meet without a jump),
-        all of it from level on, where the water runs.  :attr:`shift` keeps ``p' - p``.
+        The weight of the move is ``w = sin² min(φ, π/2)`` for the taught pourer's tilt
+        ``φ`` under the movement's orientation: none upright, where every pour starts and
+        ends (so chained steps meet without a jump), all of it from level on, where the
+        water runs.  :attr:`shift` keeps how far the hand was moved.
         """
-        q = np.asarray(quaternion, dtype=float)
-        rotation = to_matrix(q)
-        tilt = math.acos(float(np.clip((rotation @ self.taught_axis)[2], -1.0, 1.0)))
-        weight = math.sin(min(tilt, math.pi / 2.0)) ** 2
-        q = multiply(from_axis_angle(rotation @ self.turn_axis, weight * self.turn), q)
-        self.shift = weight * (rotation @ self.taught_bottom - to_matrix(q) @ self.held_bottom)
-        position = np.asarray(position, dtype=float) + self.shift
+        in_hand = self.in_hand
+        rotation = to_matrix(quaternion)
+        tilt = math.acos(float(np.clip((rotation @ in_hand.taught_axis)[2], -1.0, 1.0)))
+        moved, q = in_hand.hand(position, quaternion, math.sin(min(tilt, math.pi / 2.0)) ** 2)
+        self.shift = moved - np.asarray(position, dtype=float)
         if self.extra == 0.0:
-            return position, q
+            return moved, q
         axis = to_matrix(q)[:, 2] * self.sense
-        return position, multiply(from_axis_angle(axis, self.extra), q)
+        return moved, multiply(from_axis_angle(axis, self.extra), q)
 
     def summary(self) -> dict:
         """What the pour did, for the run log."""
         return {"pourer": self.pourer, "receptacle": self.receptacle,
                 "in_pourer": self.before, "target": self.target,
-                "turned_in_hand": round(float(np.degrees(self.turn)), 2),
+                "turned_in_hand": round(float(np.degrees(self.in_hand.turn)), 2),
                 "delivered_at_release": self.poured_at_release, "poured": self.poured(),
                 "in_receptacle": self._inside(self.receptacle), "held": round(self.held, 4),
                 "tilt_at_release": None if self.tilt_at_release is None
