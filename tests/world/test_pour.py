@@ -1,6 +1,7 @@
 """Pouring, physically: grasp the bottle, carry it beside the cup, tilt, count the water."""
 
 import numpy as np
+import pybullet
 import pytest
 
 from oacplan.world import ObjectSpec, World
@@ -40,3 +41,21 @@ def test_filled_share_must_be_a_fraction():
         with pytest.raises(ValueError, match="share"):
             filled(world, "cup", 0.0)
         assert not filled(world, "cup", 0.5)          # no water anywhere
+
+
+def test_water_dropped_into_a_cup_stays_in_it():
+    # 40 particles falling 0.2 m (a pour's height) into a cup: none may tunnel through
+    # its bottom (sim/objects/cup.yaml: 12 mm; with 4 mm, 26 of 40 stayed in it)
+    specs = [ObjectSpec("cup", "cup", (0.5, 0.0)),
+             ObjectSpec("bottle", "bottle", (0.3, 0.3), particles=40)]
+    with World(specs) as world:
+        rng = np.random.default_rng(0)
+        for k, particle in enumerate(world.particles):
+            xy = [0.5 + rng.uniform(-0.012, 0.012), rng.uniform(-0.012, 0.012)]
+            pybullet.resetBasePositionAndOrientation(particle, [*xy, 0.2 + 0.012 * k],
+                                                     [0, 0, 0, 1],
+                                                     physicsClientId=world.client)
+        world.step(int(2.0 / world.dt))
+        assert count_inside(world.client, world.bodies["cup"], world.particles, None) >= 38
+        # and the cup still stands on the table, not on particles under it
+        assert abs(Perception(world).true_pose("cup").position[2]) < 1e-3
