@@ -20,10 +20,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pybullet
 
-from oacplan.world.frames import from_axis_angle, from_pybullet, multiply, to_matrix
+from oacplan.world.frames import from_axis_angle, multiply, to_matrix
 from oacplan.world.grasp import grasp_point
+from oacplan.world.perception import Perception
 
 
 class HeldPose:
@@ -40,16 +40,14 @@ class HeldPose:
     """
 
     def __init__(self, world, name: str, upright):
-        body = world.bodies[name]
         tcp, hand = world.arm.tcp_pose()
         to_hand = to_matrix(hand).T
-        position, orientation = pybullet.getBasePositionAndOrientation(
-            body.id, physicsClientId=world.client)
-        axis = to_matrix(from_pybullet(orientation))[:, 2]
+        pose = Perception(world).true_pose(name)        # the bottom centre, as felt
         self.taught_axis = to_matrix(upright).T @ np.array([0.0, 0.0, 1.0])
-        self.taught_bottom = -grasp_point(body, np.zeros(3))[2] * self.taught_axis
-        held = to_hand @ axis
-        self.held_bottom = to_hand @ (np.asarray(position) - body.com_height * axis - tcp)
+        self.taught_bottom = -grasp_point(world.bodies[name], np.zeros(3))[2] \
+            * self.taught_axis
+        held = to_hand @ to_matrix(pose.orientation)[:, 2]
+        self.held_bottom = to_hand @ (pose.position - tcp)
         normal = np.cross(held, self.taught_axis)
         size = float(np.linalg.norm(normal))
         self.turn_axis = normal / size if size > 1e-9 else np.array([1.0, 0.0, 0.0])

@@ -172,15 +172,12 @@ class PourFeedback:
         return count_inside(self.world.client, self.world.bodies[name],
                             self.world.particles, max_speed=None)
 
-    def _axis(self) -> np.ndarray:
-        """The pourer's axis (its z) in the world frame."""
-        _, orientation = pybullet.getBasePositionAndOrientation(
-            self.world.bodies[self.pourer].id, physicsClientId=self.world.client)
-        return to_matrix(from_pybullet(orientation))[:, 2]
-
     def _tilt(self) -> float:
         """Degrees between the pourer's axis and the vertical."""
-        return float(np.degrees(np.arccos(np.clip(self._axis()[2], -1.0, 1.0))))
+        _, orientation = pybullet.getBasePositionAndOrientation(
+            self.world.bodies[self.pourer].id, physicsClientId=self.world.client)
+        axis = to_matrix(from_pybullet(orientation))[:, 2]
+        return float(np.degrees(np.arccos(np.clip(axis[2], -1.0, 1.0))))
 
     def poured(self) -> int:
         """Particles that have left the pourer since the pour started."""
