@@ -2,8 +2,8 @@
 
 Tasks: the generated water-serving domain (``benchmarks/water_serving.py``: 4N+3-step
 optimal plans, about 4N^2 ground operators; its plain STRIPS form, which pyperplan
-reads) with N = 2, 4, 8, 16, 32 cups, free and with occupied serving spots; the IPC gripper and blocks tasks of
-``../shared/benchmarks/ipc``; and the shipped OAC water-serving task scaled to N cups
+reads) with N = 2, 4, 8, 16, 32 cups, free and with occupied serving spots; the IPC gripper and blocks tasks
+shipped in ``tests/data/ipc``; and the shipped OAC water-serving task scaled to N cups
 (``benchmarks/shipped_water_serving.py``, through ``oacplan.oac``).
 
 Every run is a separate process with a time limit (best of three for runs under a
@@ -34,7 +34,7 @@ sys.path.insert(0, str(ROOT))
 
 from benchmarks import planning_peers, shipped_water_serving, water_serving  # noqa: E402
 
-IPC = ROOT.parent / "shared" / "benchmarks" / "ipc"
+IPC = ROOT / "tests" / "data" / "ipc"
 IPC_TASKS = {"gripper": ["task01", "task03", "task05", "task10", "task20"],
              "blocks": ["task05", "task10", "task15", "task20", "task30"]}
 OURS = ["oacplan gbfs-ff", "oacplan astar-lmcut"]

@@ -13,12 +13,11 @@ import io
 from pathlib import Path
 
 from oacplan.errors import InputError
-from oacplan.reproduce.dmp_demo import showcase
 
 
-def register(subparsers) -> None:
+def register(subparsers, help: str) -> None:
     parser = subparsers.add_parser(
-        "demo", help="learn and generalize DMPs from analytic demos; write plots",
+        "demo", help=help,
         description="Learn joint and Cartesian DMPs from analytic demonstrations, "
                     "generalize them (goal, start, tau, goal change, obstacle), write PNG "
                     "plots to DIR and print the measured errors.")
@@ -35,6 +34,8 @@ def run(args) -> int:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+
+    from oacplan.reproduce.dmp_demo import showcase
 
     rows, figures = showcase(plt)
     blobs = {}

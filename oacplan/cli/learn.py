@@ -6,12 +6,13 @@ Prints one line per DMP written.  Exit 0; 2 on bad input (nothing written then).
 
 from __future__ import annotations
 
+from oacplan.cli import positive_int
 from oacplan.errors import InputError
 
 
-def register(subparsers) -> None:
+def register(subparsers, help: str) -> None:
     parser = subparsers.add_parser(
-        "learn", help="learn a primitive's movement (DMP) from a demonstration",
+        "learn", help=help,
         description="Fit a Cartesian DMP to a demonstration CSV (t,x,y,z,qw,qx,qy,qz,gripper),"
                     " save it in LIBRARY/dmps/ and point the primitive's movement at it "
                     "(demo: and dmp:), editing the primitive file in place.  --all refits "
@@ -21,7 +22,7 @@ def register(subparsers) -> None:
     parser.add_argument("--variant", help="the variant of a primitive with variants")
     parser.add_argument("--library", default="library", metavar="DIR",
                         help="the library folder (default: ./library)")
-    parser.add_argument("--n-basis", type=int, metavar="N",
+    parser.add_argument("--n-basis", type=positive_int, metavar="N",
                         help="basis functions (default 50; with --all, each DMP's current)")
     parser.add_argument("--all", action="store_true",
                         help="refit every movement of the library from its demonstration")
@@ -31,8 +32,6 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from oacplan.oac.learn import DEFAULT_N_BASIS, learn_library, learn_movement
 
-    if args.n_basis is not None and args.n_basis < 1:
-        raise InputError(f"expected a whole number >= 1, got {args.n_basis}", field="--n-basis")
     if args.all:
         if args.demo or args.name or args.variant:
             raise InputError("--all refits the whole library: give no DEMO.csv, --name or "

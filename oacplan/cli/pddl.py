@@ -13,9 +13,9 @@ from pathlib import Path
 from oacplan.errors import InputError
 
 
-def register(subparsers) -> None:
+def register(subparsers, help: str) -> None:
     parser = subparsers.add_parser(
-        "pddl", help="write a YAML task as PDDL (domain.pddl, problem.pddl)",
+        "pddl", help=help,
         description="Load a task file and its library and write them as PDDL (STRIPS with "
                     "typing, negative pre-conditions and equality).")
     parser.add_argument("task", help="task file (domains/*.yaml)")

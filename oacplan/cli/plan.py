@@ -9,14 +9,15 @@ from __future__ import annotations
 import json
 import sys
 
+from oacplan.cli import positive_float, positive_int
 from oacplan.errors import InputError
 
 
-def register(subparsers) -> None:
+def register(subparsers, help: str) -> None:
     from oacplan.planning.planner import DEFAULT_PLANNER, PLANNERS
 
     parser = subparsers.add_parser(
-        "plan", help="plan a task (YAML or PDDL) and print the plan",
+        "plan", help=help,
         description="Ground the task, search for a plan, validate it by simulating the "
                     "STRIPS semantics and print it.  Exit 0 with a plan, 1 without one "
                     "(unsolvable or limit hit, reason on stderr), 2 on bad input.")
@@ -26,9 +27,9 @@ def register(subparsers) -> None:
     parser.add_argument("--planner", choices=PLANNERS, default=DEFAULT_PLANNER,
                         help=f"search and heuristic (default {DEFAULT_PLANNER}; "
                              "astar-* give optimal plans)")
-    parser.add_argument("--max-expansions", type=int, metavar="N",
+    parser.add_argument("--max-expansions", type=positive_int, metavar="N",
                         help="give up after expanding N states")
-    parser.add_argument("--max-time", type=float, metavar="SECONDS",
+    parser.add_argument("--max-time", type=positive_float, metavar="SECONDS",
                         help="give up after SECONDS of planning")
     parser.add_argument("--no-symmetry", action="store_true",
                         help="A*: do not reduce over interchangeable objects")
@@ -71,10 +72,6 @@ def _table(plan) -> str:
 def run(args) -> int:
     from oacplan.planning.planner import NoPlan, plan
 
-    if args.max_expansions is not None and args.max_expansions < 1:
-        raise InputError("expected a positive number of states", field="--max-expansions")
-    if args.max_time is not None and not args.max_time > 0:
-        raise InputError("expected a positive number of seconds", field="--max-time")
     domain, problem = _load(args)
     try:
         result = plan(domain, problem, args.planner, args.max_expansions, args.max_time,

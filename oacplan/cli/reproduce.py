@@ -13,11 +13,11 @@ from pathlib import Path
 from oacplan.errors import InputError
 
 
-def register(subparsers) -> None:
+def register(subparsers, help: str) -> None:
     from oacplan.reproduce import EXPERIMENTS
 
     parser = subparsers.add_parser(
-        "reproduce", help="reproduce a table or figure of the papers",
+        "reproduce", help=help,
         description="Run one of the papers' experiments and print the paper's figures "
                     "beside the measured ones.")
     parser.add_argument("name", choices=sorted(EXPERIMENTS), metavar="NAME",

@@ -9,14 +9,15 @@ from __future__ import annotations
 import os
 import sys
 
+from oacplan.cli import non_negative_int
 from oacplan.errors import InputError
 
 
-def register(subparsers) -> None:
+def register(subparsers, help: str) -> None:
     from oacplan.planning.planner import DEFAULT_PLANNER, PLANNERS
 
     parser = subparsers.add_parser(
-        "run", help="plan a task and execute it in the simulator",
+        "run", help=help,
         description="Plan the task, bind each step to its learned movement and execute "
                     "the plan as one sequenced movement on the simulated Panda, with "
                     "obstacle avoidance, monitoring of each step's effects and "
@@ -25,7 +26,7 @@ def register(subparsers) -> None:
     parser.add_argument("task", help="task file (domains/*.yaml)")
     parser.add_argument("--gui", action="store_true", help="show PyBullet's window")
     parser.add_argument("--log", metavar="PATH", help="write the run log (JSON Lines)")
-    parser.add_argument("--seed", type=int, default=0,
+    parser.add_argument("--seed", type=non_negative_int, default=0,
                         help="seed of --randomize and --perturb (default 0)")
     parser.add_argument("--video", metavar="PATH", help="write a .gif (or .mp4) of the run")
     parser.add_argument("--planner", choices=PLANNERS, default=DEFAULT_PLANNER,
@@ -35,7 +36,7 @@ def register(subparsers) -> None:
                              "default), move or knock over an object the hand does not hold")
     parser.add_argument("--randomize", action="store_true",
                         help="jitter the objects' poses within their places (seeded)")
-    parser.add_argument("--max-replans", type=int, default=3, metavar="N",
+    parser.add_argument("--max-replans", type=non_negative_int, default=3, metavar="N",
                         help="give up after N replans (default 3)")
     parser.add_argument("--no-avoidance", action="store_true",
                         help="no obstacle coupling (collisions are still checked)")
@@ -50,8 +51,6 @@ def run(args) -> int:
     if args.perturb is not None and args.perturb not in KINDS:
         raise InputError(f"expected one of {', '.join(KINDS)}, got {args.perturb!r}",
                          field="--perturb")
-    if args.max_replans < 0:
-        raise InputError("expected a whole number >= 0", field="--max-replans")
     if args.log:
         # Checked without creating the file: bad input leaves nothing behind.
         folder = os.path.dirname(os.path.abspath(args.log))

@@ -9,9 +9,9 @@ from __future__ import annotations
 from oacplan.errors import InputError
 
 
-def register(subparsers) -> None:
+def register(subparsers, help: str) -> None:
     parser = subparsers.add_parser(
-        "show", help="print a run log as a table (and plot it)",
+        "show", help=help,
         description="Print the plan and each step's outcome of an `oacplan run` log.")
     parser.add_argument("log", help="run log (JSON Lines) written by oacplan run --log")
     parser.add_argument("--plot", metavar="DIR",

@@ -24,14 +24,38 @@ def snapshot(folder: Path) -> dict[str, bytes]:
             if p.is_file()}
 
 
+def assert_same_dmp_file(refitted: Path, shipped: Path) -> None:
+    """The same saved DMP up to the rounding of the machine that fitted it: a least-
+    squares fit's weights differ in the last bits between BLAS kernels (1e-12 relative
+    seen between two CPUs), so floats agree to 1e-9 of the array's scale; the rest exactly."""
+    with np.load(refitted) as a, np.load(shipped) as b:
+        assert sorted(a.files) == sorted(b.files), refitted.name
+        for key in a.files:
+            x, y = a[key], b[key]
+            assert x.dtype == y.dtype and x.shape == y.shape, f"{refitted.name}: {key}"
+            if x.dtype.kind == "f":
+                scale = max(1.0, float(np.abs(y).max(initial=0.0)))
+                np.testing.assert_allclose(x, y, rtol=0.0, atol=1e-9 * scale,
+                                           err_msg=f"{refitted.name}: {key}")
+            else:
+                np.testing.assert_array_equal(x, y, err_msg=f"{refitted.name}: {key}")
+
+
 def test_the_shipped_library_is_its_demonstrations_refitted(workspace):
-    # truth: the shipped files; a refit of a copy must give them back byte for byte, and
-    # a second refit must change nothing (fitting and saving are deterministic)
+    # truth: the shipped files; a refit of a copy must give them back (the DMPs to within
+    # the fit's rounding, every other file byte for byte), and a second refit must change
+    # nothing (fitting and saving are deterministic on one machine)
     library = workspace.root / "library"
     learned = learn_library(library)
     assert {item.dmp.name for item in learned} == \
         {p.name for p in (LIBRARY / "dmps").glob("*.npz")}
-    assert snapshot(library) == snapshot(LIBRARY)
+    refitted, shipped = snapshot(library), snapshot(LIBRARY)
+    assert refitted.keys() == shipped.keys()
+    for name in refitted:
+        if name.endswith(".npz"):
+            assert_same_dmp_file(library / name, LIBRARY / name)
+        else:
+            assert refitted[name] == shipped[name], name
     before = snapshot(library)
     learn_library(library)
     assert snapshot(library) == before

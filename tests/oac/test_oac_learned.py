@@ -57,7 +57,11 @@ def test_a_single_demonstration_or_its_saved_dmp(workspace):
     demo = read_demonstration(movement.demo)
     learned = LearnedMovement(movement)
     direct = CartesianDMP.learn(demo.t, demo.position, demo.orientation, demo.gripper[:, None])
-    np.testing.assert_array_equal(learned.dmp().linear.weights, direct.linear.weights)
+    # the shipped DMP was fitted on another machine: equal to the fit here up to the
+    # rounding of a least-squares solve (1e-12 relative seen between BLAS kernels)
+    weights = direct.linear.weights
+    np.testing.assert_allclose(learned.dmp().linear.weights, weights, rtol=0.0,
+                               atol=1e-9 * np.abs(weights).max())
     np.testing.assert_array_equal(learned.reference().position, demo.position)
     assert learned.query_size is None and learned.dmp([1.0, 2.0]) is learned.dmp()
     # the saved DMP is used, with its own basis

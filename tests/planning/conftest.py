@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import pytest
 
-import planning_paths  # noqa: F401  (puts the benchmarks package on the path)
-
 
 @pytest.fixture
 def cli(capsys):

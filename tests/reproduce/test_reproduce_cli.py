@@ -40,9 +40,10 @@ def test_text_table_has_paper_figures_beside_measured(main, capsys):
 
 
 def test_bad_input_exits_2(main, tmp_path, capsys):
-    with pytest.raises(SystemExit) as exit_info:
-        main(["reproduce", "nothing"])
-    assert exit_info.value.code == 2
+    assert main(["reproduce", "nothing"]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        "oacplan reproduce: NAME: expected one of mirroring, reaching, square, throwing, "
+        "got 'nothing'"]
     occupied = tmp_path / "file"
     occupied.write_text("x")
     assert main(["reproduce", "reaching", "--plot", str(occupied)]) == 2

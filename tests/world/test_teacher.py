@@ -62,5 +62,14 @@ def test_the_shipped_demonstrations_are_the_seeded_teachers(tmp_path):
     for teacher, kind, xy, name in ((Teacher(0), "cup", SINGLE["grasp_cup"], "grasp_cup"),
                                     (Teacher(1), "cup", GRID[0], "grasp_cup_0"),
                                     (Teacher(2), "bottle", BOTTLE_GRID[0], "grasp_bottle_0")):
-        write_csv(tmp_path / f"{name}.csv", teacher.grasp(kind, xy, APPROACH[kind], name))
-        assert (tmp_path / f"{name}.csv").read_bytes() == (shipped / f"{name}.csv").read_bytes()
+        recorded = teacher.grasp(kind, xy, APPROACH[kind], name)
+        write_csv(tmp_path / f"{name}.csv", recorded)
+        again, taught = read_csv(tmp_path / f"{name}.csv"), read_csv(shipped / f"{name}.csv")
+        # the same recording up to the physics' rounding on another CPU: two machines'
+        # recordings differ by up to 3e-5 once the fingers touch the bottle (1e-6
+        # before), so 0.2 mm and 2e-4 of a unit quaternion (0.02 degrees), far below the
+        # DMP's fit error (2 mm) and any change to the teacher's script
+        np.testing.assert_array_equal(again.t, taught.t)
+        for field in ("position", "orientation", "gripper"):
+            np.testing.assert_allclose(getattr(again, field), getattr(taught, field),
+                                       rtol=0.0, atol=2e-4, err_msg=f"{name}: {field}")
