@@ -6,8 +6,12 @@ taking the parsed arguments and returning the exit code.  Only the subcommand th
 is imported (``oacplan --help`` lists the others from :data:`SUBCOMMANDS`), and a module
 imports what its command needs inside ``run``, so start-up costs what the command uses.
 
-Every error is one line on stderr: bad input raises :class:`oacplan.errors.InputError`
-(exit 2), and so does a malformed command line (:class:`Parser`).
+Every error is one line on stderr.  Exit codes, for every subcommand: 0 done (``run``:
+the goal holds); 1 the command ran and failed (``run``: the goal does not hold; ``plan``:
+no plan; an output that could not be written while running, :class:`OutputError`);
+2 bad input -- a file, an argument, an output path -- found before anything was written
+(:class:`oacplan.errors.InputError`, and a malformed command line, :class:`Parser`);
+130 or 143 stopped by SIGINT or SIGTERM (128 + the signal, as a shell reports it).
 """
 
 from __future__ import annotations
@@ -19,6 +23,7 @@ import sys
 
 from oacplan import __version__
 from oacplan.errors import InputError
+from oacplan.outputs import OutputError
 
 # Subcommand modules and their one-line help, in the order ``oacplan --help`` lists them.
 SUBCOMMANDS = {
@@ -133,6 +138,10 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as error:
         print(f"oacplan: error: {error}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except OutputError as error:
+        print(f"oacplan: error: {error}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt as interrupt:
+        signum = getattr(interrupt, "signum", 2)        # SIGINT unless SIGTERM said so
         print("oacplan: interrupted", file=sys.stderr)
-        return 130
+        return 128 + signum

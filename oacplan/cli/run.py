@@ -1,12 +1,13 @@
 """``oacplan run TASK.yaml``: plan the task and execute it on the simulated arm.
 
 Exit codes: 0 the goal holds in the world at the end; 1 the run failed (no plan, a step
-failed and replanning gave up, interrupted), the reason on stderr; 2 bad input.
+failed and replanning gave up, an output could not be written), the reason on stderr;
+2 bad input (nothing written); 130 / 143 stopped by SIGINT / SIGTERM (the log ends with
+its ``done`` record, ``interrupted: true``).
 """
 
 from __future__ import annotations
 
-import os
 import sys
 
 from oacplan.cli import non_negative_int
@@ -22,7 +23,8 @@ def register(subparsers, help: str) -> None:
                     "the plan as one sequenced movement on the simulated Panda, with "
                     "obstacle avoidance, monitoring of each step's effects and "
                     "replanning.  Exit 0 when the goal holds, 1 when the run failed "
-                    "(reason on stderr), 2 on bad input.")
+                    "(reason on stderr), 2 on bad input, 130/143 when stopped by "
+                    "SIGINT/SIGTERM.")
     parser.add_argument("task", help="task file (domains/*.yaml)")
     parser.add_argument("--gui", action="store_true", help="show PyBullet's window")
     parser.add_argument("--log", metavar="PATH", help="write the run log (JSON Lines)")
@@ -46,17 +48,12 @@ def register(subparsers, help: str) -> None:
 
 def run(args) -> int:
     from oacplan.execution import RunOptions, run_task
+    from oacplan.execution.interrupts import terminate_as_interrupt
     from oacplan.execution.perturb import KINDS
 
     if args.perturb is not None and args.perturb not in KINDS:
         raise InputError(f"expected one of {', '.join(KINDS)}, got {args.perturb!r}",
                          field="--perturb")
-    if args.log:
-        # Checked without creating the file: bad input leaves nothing behind.
-        folder = os.path.dirname(os.path.abspath(args.log))
-        if os.path.isdir(args.log) or not os.access(folder, os.W_OK):
-            raise InputError(f"cannot write the log {args.log}: expected a file in a "
-                             "writable folder", field="--log")
 
     interactive = sys.stderr.isatty()
     shown = []
@@ -74,7 +71,8 @@ def run(args) -> int:
                          video=args.video, perturb=args.perturb, randomize=args.randomize,
                          max_replans=args.max_replans, avoid=not args.no_avoidance,
                          progress=None if args.quiet else progress)
-    result = run_task(args.task, options)
+    with terminate_as_interrupt():
+        result = run_task(args.task, options)
     if interactive and not args.quiet:
         print(file=sys.stderr)
     goal = " ".join(("" if v else "NOT ") + k for k, v in result.goal.items())

@@ -1,12 +1,14 @@
 """``oacplan show LOG``: the plan and each step's outcome of a run log, as a table.
 
 ``--plot DIR`` also draws the end-effector path with the switching points and the
-clearance to the nearest obstacle over time.  Exit 0; 2 when the log cannot be read.
+clearance to the nearest obstacle over time.  Exit 0; 2 when the log cannot be read or is
+not a run log (at its line), or the folder cannot be written.  A log cut in its last
+line (a run stopped while writing) is shown up to it, with a note on stderr.
 """
 
 from __future__ import annotations
 
-from oacplan.errors import InputError
+import sys
 
 
 def register(subparsers, help: str) -> None:
@@ -20,20 +22,20 @@ def register(subparsers, help: str) -> None:
 
 
 def run(args) -> int:
-    from oacplan.execution.runlog import read_log
+    from oacplan.execution.logfile import read_log_file
+    from oacplan.outputs import check_folder
+
+    if args.plot:
+        check_folder(args.plot, "--plot")
+    log = read_log_file(args.log)
+    if log.cut_at is not None:
+        print(f"oacplan show: {args.log}:{log.cut_at}: the last line is cut (the run was "
+              f"stopped while writing it); showing the {len(log.records)} records before "
+              "it", file=sys.stderr)
     from oacplan.execution.show import plot, table
 
-    try:
-        records = read_log(args.log)
-    except OSError as error:
-        raise InputError(f"cannot read the log: {error.strerror or error}",
-                         file=args.log) from None
-    except ValueError as error:
-        raise InputError(str(error), field="log") from None
-    if not records or any("record" not in r for r in records):
-        raise InputError("expected records of oacplan run --log", file=args.log)
-    print(table(records))
+    print(table(log.records))
     if args.plot:
-        for path in plot(records, args.plot):
+        for path in plot(log.records, args.plot):
             print(f"wrote {path}")
     return 0

@@ -16,6 +16,15 @@ video         offscreen camera -> GIF / MP4
 show          the log as a table and plots
 """
 
-from oacplan.execution.runner import RunOptions, RunResult, run_task
+from __future__ import annotations
 
 __all__ = ["RunOptions", "RunResult", "run_task"]
+
+
+def __getattr__(name: str):
+    # The runner (and with it the simulator) is imported when first used, so reading a
+    # log (oacplan show) does not start PyBullet.
+    if name in __all__:
+        from oacplan.execution import runner
+        return getattr(runner, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import fcl
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.world.frames import from_pybullet, to_matrix
 from oacplan.world.geometry import GeometryMirror

@@ -158,6 +158,26 @@ def set_down_upright(world, bound: BoundStep) -> None:
     bound.goal = replace(bound.goal, position=position, quaternion=quaternion)
 
 
+def movement_key(movement: Movement) -> tuple:
+    """What identifies a movement's learned DMP: variants sharing it learn it once."""
+    return (movement.demo, movement.dmp, movement.examples)
+
+
+def learned_movements(task) -> dict[tuple, LearnedMovement]:
+    """The learned movement of every variant of ``task``'s library (any of them may be
+    bound), keyed by :func:`movement_key`; learned once per process."""
+    learned: dict[tuple, LearnedMovement] = {}
+    for variant in task.library.variants.values():
+        key = movement_key(variant.movement)
+        if key not in _LEARNED:
+            _LEARNED[key] = LearnedMovement(variant.movement)
+        learned[key] = _LEARNED[key]
+    return learned
+
+
+_LEARNED: dict[tuple, LearnedMovement] = {}
+
+
 class Binder:
     """Binds plan steps of a task to DMP instances in a world.
 
@@ -169,12 +189,11 @@ class Binder:
         Where object poses come from (never the task file's poses).
     """
 
-    _learned: dict[tuple, LearnedMovement] = {}     # one per movement, for the process
-
-    def __init__(self, task, world, perception):
+    def __init__(self, task, world, perception, movements: dict | None = None):
         self.task = task
         self.world = world
         self.perception = perception
+        self._learned = learned_movements(task) if movements is None else movements
 
     # -- learned movements --------------------------------------------------------
 
@@ -189,10 +208,7 @@ class Binder:
         the coaster; not traced further).  Outside the examples' kernel
         support, the nearest example alone (generalized by its goal, Pastor section II).
         """
-        key = (movement.demo, movement.dmp, movement.examples)
-        if key not in self._learned:
-            self._learned[key] = LearnedMovement(movement)
-        learned = self._learned[key]
+        learned = self._learned[movement_key(movement)]
         if learned.query_size is None:
             return learned.dmp(), learned.reference()
         query = self.point(movement.query, values, np.array([1.0, 0, 0, 0]), None, None, None)

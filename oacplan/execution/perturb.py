@@ -18,7 +18,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.world.arm import TCP_LINK
 from oacplan.world.facts import holding

@@ -35,7 +35,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.world.frames import (error_vector, from_axis_angle, from_pybullet, multiply,
                                   to_matrix)

@@ -16,16 +16,24 @@ seconds since the run started, and ``"wall"``, seconds of wall time):
 ``done``        ``success``, ``reason``, the goal facts' values, ``interrupted``
 
 Wall-clock fields (``wall``, the planner's ``time_s``, ``done``'s ``timing``) are the only ones that differ
-between two runs of the same task and seed.
+between two runs of the same task and seed on one machine; on another machine the
+simulated figures agree within the rounding of its floating-point arithmetic.
+
+Each record is written whole (:func:`oacplan.execution.interrupts.deferred`): a stopped
+run's log is valid JSON Lines to its last line.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import time
 from pathlib import Path
 
 import numpy as np
+
+from oacplan.execution.interrupts import deferred
+from oacplan.outputs import OutputError
 
 WALL_FIELDS = ("wall", "time_s", "timing")
 
@@ -61,39 +69,48 @@ class RunLog:
         self.clock = clock
         self.records: list[dict] = []
         self._start = time.perf_counter()
-        self._file = None if self.path is None else open(self.path, "w", encoding="utf-8")
+        self._fd: int | None = None     # unbuffered: a record is on disk when written
+        self._size = 0                  # bytes of complete records on disk
+        if self.path is not None:
+            try:
+                self._fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+            except OSError as error:
+                raise OutputError(self.path, error) from None
 
     def write(self, record: str, **fields) -> dict:
-        """Append one record and flush it to disk."""
+        """Append one record to the file, whole: a record the disk refuses
+        (:class:`OutputError`) is cut off again, so the file ends with a complete line."""
         entry = {"record": record, "time": round(float(self.clock()), 6),
                  "wall": round(time.perf_counter() - self._start, 3), **_plain(fields)}
         self.records.append(entry)
-        if self._file is not None:
-            self._file.write(json.dumps(entry, sort_keys=False) + "\n")
-            self._file.flush()
+        if self._fd is not None:
+            line = memoryview((json.dumps(entry, sort_keys=False) + "\n").encode("utf-8"))
+            with deferred():
+                try:
+                    while line:
+                        line = line[os.write(self._fd, line):]
+                except OSError as error:
+                    self._abandon()
+                    raise OutputError(self.path, error) from None
+                self._size = os.lseek(self._fd, 0, os.SEEK_CUR)
         return entry
+
+    def _abandon(self) -> None:
+        """Cut a half-written record off and stop writing (what is written stays)."""
+        fd, self._fd = self._fd, None
+        try:
+            os.ftruncate(fd, self._size)
+        except OSError:
+            pass        # nothing more can be done: the records before it are on disk
+        os.close(fd)
 
     def of(self, record: str) -> list[dict]:
         return [r for r in self.records if r["record"] == record]
 
     def close(self) -> None:
-        if self._file is not None:
-            self._file.close()
-            self._file = None
-
-
-def read_log(path) -> list[dict]:
-    """Every record of a log file; ``ValueError`` naming the line if one is not JSON."""
-    records = []
-    with open(path, encoding="utf-8") as handle:
-        for number, line in enumerate(handle, 1):
-            if not line.strip():
-                continue
-            try:
-                records.append(json.loads(line))
-            except json.JSONDecodeError as error:
-                raise ValueError(f"{path}:{number}: not a JSON record ({error.msg})") from None
-    return records
+        if self._fd is not None:
+            os.close(self._fd)
+            self._fd = None
 
 
 def without_wall_clock(records: list[dict]) -> list[dict]:

@@ -18,6 +18,7 @@ backs off to its start posture.
 
 from __future__ import annotations
 
+import signal
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,17 +26,21 @@ from pathlib import Path
 import numpy as np
 
 from oacplan.execution.arm_geometry import ArmGeometry
-from oacplan.execution.binding import Binder, Goal
+from oacplan.execution.binding import Binder, Goal, learned_movements
 from oacplan.execution.executor import ChainOutcome, Executor
+from oacplan.execution.interrupts import deferred, signal_number
 from oacplan.execution.monitor import Monitor, fact_text
 from oacplan.execution.places import stand_in_places, stranded
 from oacplan.execution.runlog import RunLog
-from oacplan.execution.simulation import ScriptedMotions, read_simulation
-from oacplan.oac import load_task
+from oacplan.execution.simulation import ScriptedMotions, Simulation, read_simulation
+from oacplan.execution.video import check_video_path
+from oacplan.oac import Task, load_task
+from oacplan.outputs import check_file
 from oacplan.planning.planner import DEFAULT_PLANNER, NoPlan, plan
-from oacplan.world import ObjectSpec, World
+from oacplan.world import ObjectSpec, World, load_layout
 from oacplan.world.geometry import GeometryMirror
 from oacplan.world.perception import Perception
+from oacplan.world.scene import check_objects
 
 MAX_REPLANS = 3
 REPOSITION = 0.10      # m below its taught start from which a step starts from the start posture
@@ -116,25 +121,63 @@ def _rgba(colour):
     return tuple(colour) if len(colour) == 4 else (*colour, 1.0)
 
 
+@dataclass
+class PreparedRun:
+    """Everything a run reads, loaded and checked, before it writes anything."""
+
+    task: Task
+    options: RunOptions
+    simulation: Simulation
+    objects: list[ObjectSpec]
+    movements: dict
+
+
+def input_files(task: Task) -> set[Path]:
+    """Every file a run of ``task`` reads: the task, scene, library, primitives, the
+    movements' demonstrations and DMPs, the object kinds (no output may replace one)."""
+    files = {task.file, task.scene.file, task.library.file}
+    for primitive in task.library.primitives.values():
+        files.add(primitive.file)
+    for variant in task.library.variants.values():
+        movement = variant.movement
+        files.update(path for path in (movement.demo, movement.dmp) if path is not None)
+        files.update(example.file for example in movement.examples)
+    files.update(load_layout(task.scene.file).objects_dir.glob("*.yaml"))
+    return files
+
+
+def prepare(path_or_task, options: RunOptions) -> PreparedRun:
+    """Load and check everything a run will read -- the task, its ``simulation``
+    section, the objects against the world's rules, every movement a plan could bind --
+    and every path it will write; :class:`InputError` at the first problem, with
+    nothing written and no simulator started."""
+    task = path_or_task if not isinstance(path_or_task, (str, Path)) else load_task(path_or_task)
+    simulation = read_simulation(task)
+    objects = object_specs(task, options.randomize, options.seed)
+    check_objects(objects, task.scene.file)
+    movements = learned_movements(task)
+    inputs = input_files(task)
+    if options.log:
+        check_file(options.log, "--log", inputs)
+    if options.video:
+        check_video_path(options.video, inputs)
+    return PreparedRun(task, options, simulation, objects, movements)
+
+
 class _Run:
     """One run's world, readers and log."""
 
-    def __init__(self, task, options: RunOptions):
-        self.task, self.options = task, options
-        self.simulation = read_simulation(task)       # bad input fails before anything
-        if options.video:                             # is built or written
-            from oacplan.execution.video import check_video_path
-            check_video_path(options.video)
-        self.world = World(object_specs(task, options.randomize, options.seed),
-                           scene=task.scene.file, gui=options.gui)
-        self.log = RunLog(options.log, clock=lambda: self.world.time)
+    def __init__(self, prepared: PreparedRun, world: World, log: RunLog):
+        task, options = prepared.task, prepared.options
+        self.task, self.options, self.world, self.log = task, options, world, log
+        self.replans = 0
         self.perception = Perception(self.world)
         self.mirror = GeometryMirror(self.perception)
         self.arm = ArmGeometry(self.world)
-        self.binder = Binder(task, self.world, self.perception)
+        self.binder = Binder(task, self.world, self.perception, prepared.movements)
         self.monitor = Monitor(self.world, task.domain, task.problem,
-                               self.simulation.fill_share)
-        self.motions = ScriptedMotions(self.world, self.simulation.motions)
+                               prepared.simulation.fill_share)
+        self.motions = ScriptedMotions(self.world, prepared.simulation.motions)
         self.recorder = None
         if options.video:
             from oacplan.execution.video import VideoRecorder
@@ -148,12 +191,6 @@ class _Run:
                                  self.arm, self.monitor, self.log, self.motions,
                                  self.perturber, options.progress, self.recorder,
                                  options.avoid)
-
-    def close(self) -> None:
-        if self.recorder is not None:
-            self.recorder.close()
-        self.log.close()
-        self.world.close()
 
 
 def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0) -> list:
@@ -222,75 +259,99 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
     Raises
     ------
     InputError
-        The task file (or its ``simulation`` section) is bad.
+        Bad input (the task, its library, its ``simulation`` section, an output path),
+        found before anything is written (:func:`prepare`).
+    OutputError
+        The log or video could not be written during the run.
     KeyboardInterrupt
         After the log's ``done`` record (``interrupted``) is written.
     """
     options = options or RunOptions()
-    task = path_or_task if not isinstance(path_or_task, (str, Path)) else load_task(path_or_task)
-    run = _Run(task, options)
+    prepared = prepare(path_or_task, options)
+    world, log, run = None, None, None
+    try:
+        world = run_world = World(prepared.objects, scene=prepared.task.scene.file,
+                                  gui=options.gui)
+        # The log and its first record come into being with interrupts deferred, inside
+        # this try: a stopped run leaves no log, or one that ends with its done record.
+        with deferred():
+            log = RunLog(options.log, clock=lambda: run_world.time)
+            log.write("start", task=str(prepared.task.file), seed=options.seed,
+                      planner=options.planner, perturb=options.perturb,
+                      randomize=options.randomize)
+        run = _Run(prepared, world, log)
+        result = _plan_and_execute(run)
+        if run.recorder is not None:
+            run.recorder.close()
+        return result
+    except KeyboardInterrupt as interrupt:
+        if log is not None:
+            log.write("done", success=False, reason="interrupted", goal={},
+                      replans=run.replans if run is not None else 0, interrupted=True,
+                      signal=signal.Signals(signal_number(interrupt)).name)
+        raise
+    finally:
+        if log is not None:
+            log.close()
+        if world is not None:
+            world.close()
+
+
+def _plan_and_execute(run: _Run) -> RunResult:
+    """Plan, execute and replan until the goal holds or replanning gives up."""
+    task, options = run.task, run.options
     timing = {"planning": 0.0, "binding": 0.0, "execution": 0.0}
     log, monitor = run.log, run.monitor
-    replans, success, reason, total_steps = 0, False, "", 0
+    success, reason, total_steps = False, "", 0
     home = run.world.arm.tcp_pose()
-    try:
-        log.write("start", task=str(task.file), seed=options.seed, planner=options.planner,
-                  perturb=options.perturb, randomize=options.randomize)
-        problem = task.problem
-        while True:
-            clock = time.perf_counter()
-            try:
-                result = plan(task.domain, problem, options.planner)
-            except NoPlan as failure:
-                timing["planning"] += time.perf_counter() - clock
-                reason = f"no plan: {failure.message}"
-                if replans:
-                    reason += "".join(f"; {where}" for where in
-                                      stranded(run.world, task, monitor.expected))
-                break
+    problem = task.problem
+    while True:
+        clock = time.perf_counter()
+        try:
+            result = plan(task.domain, problem, options.planner)
+        except NoPlan as failure:
             timing["planning"] += time.perf_counter() - clock
-            log.write("plan", steps=[str(s) for s in result.steps], cost=result.cost,
-                      planner=result.planner, optimal=result.optimal,
-                      expanded=result.expanded, generated=result.generated,
-                      time_s=result.time_s)
-            if not result.steps:
-                values = monitor.goal_values()
-                success = all(values.values())
-                reason = "" if success else "the plan is empty but the goal does not hold"
-                break
-            outcome = run_plan(run, result.steps, home, timing)
-            total_steps += len(outcome.records)
+            reason = f"no plan: {failure.message}"
+            if run.replans:
+                reason += "".join(f"; {where}" for where in
+                                  stranded(run.world, task, monitor.expected))
+            break
+        timing["planning"] += time.perf_counter() - clock
+        log.write("plan", steps=[str(s) for s in result.steps], cost=result.cost,
+                  planner=result.planner, optimal=result.optimal,
+                  expanded=result.expanded, generated=result.generated,
+                  time_s=result.time_s)
+        if not result.steps:
             values = monitor.goal_values()
-            if outcome.failed is None and all(values.values()):
-                success = True
-                break
-            why = outcome.reason or ("the goal does not hold: " + ", ".join(
-                f for f, v in values.items() if not v))
-            if replans >= options.max_replans:
-                reason = f"gave up after {replans} replans: {why}"
-                break
-            replans += 1
-            # Back off to the start posture: the movements were taught from there, and
-            # a hand stuck at an obstacle must leave it before anything else.
-            run.executor.back_off(*home)
-            state = monitor.world_state()
-            static, places = stand_in_places(run.world, task, state)
-            if places:          # observed again: the new places' at and clear
-                state = monitor.world_state()
-            problem = monitor.replan_problem(state, places, static)
-            state = monitor.expected
-            log.write("replan", count=replans, reason=why,
-                      init=sorted(fact_text(f) for f in state))
+            success = all(values.values())
+            reason = "" if success else "the plan is empty but the goal does not hold"
+            break
+        outcome = run_plan(run, result.steps, home, timing)
+        total_steps += len(outcome.records)
         values = monitor.goal_values()
-        log.write("done", success=success, reason=reason, goal=values, replans=replans,
-                  interrupted=False, timing=timing)
-        records = list(log.records)
-    except KeyboardInterrupt:
-        log.write("done", success=False, reason="interrupted", goal={}, replans=replans,
-                  interrupted=True)
-        run.close()
-        raise
-    simulated = run.world.time
-    run.close()
-    return RunResult(success, reason, values, replans, total_steps, timing["planning"],
-                     timing["binding"], timing["execution"], simulated, records)
+        if outcome.failed is None and all(values.values()):
+            success = True
+            break
+        why = outcome.reason or ("the goal does not hold: " + ", ".join(
+            f for f, v in values.items() if not v))
+        if run.replans >= options.max_replans:
+            reason = f"gave up after {run.replans} replans: {why}"
+            break
+        run.replans += 1
+        # Back off to the start posture: the movements were taught from there, and
+        # a hand stuck at an obstacle must leave it before anything else.
+        run.executor.back_off(*home)
+        state = monitor.world_state()
+        static, places = stand_in_places(run.world, task, state)
+        if places:          # observed again: the new places' at and clear
+            state = monitor.world_state()
+        problem = monitor.replan_problem(state, places, static)
+        state = monitor.expected
+        log.write("replan", count=run.replans, reason=why,
+                  init=sorted(fact_text(f) for f in state))
+    values = monitor.goal_values()
+    log.write("done", success=success, reason=reason, goal=values, replans=run.replans,
+              interrupted=False, timing=timing)
+    return RunResult(success, reason, values, run.replans, total_steps, timing["planning"],
+                     timing["binding"], timing["execution"], run.world.time,
+                     list(log.records))

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from oacplan.outputs import OutputError, write_whole
+
 
 def table(records: list[dict]) -> str:
     """The plans, the steps with their outcome, checks, replans and the result."""
@@ -68,7 +70,11 @@ def plot(records: list[dict], directory) -> list[Path]:
     import numpy as np
 
     directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise OutputError(directory, error) from None
+    files = [directory / "path.png", directory / "clearance.png"]
     steps = [r for r in records if r["record"] == "step_end" and r["path"]]
     starts = [r for r in records if r["record"] == "step_start"]
     figure, (top, side) = plt.subplots(1, 2, figsize=(11, 5))
@@ -99,9 +105,7 @@ def plot(records: list[dict], directory) -> list[Path]:
     side.set(xlabel="x (m)", ylabel="z (m)", title="side view")
     top.legend(fontsize=7)
     figure.tight_layout()
-    files = [directory / "path.png", directory / "clearance.png"]
-    figure.savefig(files[0], dpi=100)
-    plt.close(figure)
+    _save(figure, files[0])
     figure, axis = plt.subplots(figsize=(8, 4))
     for r in steps:
         c = np.array(r["clearance"]) if r["clearance"] else np.zeros((0, 2))
@@ -113,6 +117,15 @@ def plot(records: list[dict], directory) -> list[Path]:
     if axis.get_legend_handles_labels()[0]:       # a run without obstacles has no curves
         axis.legend(fontsize=7)
     figure.tight_layout()
-    figure.savefig(files[1], dpi=100)
-    plt.close(figure)
+    _save(figure, files[1])
     return files
+
+
+def _save(figure, path: Path) -> None:
+    """Write a figure whole (:func:`oacplan.outputs.write_whole`) and close it."""
+    import matplotlib.pyplot as plt
+
+    try:
+        write_whole(path, lambda temporary: figure.savefig(temporary, format="png", dpi=100))
+    finally:
+        plt.close(figure)

@@ -22,7 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.oac.source import read_yaml
 from oacplan.world.frames import to_pybullet

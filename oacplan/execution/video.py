@@ -11,19 +11,19 @@ import shutil
 from pathlib import Path
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.errors import InputError
+from oacplan.outputs import check_file, write_whole
 
 FPS = 15
 SIZE = (320, 240)
 
 
-def check_video_path(path) -> Path:
-    """The video path, or :class:`InputError` if its format cannot be written."""
-    path = Path(path)
-    if path.suffix.lower() not in (".gif", ".mp4"):
-        raise InputError(f"expected a .gif or .mp4 file, got {path.name}", field="--video")
+def check_video_path(path, inputs=()) -> Path:
+    """The video path, or :class:`InputError` if it or its format cannot be written
+    (:func:`oacplan.outputs.check_file`; ``inputs``: files it must not replace)."""
+    path = check_file(path, "--video", inputs, suffixes=(".gif", ".mp4"))
     if path.suffix.lower() == ".mp4" and shutil.which("ffmpeg") is None:
         raise InputError("writing .mp4 needs ffmpeg, which is not installed; use .gif",
                          field="--video")
@@ -34,7 +34,7 @@ class VideoRecorder:
     """Grabs frames from a world and writes them when closed."""
 
     def __init__(self, world, path, fps: int = FPS):
-        self.path = check_video_path(path)
+        self.path = Path(path)
         self.world = world
         self.every = max(1, int(round(1.0 / (fps * world.dt))))
         self.fps = fps
@@ -53,26 +53,30 @@ class VideoRecorder:
         self.frames.append(np.reshape(np.asarray(rgba, dtype=np.uint8), (SIZE[1], SIZE[0], 4))[:, :, :3])
 
     def close(self) -> None:
-        if not self.frames:
-            return
-        if self.path.suffix.lower() == ".gif":
-            from PIL import Image
-            images = [Image.fromarray(f) for f in self.frames]
-            images[0].save(self.path, save_all=True, append_images=images[1:],
-                           duration=int(1000 / self.fps), loop=0)
-        else:
-            import matplotlib
-            matplotlib.use("Agg")
-            import matplotlib.animation as animation
-            import matplotlib.pyplot as plt
-            figure = plt.figure(figsize=(SIZE[0] / 100, SIZE[1] / 100), dpi=100)
-            axis = figure.add_axes([0, 0, 1, 1])
-            axis.axis("off")
-            image = axis.imshow(self.frames[0])
-            writer = animation.FFMpegWriter(fps=self.fps)
-            with writer.saving(figure, str(self.path), dpi=100):
-                for frame in self.frames:
-                    image.set_data(frame)
-                    writer.grab_frame()
-            plt.close(figure)
+        """Write the frames (whole, or not at all: :func:`oacplan.outputs.write_whole`)."""
+        if self.frames:
+            write_whole(self.path, self._write_gif if self.path.suffix.lower() == ".gif"
+                        else self._write_mp4)
         self.frames = []
+
+    def _write_gif(self, path: Path) -> None:
+        from PIL import Image
+        images = [Image.fromarray(f) for f in self.frames]
+        images[0].save(path, format="GIF", save_all=True, append_images=images[1:],
+                       duration=int(1000 / self.fps), loop=0)
+
+    def _write_mp4(self, path: Path) -> None:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.animation as animation
+        import matplotlib.pyplot as plt
+        figure = plt.figure(figsize=(SIZE[0] / 100, SIZE[1] / 100), dpi=100)
+        axis = figure.add_axes([0, 0, 1, 1])
+        axis.axis("off")
+        image = axis.imshow(self.frames[0])
+        writer = animation.FFMpegWriter(fps=self.fps)
+        with writer.saving(figure, str(path), dpi=100):
+            for frame in self.frames:
+                image.set_data(frame)
+                writer.grab_frame()
+        plt.close(figure)

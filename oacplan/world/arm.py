@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 import pybullet_data
 
 from oacplan.world.frames import from_pybullet

@@ -14,7 +14,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.world.frames import from_axis_angle, to_pybullet
 from oacplan.world.objects import Kind

@@ -19,7 +19,7 @@ step's expected effects, and to build a new initial state when they differ.
 from __future__ import annotations
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.world.arm import FINGER_JOINTS
 from oacplan.world.particles import RESTING, count_inside

@@ -10,7 +10,7 @@ works for a tilted bottle too).
 from __future__ import annotations
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.errors import InputError
 from oacplan.world.assets import Body

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 import yaml
 
 from oacplan.errors import InputError
@@ -187,6 +187,22 @@ def place(spec: ObjectSpec, layout: Layout, objects_dir: Path | None = None,
     return Placed(spec, kind, xy, z, tuple(size), colour, mass, particles)
 
 
+def check_objects(objects: list[ObjectSpec], scene=DEFAULT_SCENE,
+                  objects_dir: Path | None = None) -> tuple[Layout, list[Placed]]:
+    """The layout and every object checked against its kind and the layout, as the world
+    would build them, without starting the simulator (:class:`InputError` if one is bad)."""
+    layout = load_layout(scene)
+    names = [o.name for o in objects]
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        raise InputError(f"object names must be unique: {', '.join(duplicates)}",
+                         field="objects")
+    ready: dict[str, Placed] = {}
+    for spec in objects:
+        ready[spec.name] = place(spec, layout, objects_dir or layout.objects_dir, ready)
+    return layout, list(ready.values())
+
+
 class World:
     """The simulated workbench: table, Panda, objects, water; one physics step per tick.
 
@@ -214,17 +230,8 @@ class World:
     def __init__(self, objects: list[ObjectSpec] = (), scene=DEFAULT_SCENE, gui: bool = False,
                  dt: float = 1.0 / 240.0, solver_iterations: int = 20,
                  objects_dir: Path | None = None):
-        self.layout = load_layout(scene)
+        self.layout, placed = check_objects(objects, scene, objects_dir)
         objects_dir = objects_dir or self.layout.objects_dir
-        names = [o.name for o in objects]
-        duplicates = sorted({n for n in names if names.count(n) > 1})
-        if duplicates:
-            raise InputError(f"object names must be unique: {', '.join(duplicates)}",
-                             field="objects")
-        ready: dict[str, Placed] = {}
-        for spec in objects:
-            ready[spec.name] = place(spec, self.layout, objects_dir, ready)
-        placed = list(ready.values())
         water = load_kind("water", objects_dir) if any(p.particles for p in placed) else None
         # Everything is checked: only now start the simulator.
         self.client = pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT)

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pybullet
+from oacplan.world.bullet import pybullet
 
 from oacplan.errors import InputError
 from oacplan.oac.demonstration import COLUMNS, read_demonstration

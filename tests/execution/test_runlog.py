@@ -7,7 +7,8 @@ import json
 import pytest
 
 from oacplan.execution import RunOptions, run_task
-from oacplan.execution.runlog import read_log, without_wall_clock
+from oacplan.execution.logfile import read_log
+from oacplan.execution.runlog import without_wall_clock
 
 
 def test_every_line_is_json_with_the_required_records(grasp_task, tmp_path):

@@ -1,0 +1,57 @@
+"""Interrupts of a run: SIGINT and SIGTERM end it the same way, never mid-record.
+
+A run that is stopped (Ctrl-C, or SIGTERM from ``timeout``, CI or a container) writes its
+log's ``done`` record with ``interrupted: true`` and exits 128 + the signal's number
+(130, 143), as a shell reports a process killed by it.  :func:`terminate_as_interrupt`
+makes SIGTERM raise like SIGINT does; :func:`deferred` holds both back while a record or
+the log's first lines are written, so a log is never cut inside a line or left empty.
+"""
+
+from __future__ import annotations
+
+import signal
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+_SIGNALS = {signal.SIGINT, signal.SIGTERM}
+
+
+class Interrupted(KeyboardInterrupt):
+    """The run was stopped by ``signum`` (SIGINT raises a plain KeyboardInterrupt)."""
+
+    def __init__(self, signum: int):
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+def signal_number(interrupt: KeyboardInterrupt) -> int:
+    """The signal behind an interrupt: SIGTERM's, else SIGINT's."""
+    return interrupt.signum if isinstance(interrupt, Interrupted) else int(signal.SIGINT)
+
+
+def _raise_interrupted(signum: int, _frame) -> None:
+    raise Interrupted(signum)
+
+
+@contextmanager
+def terminate_as_interrupt() -> Iterator[None]:
+    """Within the block SIGTERM raises :class:`Interrupted` (in the main thread)."""
+    try:
+        previous = signal.signal(signal.SIGTERM, _raise_interrupted)
+    except ValueError:          # not the main thread: signals go to the main thread anyway
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+@contextmanager
+def deferred() -> Iterator[None]:
+    """SIGINT and SIGTERM wait until the block is done, then act."""
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, _SIGNALS)
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)

@@ -1,0 +1,76 @@
+"""A stopped run: SIGINT at any moment and SIGTERM mid-run leave a valid log ending in
+``done`` (or no log at all), one line on stderr, and exit 128 + the signal."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from oacplan.execution.logfile import read_log
+
+pytestmark = pytest.mark.sim
+
+
+def start_run(task, log):
+    environment = dict(os.environ, PYTHONUNBUFFERED="1")
+    return subprocess.Popen([sys.executable, "-m", "oacplan", "run", str(task), "--log",
+                             str(log), "--quiet"], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=environment)
+
+
+def wait_for(predicate, limit: float = 120.0) -> None:
+    deadline = time.monotonic() + limit
+    while not predicate():
+        assert time.monotonic() < deadline, "the run did not get there"
+        time.sleep(0.005)
+
+
+def assert_stopped_cleanly(run, log, signum: int) -> list[dict] | None:
+    _, err = run.communicate(timeout=120)
+    if run.returncode == 0:          # it finished before the signal: a complete log
+        records = read_log(log)
+        assert records[-1]["record"] == "done" and records[-1]["success"] is True
+        return records
+    assert run.returncode == 128 + signum, err
+    assert err.strip().splitlines() == ["oacplan: interrupted"]
+    if not log.exists():
+        return None                  # stopped before the log was opened: nothing written
+    records = read_log(log)          # valid JSON Lines, every line complete
+    assert records[0]["record"] == "start"
+    assert records[-1]["record"] == "done" and records[-1]["interrupted"] is True
+    assert records[-1]["signal"] == signal.Signals(signum).name
+    return records
+
+
+def test_sigterm_mid_movement_ends_the_log_with_done(grasp_task, tmp_path):
+    log = tmp_path / "run.jsonl"
+    run = start_run(grasp_task, log)
+    wait_for(lambda: log.exists() and "step_start" in log.read_text())
+    run.send_signal(signal.SIGTERM)
+    records = assert_stopped_cleanly(run, log, signal.SIGTERM)
+    assert records is not None and any(r["record"] == "step_start" for r in records)
+
+
+def test_sigint_just_after_the_log_opens_and_later(grasp_task, tmp_path):
+    # the moment the log file appears (the race that once left a 0-byte log), then later
+    for delay in (0.0, 0.05, 0.4):
+        log = tmp_path / f"run_{delay}.jsonl"
+        run = start_run(grasp_task, log)
+        wait_for(log.exists)
+        time.sleep(delay)
+        run.send_signal(signal.SIGINT)
+        assert_stopped_cleanly(run, log, signal.SIGINT)
+
+
+def test_sigint_during_start_up_writes_nothing(grasp_task, tmp_path):
+    log = tmp_path / "run.jsonl"
+    run = start_run(grasp_task, log)
+    time.sleep(0.3)                  # importing: before any output is opened
+    run.send_signal(signal.SIGINT)
+    assert_stopped_cleanly(run, log, signal.SIGINT)
+    assert not log.exists()
