@@ -36,7 +36,10 @@ predicates:
 
 # Thresholds of the rules that derive static facts from the scene (oacplan.oac.derive):
 geometry:
-  arm_reach: [0.30, 0.80]   # m, horizontal distance from the robot's base (Panda reach 0.855)
+  # m, horizontal distance from the robot's base at which the hand grasps on and sets
+  # down onto the table: nearer, the arm folds into itself; farther (the Panda reaches
+  # 0.855 m), the hand cannot get down to the table top
+  arm_reach: [0.30, 0.75]
   pour_reach: 0.32          # m, between the centres of the places (the pouring demos' range)
 
 primitives: primitives

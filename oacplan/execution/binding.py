@@ -43,12 +43,12 @@ from oacplan.execution.held import HeldPose
 from oacplan.execution.pouring import full_tilt_time, is_pour, pour_goal_offset
 from oacplan.oac.demonstration import Demonstration
 from oacplan.oac.learned import LearnedMovement
+from oacplan.oac.kinds import read_kind
 from oacplan.oac.movement import Binding, Movement
 from oacplan.world.arm import MAX_OPENING
 from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
 from oacplan.world.grasp import approach_direction, grasp_point
-from oacplan.world.objects import load_kind
-from oacplan.world.scene import grip_width
+from oacplan.world.placement import grip_width
 from oacplan.world.teacher import POUR_HEIGHT, POUR_SHORT
 from oacplan.world.trials import reach_end
 
@@ -376,7 +376,7 @@ class Binder:
             # pads): the taught final opening, shifted by how much wider this object is
             # than the kind the teacher grasped.
             body = self.world.bodies[values[binding.variable]]
-            kind = load_kind(body.kind, self.world.layout.objects_dir)
+            kind = read_kind(body.kind, self.world.layout.objects_dir)
             return float(demo.gripper[-1] + grip_width(body.shape, body.size)
                          - grip_width(kind.shape, kind.size))
         if binding.kind == "value":

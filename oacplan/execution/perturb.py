@@ -25,7 +25,6 @@ from oacplan.world.facts import holding
 from oacplan.world.frames import from_axis_angle, from_pybullet, to_matrix, to_pybullet
 from oacplan.world.particles import inside, positions
 from oacplan.world.perception import Perception
-from oacplan.world.scene import WORKSPACE
 
 PUSH_FORCE = 30.0       # N on the hand
 PUSH_TIME = 0.15        # s
@@ -49,9 +48,11 @@ class Fault:
 class Perturber:
     """Applies faults as the executor ticks."""
 
-    def __init__(self, world, seed: int, faults=(), random: str | None = None, log=None):
+    def __init__(self, world, seed: int, faults=(), random: str | None = None, log=None,
+                 reach: tuple[float, float] = (0.0, float("inf"))):
         self.world = world
         self.log = log
+        self.reach = reach          # where a moved object may be set down (the library's)
         self.faults = list(faults)
         self.rng = np.random.default_rng([seed, 7])
         if random is not None:
@@ -94,13 +95,13 @@ class Perturber:
 
     def _free_offset(self, name: str, offset: np.ndarray) -> np.ndarray | None:
         """The drawn offset, or it turned by 45 degree steps, that sets ``name`` down on
-        free table: clear of every other object by 1 cm, inside the arm's workspace."""
+        free table: clear of every other object by 1 cm, within the arm's reach."""
         world, seen = self.world, Perception(self.world)
         body = world.bodies[name]
         here = seen.true_pose(name).position[:2]
         others = [(seen.true_pose(n).position[:2], b.radius) for n, b in world.bodies.items()
                   if n != name]
-        low, high = WORKSPACE
+        low, high = self.reach
         for k in range(8):
             c, s = np.cos(k * np.pi / 4.0), np.sin(k * np.pi / 4.0)
             turned = np.array([c * offset[0] - s * offset[1], s * offset[0] + c * offset[1]])

@@ -23,7 +23,6 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
 
 from oacplan.execution.arm_geometry import ArmGeometry
 from oacplan.execution.binding import Binder, Goal, learned_movements
@@ -37,10 +36,10 @@ from oacplan.execution.video import check_video_path
 from oacplan.oac import Task, load_task
 from oacplan.outputs import check_file
 from oacplan.planning.planner import DEFAULT_PLANNER, NoPlan, plan
-from oacplan.world import ObjectSpec, World, load_layout
+from oacplan.world import ObjectSpec, World
 from oacplan.world.geometry import GeometryMirror
 from oacplan.world.perception import Perception
-from oacplan.world.scene import check_objects
+from oacplan.world.placement import object_specs
 
 MAX_REPLANS = 3
 REPOSITION = 0.10      # m below its taught start from which a step starts from the start posture
@@ -83,44 +82,6 @@ class RunResult:
         return self.simulated / self.execution if self.execution > 0 else float("inf")
 
 
-def object_specs(task, randomize: bool = False, seed: int = 0) -> list[ObjectSpec]:
-    """The world's object specs from a loaded task (supports before what stands on them).
-
-    With ``randomize`` each object standing at a scene location is moved to a random
-    point within half the location's radius and every object is turned by a random yaw
-    (containers are round; the yaw shows in nothing but the perceived orientation).
-    """
-    rng = np.random.default_rng(seed)
-    specs, placed = [], set()
-    pending = list(task.objects.values())
-    while pending:
-        for obj in list(pending):
-            if obj.at in task.objects and obj.at not in placed:
-                continue
-            pending.remove(obj)
-            placed.add(obj.name)
-            props = obj.properties
-            particles = props.get("particles") if props.get("contains") else 0
-            position = obj.at if obj.at in task.objects else tuple(obj.position)
-            yaw = obj.yaw
-            if randomize:
-                yaw = float(rng.uniform(-np.pi, np.pi))
-                if obj.at in task.scene.locations:
-                    radius = 0.5 * task.scene.locations[obj.at].radius
-                    r, a = radius * np.sqrt(rng.uniform()), rng.uniform(0.0, 2 * np.pi)
-                    position = (obj.position[0] + r * np.cos(a), obj.position[1] + r * np.sin(a))
-            specs.append(ObjectSpec(obj.name, obj.kind, position, yaw,
-                                    size=props.get("size"), colour=_rgba(props.get("colour")),
-                                    mass=props.get("mass"), particles=particles))
-    return specs
-
-
-def _rgba(colour):
-    if colour is None:
-        return None
-    return tuple(colour) if len(colour) == 4 else (*colour, 1.0)
-
-
 @dataclass
 class PreparedRun:
     """Everything a run reads, loaded and checked, before it writes anything."""
@@ -142,7 +103,7 @@ def input_files(task: Task) -> set[Path]:
         movement = variant.movement
         files.update(path for path in (movement.demo, movement.dmp) if path is not None)
         files.update(example.file for example in movement.examples)
-    files.update(load_layout(task.scene.file).objects_dir.glob("*.yaml"))
+    files.update(task.scene.objects_dir.glob("*.yaml"))
     return files
 
 
@@ -153,8 +114,7 @@ def prepare(path_or_task, options: RunOptions) -> PreparedRun:
     nothing written and no simulator started."""
     task = path_or_task if not isinstance(path_or_task, (str, Path)) else load_task(path_or_task)
     simulation = read_simulation(task)
-    objects = object_specs(task, options.randomize, options.seed)
-    check_objects(objects, task.scene.file)
+    objects = object_specs(task.objects, task.scene, options.randomize, options.seed)
     movements = learned_movements(task)
     inputs = input_files(task)
     if options.log:
@@ -186,7 +146,8 @@ class _Run:
         if options.perturb is not None or options.faults:
             from oacplan.execution.perturb import Perturber
             self.perturber = Perturber(self.world, options.seed, options.faults,
-                                       random=options.perturb, log=self.log)
+                                       random=options.perturb, log=self.log,
+                                       reach=task.library.geometry.arm_reach)
         self.executor = Executor(self.world, self.binder, self.perception, self.mirror,
                                  self.arm, self.monitor, self.log, self.motions,
                                  self.perturber, options.progress, self.recorder,

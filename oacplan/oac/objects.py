@@ -24,6 +24,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from oacplan.errors import InputError
 from oacplan.oac.scene import Scene
 from oacplan.oac.source import YNode
 from oacplan.oac.vocabulary import Vocabulary
@@ -154,3 +155,26 @@ def _property(key: str, node: YNode):
     if key == "particles":
         return node.integer(minimum=0)
     return node.name("what it contains, e.g. water")
+
+
+def check_placements(objects: dict[str, TaskObject], fields: dict[str, dict[str, YNode]],
+                     scene: Scene, node: YNode) -> None:
+    """The objects as the world would build them (:mod:`oacplan.world.placement`: on the
+    table, clear of the robot and of each other, graspable ones fitting the gripper,
+    water fitting its container), each problem reported where the object says it."""
+    from oacplan.world.placement import check_objects, object_specs
+
+    try:
+        check_objects(object_specs(objects, scene), scene)
+    except InputError as error:
+        parts = (error.field or "").split(".")
+        name = parts[1] if len(parts) > 1 else None
+        if name not in fields:
+            raise node.error(error.message) from None
+        key = parts[2] if len(parts) > 2 else None
+        own = fields[name]
+        where = own.get(key) or (own.get("at") if key == "position" else None) or \
+            (own.get("type") if key == "kind" else None)
+        if where is None:
+            where = own.get("at") or own.get("position") or own["type"]
+        raise where.error(error.message) from None

@@ -25,7 +25,7 @@ from pathlib import Path
 from oacplan.oac.derive import derive_facts, role_facts
 from oacplan.oac.facts import Condition, parse_condition
 from oacplan.oac.library import LOCATION_TYPE, Library, load_library
-from oacplan.oac.objects import TaskObject, read_objects
+from oacplan.oac.objects import TaskObject, check_placements, read_objects
 from oacplan.oac.primitive import Variant
 from oacplan.oac.scene import Scene, read_scene
 from oacplan.oac.source import YNode, read_yaml, resolve
@@ -89,6 +89,7 @@ def load_task(path: str | Path) -> Task:
     vocabulary = library.vocabulary
     place_role = vocabulary.signatures["at"][1] if "at" in vocabulary.signatures else None
     objects, fields = read_objects(entries["objects"], scene, vocabulary, place_role)
+    check_placements(objects, fields, scene, entries["objects"])
     derive = entries["derive"].boolean() if "derive" in entries else True
 
     typed = {name_: LOCATION_TYPE for name_ in scene.locations}

@@ -20,11 +20,11 @@ from oacplan.world.bullet import pybullet
 import pybullet_data
 
 from oacplan.world.frames import from_pybullet
+from oacplan.world.gripper import MAX_OPENING
 
 ARM_JOINTS = (0, 1, 2, 3, 4, 5, 6)
 FINGER_JOINTS = (9, 10)
 TCP_LINK = 11
-MAX_OPENING = 0.08           # m, both fingers fully open
 FINGER_FORCE = 20.0          # N per finger (URDF effort limit)
 # A comfortable posture with the hand pointing down over the table in front of the robot;
 # also the null-space posture the controller pulls towards.

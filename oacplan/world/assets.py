@@ -17,7 +17,7 @@ import numpy as np
 from oacplan.world.bullet import pybullet
 
 from oacplan.world.frames import from_axis_angle, to_pybullet
-from oacplan.world.objects import Kind
+from oacplan.oac.kinds import Kind
 
 
 LIFT = 0.0005      # m between a container's wall segments and its bottom face

@@ -1,10 +1,11 @@
 """A PyBullet world from a scene layout and object specs.
 
 The layout (``sim/scenes/*.yaml``) gives the table and the named locations; the specs
-(from a task file) give the objects.  Everything is checked before the simulator starts:
-a missing asset, an object off the table or outside the arm's workspace, an object meant
-to be grasped that is wider than the gripper opens, water that does not fit its
-container -- each is an :class:`~oacplan.errors.InputError`.
+(from a task file) give the objects.  Everything is checked before the simulator starts
+(:mod:`oacplan.world.placement`): a missing asset, an object off the table or in the
+robot's base, objects inside each other, an object meant to be grasped that is wider
+than the gripper opens, water that does not fit its container -- each is an
+:class:`~oacplan.errors.InputError`.
 
 The world is deterministic: DIRECT mode by default (``gui=True`` to watch), a fixed
 time step, the same build order and solver settings every time.
@@ -12,26 +13,22 @@ time step, the same build order and solver settings every time.
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
-from oacplan.world.bullet import pybullet
-import yaml
 
-from oacplan.errors import InputError
-from oacplan.world.arm import MAX_OPENING, Panda
+from oacplan.oac.kinds import read_kind
+from oacplan.oac.scene import Scene, read_scene
+from oacplan.world.arm import Panda
 from oacplan.world.assets import Body, build_body, build_particles, build_table
+from oacplan.world.bullet import pybullet
 from oacplan.world.control import TaskSpaceController
-from oacplan.world.objects import OBJECTS_DIR, SIM_DIR, SIZES, Kind, ObjectSpec, load_kind
-from oacplan.world.particles import fill_positions
+from oacplan.world.filling import fill_positions
+from oacplan.world.objects import SIM_DIR, ObjectSpec
+from oacplan.world.placement import check_objects
 
 DEFAULT_SCENE = SIM_DIR / "scenes" / "table.yaml"
-# Horizontal distance from the robot's base axis (m) at which it can grasp on the table:
-# nearer it collides with itself, farther the hand cannot get down to the table.
-WORKSPACE = (0.25, 0.75)
-GRIP_CLEARANCE = 0.005   # m the open fingers need beyond the object's width
 
 
 @dataclass(frozen=True)
@@ -43,164 +40,40 @@ class Location:
     radius: float
 
 
-@dataclass(frozen=True)
+@dataclass
 class Layout:
-    """A scene layout: the table box, the named locations and where the object kinds are."""
+    """The world's view of its scene: the table, the named locations (stand-in places
+    are added during a run, :mod:`oacplan.execution.places`) and the scene as read."""
 
-    table_size: tuple[float, float, float]
-    table_center: tuple[float, float]
+    scene: Scene
     locations: dict[str, Location]
-    file: str = ""
-    objects_dir: Path = OBJECTS_DIR
+
+    @property
+    def table_size(self) -> tuple[float, float, float]:
+        return self.scene.table.size
+
+    @property
+    def table_center(self) -> tuple[float, float]:
+        return self.scene.table.center
+
+    @property
+    def file(self) -> str:
+        return str(self.scene.file)
+
+    @property
+    def objects_dir(self) -> Path:
+        return self.scene.objects_dir
 
 
 def load_layout(path=DEFAULT_SCENE) -> Layout:
-    """Read a scene YAML (see ``sim/scenes/table.yaml``).
-
-    The object kinds (``KIND.yaml``) are looked up in the scene's ``objects`` folder,
-    relative to the scene file like every path in a file (default ``../objects``), so
+    """Read a scene file (:func:`oacplan.oac.scene.read_scene`, the one reader of the
+    format; see ``sim/scenes/table.yaml``).  The object kinds (``KIND.yaml``) are in the
+    scene's ``objects`` folder, relative to the scene file like every path in a file, so
     an installed oacplan finds the assets of the checkout or project that holds the task.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"scene file {path} does not exist", field="scene")
-    with open(path, encoding="utf-8") as handle:
-        data = yaml.safe_load(handle)
-    where = dict(file=str(path))
-    if not isinstance(data, dict) or not isinstance(data.get("table"), dict):
-        raise InputError("expected a mapping with 'table' and 'locations'", **where)
-    table = data["table"]
-    size = _vector(table.get("size"), 3, "table.size", where)
-    center = _vector(table.get("center"), 2, "table.center", where)
-    spots = data.get("locations", {})
-    if not isinstance(spots, dict):
-        raise InputError("expected a mapping name -> {position, radius}", field="locations",
-                         **where)
-    locations = {}
-    for name, spot in spots.items():
-        field = f"locations.{name}"
-        if not isinstance(spot, dict):
-            raise InputError("expected {position: [x, y, z], radius: r}", field=field, **where)
-        position = np.array(_vector(spot.get("position"), 3, field + ".position", where))
-        radius = _vector([spot.get("radius")], 1, field + ".radius", where)[0]
-        locations[str(name)] = Location(str(name), position, radius)
-    objects = data.get("objects", "../objects")
-    if not isinstance(objects, str):
-        raise InputError(f"expected a folder path, got {objects!r}", field="objects", **where)
-    return Layout(tuple(size), tuple(center), locations, str(path),
-                  (path.parent / objects).resolve())
-
-
-def _vector(value, count: int, field: str, where: dict) -> list[float]:
-    if (not isinstance(value, (list, tuple)) or len(value) != count
-            or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
-                       and math.isfinite(v) for v in value)):
-        raise InputError(f"expected a list of {count} numbers, got {value!r}", field=field,
-                         **where)
-    return [float(v) for v in value]
-
-
-@dataclass(frozen=True)
-class Placed:
-    """A spec checked against its kind and the layout, ready to build."""
-
-    spec: ObjectSpec
-    kind: Kind
-    xy: tuple[float, float]
-    z: float                  # height of the surface it stands on
-    size: tuple[float, ...]
-    colour: tuple[float, ...]
-    mass: float
-    particles: int
-
-
-def grip_width(shape: str, size) -> float:
-    """Width (m) the fingers close across in a side grasp."""
-    return min(size[:2]) if shape == "box" else size[0]
-
-
-def top_of(placed: Placed) -> float:
-    """Height of a placed object's top face above the table."""
-    return placed.z + placed.size[0 if placed.kind.shape == "sphere" else -1]
-
-
-def place(spec: ObjectSpec, layout: Layout, objects_dir: Path | None = None,
-          below: dict[str, Placed] | None = None) -> Placed:
-    """Check one spec against its asset and the layout; :class:`InputError` if it is bad.
-
-    ``below`` holds the objects placed so far: a spec whose position names one of them
-    stands on top of it (a cup on a coaster).
-    """
-    below = below or {}
-    objects_dir = objects_dir or layout.objects_dir
-    field = f"objects.{spec.name}"
-    if not isinstance(spec.name, str) or not spec.name:
-        raise InputError(f"expected a non-empty object name, got {spec.name!r}", field="objects")
-    try:
-        kind = load_kind(spec.kind, objects_dir)
-    except InputError as error:
-        error.field = f"{field}.kind" if error.field == "kind" else error.field
-        raise InputError(error.message, file=error.file, field=error.field) from None
-    z = 0.0
-    if isinstance(spec.position, str) and spec.position in below:
-        support = below[spec.position]
-        xy, z = support.xy, top_of(support)
-    elif isinstance(spec.position, str):
-        if spec.position not in layout.locations:
-            raise InputError(f"unknown location {spec.position!r} (expected one of "
-                             f"{', '.join(layout.locations)}, or an object listed before "
-                             f"it)", field=f"{field}.position",
-                             file=layout.file)
-        xy = tuple(layout.locations[spec.position].position[:2])
-    else:
-        xy = tuple(_vector(spec.position, 2, f"{field}.position", {}))
-    size = kind.size if spec.size is None else tuple(
-        _vector(spec.size, len(SIZES[kind.shape]), f"{field}.size", {}))
-    if min(size) <= 0.0:
-        raise InputError(f"expected positive sizes, got {list(size)}", field=f"{field}.size")
-    colour = kind.colour if spec.colour is None else tuple(
-        _vector(spec.colour, 4, f"{field}.colour", {}))
-    mass = kind.mass if spec.mass is None else _vector([spec.mass], 1, f"{field}.mass", {})[0]
-    if mass < 0.0:
-        raise InputError(f"expected a mass >= 0 (kg), got {mass}", field=f"{field}.mass")
-    particles = kind.particles if spec.particles is None else spec.particles
-    if (not isinstance(particles, int) or isinstance(particles, bool) or particles < 0
-            or (particles and kind.shape != "container")):
-        raise InputError(f"expected a whole number >= 0 of particles in a container, got "
-                         f"{particles!r}", field=f"{field}.particles")
-    half_x, half_y = layout.table_size[0] / 2.0, layout.table_size[1] / 2.0
-    cx, cy = layout.table_center
-    if abs(xy[0] - cx) > half_x or abs(xy[1] - cy) > half_y:
-        raise InputError(f"position ({xy[0]:.3f}, {xy[1]:.3f}) is off the table", field=f"{field}.position")
-    reach = math.hypot(xy[0], xy[1])
-    if not WORKSPACE[0] <= reach <= WORKSPACE[1]:
-        raise InputError(f"position ({xy[0]:.3f}, {xy[1]:.3f}) is {reach:.3f} m from the "
-                         f"robot's base, outside the arm's workspace (expected "
-                         f"{WORKSPACE[0]}-{WORKSPACE[1]} m)", field=f"{field}.position")
-    if kind.graspable and grip_width(kind.shape, size) > MAX_OPENING - GRIP_CLEARANCE:
-        raise InputError(f"{grip_width(kind.shape, size):.3f} m wide: does not fit the gripper "
-                         f"(at most {MAX_OPENING - GRIP_CLEARANCE:.3f} m)", field=f"{field}.size")
-    if particles:
-        water = load_kind("water", objects_dir)
-        fill_positions(spec.name, size, kind.wall, kind.bottom, particles, water.size[0], xy,
-                       0.0)
-    return Placed(spec, kind, xy, z, tuple(size), colour, mass, particles)
-
-
-def check_objects(objects: list[ObjectSpec], scene=DEFAULT_SCENE,
-                  objects_dir: Path | None = None) -> tuple[Layout, list[Placed]]:
-    """The layout and every object checked against its kind and the layout, as the world
-    would build them, without starting the simulator (:class:`InputError` if one is bad)."""
-    layout = load_layout(scene)
-    names = [o.name for o in objects]
-    duplicates = sorted({n for n in names if names.count(n) > 1})
-    if duplicates:
-        raise InputError(f"object names must be unique: {', '.join(duplicates)}",
-                         field="objects")
-    ready: dict[str, Placed] = {}
-    for spec in objects:
-        ready[spec.name] = place(spec, layout, objects_dir or layout.objects_dir, ready)
-    return layout, list(ready.values())
+    scene = read_scene(Path(path))
+    return Layout(scene, {name: Location(name, np.array(loc.position, dtype=float), loc.radius)
+                          for name, loc in scene.locations.items()})
 
 
 class World:
@@ -230,9 +103,12 @@ class World:
     def __init__(self, objects: list[ObjectSpec] = (), scene=DEFAULT_SCENE, gui: bool = False,
                  dt: float = 1.0 / 240.0, solver_iterations: int = 20,
                  objects_dir: Path | None = None):
-        self.layout, placed = check_objects(objects, scene, objects_dir)
-        objects_dir = objects_dir or self.layout.objects_dir
-        water = load_kind("water", objects_dir) if any(p.particles for p in placed) else None
+        self.layout = load_layout(scene)
+        if objects_dir is not None:         # kinds from elsewhere than the scene says
+            self.layout.scene = replace(self.layout.scene, objects_dir=Path(objects_dir))
+        placed = check_objects(list(objects), self.layout.scene)
+        water = read_kind("water", self.layout.objects_dir) if any(p.particles for p in placed) \
+            else None
         # Everything is checked: only now start the simulator.
         self.client = pybullet.connect(pybullet.GUI if gui else pybullet.DIRECT)
         self.dt = float(dt)

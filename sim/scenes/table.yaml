@@ -10,6 +10,8 @@ objects: ../objects             # the object kinds (KIND.yaml), relative to this
 table:
   size: [1.2, 1.4, 0.05]        # x, y, thickness (m)
   center: [0.35, 0.0]           # x, y of the table top's centre
+robot:
+  base_radius: 0.12             # m: the Panda's base; nothing stands closer to its axis
 locations:
   home:    {position: [0.55, -0.30, 0.0], radius: 0.04}
   spot_a:  {position: [0.50,  0.00, 0.0], radius: 0.04}

@@ -36,12 +36,16 @@ def where(text: str, needle: str, nth: int = 0) -> tuple[int, int]:
 
 
 class Workspace:
-    """A temporary folder with ``library/`` and ``scene.yaml`` copied from the project."""
+    """A temporary folder with ``library/``, ``objects/`` and ``scene.yaml`` copied from the
+    project."""
 
     def __init__(self, root: Path):
         self.root = root
         shutil.copytree(LIBRARY, root / "library")
-        shutil.copy(SCENE, root / "scene.yaml")
+        shutil.copytree(SCENE.parents[1] / "objects", root / "objects")
+        scene = SCENE.read_text()
+        assert scene.count("objects: ../objects") == 1
+        (root / "scene.yaml").write_text(scene.replace("objects: ../objects", "objects: objects"))
 
     def write(self, relative: str, text: str) -> Path:
         path = self.root / relative

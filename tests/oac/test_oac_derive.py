@@ -7,9 +7,13 @@ import textwrap
 from oacplan.oac import load_task
 
 # Distances (m), worked out by hand: base -> near 0.20 (< 0.30: too close), a 0.50,
-# b 0.583, c 0.640, far 0.90 (> 0.80: out of reach).  near-a 0.30, a-b 0.30, b-c 0.10
+# b 0.583, c 0.640, far 0.90 (> 0.75: out of reach).  near-a 0.30, a-b 0.30, b-c 0.10
 # are within pour reach (0.32); near-b 0.424, a-c 0.40, a-far 0.40, b-far 0.50 are not.
-SCENE = """\
+TABLE = """\
+objects: objects
+table: {size: [1.2, 1.4, 0.05], center: [0.35, 0.0]}
+"""
+SCENE = TABLE + """\
 locations:
   near: {position: [0.20, 0.00, 0.0], radius: 0.05}
   a:    {position: [0.50, 0.00, 0.0], radius: 0.05}
@@ -23,8 +27,8 @@ scene: scene_geometry.yaml
 library: library
 objects:
   bottle:  {type: bottle, position: [0.51, 0.01], contains: water}   # 0.014 from a
-  cup1:    {type: cup, position: [0.50, 0.37]}      # 0.03 from c, 0.07 from b: at c
-  cup2:    {type: cup, position: [0.50, 0.345]}     # 0.045 from b, 0.055 from c: at b
+  cup1:    {type: cup, position: [0.50, 0.39]}      # 0.01 from c, 0.09 from b: at c
+  cup2:    {type: cup, position: [0.50, 0.33]}      # 0.03 from b, 0.07 from c: at b
   coaster: {type: coaster, at: far}
   cup3:    {type: cup, at: coaster}
   ball:    {type: ball, position: [0.70, 0.20]}     # 0.28 from a: at no place
@@ -64,7 +68,7 @@ def test_geometry_rules(workspace):
 
 
 def test_overlapping_radii_pick_the_nearest_location(workspace):
-    workspace.write("scene_geometry.yaml", textwrap.dedent("""\
+    workspace.write("scene_geometry.yaml", TABLE + textwrap.dedent("""\
         locations:
           left:  {position: [0.50, 0.00], radius: 0.10}
           right: {position: [0.50, 0.12], radius: 0.10}

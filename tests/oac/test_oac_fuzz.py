@@ -42,6 +42,7 @@ def tree(tmp_path_factory) -> Path:
     shutil.copytree(LIBRARY, root / "library")
     (root / "sim" / "scenes").mkdir(parents=True)
     shutil.copy(SCENE, root / "sim" / "scenes" / "table.yaml")
+    shutil.copytree(SCENE.parents[1] / "objects", root / "sim" / "objects")
     return root
 
 

@@ -65,8 +65,7 @@ def no_simulator(monkeypatch):
 @pytest.mark.parametrize("spec, field, words", [
     (ObjectSpec("t", "teapot", "home"), "objects.t.kind", "no asset for kind 'teapot'"),
     (ObjectSpec("c", "cup", (1.5, 0.0)), "objects.c.position", "off the table"),
-    (ObjectSpec("c", "cup", (0.85, 0.3)), "objects.c.position", "outside the arm's workspace"),
-    (ObjectSpec("c", "cup", (0.1, 0.05)), "objects.c.position", "outside the arm's workspace"),
+    (ObjectSpec("c", "cup", (0.1, 0.05)), "objects.c.position", "would stand in the robot"),
     (ObjectSpec("c", "cup", "spot_z"), "objects.c.position", "unknown location 'spot_z'"),
     (ObjectSpec("c", "cup", "home", size=(0.09, 0.1)), "objects.c.size", "does not fit the gripper"),
     (ObjectSpec("b", "box", "home", size=(0.1, 0.09, 0.05)), "objects.b.size", "does not fit"),
@@ -82,6 +81,23 @@ def test_bad_input_is_an_input_error_before_the_simulation(no_simulator, spec, f
     assert words in str(caught.value)
 
 
+def test_objects_standing_inside_each_other_are_refused(no_simulator):
+    # a cup 5 cm from a bottle (radii 27.5 and 32.5 mm): they would overlap; a cup on a
+    # coaster stands inside the coaster's footprint on purpose
+    with pytest.raises(InputError, match="from b: the two would stand inside each other") \
+            as caught:
+        World([ObjectSpec("b", "bottle", "spot_a"), ObjectSpec("c", "cup", (0.5, 0.05))])
+    assert caught.value.field == "objects.c.position"
+    with pytest.raises(AssertionError, match="simulator started"):
+        World([ObjectSpec("d", "coaster", "spot_a"), ObjectSpec("c", "cup", "d")])
+
+
+def test_reach_is_the_planners_not_the_worlds(no_simulator):
+    # 0.9 m from the base, beyond the arm's reach but on the table: a world can hold it
+    with pytest.raises(AssertionError, match="simulator started"):
+        World([ObjectSpec("c", "cup", (0.85, 0.3))])
+
+
 def test_wide_coaster_is_fine_it_is_not_grasped(no_simulator):
     # the coaster (0.09 m) is wider than the gripper opens, but it is not graspable:
     # placing it must pass the checks (and then reach the simulator)
@@ -92,13 +108,14 @@ def test_wide_coaster_is_fine_it_is_not_grasped(no_simulator):
 def test_duplicate_names_and_missing_scene(no_simulator, tmp_path):
     with pytest.raises(InputError, match="unique: cup"):
         World([ObjectSpec("cup", "cup", "home"), ObjectSpec("cup", "cup", "spot_a")])
-    with pytest.raises(InputError, match="does not exist"):
+    with pytest.raises(InputError, match="scene file: not found"):
         World([], scene=tmp_path / "none.yaml")
     bad = tmp_path / "bad.yaml"
-    bad.write_text("table: {size: [1, 1], center: [0, 0]}\n")
+    bad.write_text("table: {size: [1, 1], center: [0, 0]}\nlocations: {}\n")
     with pytest.raises(InputError) as caught:
         load_layout(bad)
     assert caught.value.field == "table.size" and caught.value.file == str(bad)
+    assert (caught.value.line, caught.value.column) == (1, bad.read_text().index("[1, 1]") + 1)
 
 
 def test_malformed_asset_names_its_file(no_simulator, tmp_path):
@@ -106,6 +123,7 @@ def test_malformed_asset_names_its_file(no_simulator, tmp_path):
     with pytest.raises(InputError) as caught:
         World([ObjectSpec("x", "blob", "home")], objects_dir=tmp_path)
     assert caught.value.file.endswith("blob.yaml") and caught.value.field == "shape"
+    assert (caught.value.line, caught.value.column) == (1, 8)
 
 
 def test_object_kinds_are_found_relative_to_the_scene_file(tmp_path):
