@@ -56,10 +56,14 @@ def _load(args):
 
 
 def _table(plan) -> str:
+    from oacplan.planning.fact import fact_text
+
     rows = [("step", "primitive", "arguments", "relies on", "adds")]
     for number, step in enumerate(plan.steps, 1):
-        rows.append((str(number), step.action, " ".join(step.args),
-                     " ".join(step.conditions), " ".join(step.adds)))
+        relies = [fact_text(f) for f in step.conditions]
+        relies += [f"(not {fact_text(f)})" for f in step.forbidden]
+        rows.append((str(number), step.action, " ".join(step.args), " ".join(relies),
+                     " ".join(fact_text(f) for f in step.adds)))
     widths = [max(len(row[k]) for row in rows) for k in range(4)]
     lines = ["  ".join(cell.ljust(w) for cell, w in zip(row[:4], widths)) + "  " + row[4]
              for row in rows]

@@ -18,20 +18,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from oacplan.planning.fact import Fact, fact_text
 from oacplan.planning.schema import Atom, Problem
 from oacplan.world.facts import observe
 
 OBSERVABLE = ("holding", "hand_empty", "at", "clear", "filled")
-Fact = tuple[str, ...]
-
-
-def parse_fact(text: str) -> Fact:
-    """``"(at cup1 spot_a)"`` -> ``("at", "cup1", "spot_a")``."""
-    return tuple(text.strip().strip("()").split())
-
-
-def fact_text(fact: Fact) -> str:
-    return "(" + " ".join(fact) + ")"
 
 
 @dataclass(frozen=True)
@@ -84,20 +75,18 @@ class Monitor:
 
     def apply(self, step) -> None:
         """Advance the expected state over a plan step (its adds and deletes)."""
-        self.expected -= {parse_fact(f) for f in step.deletes}
-        self.expected |= {parse_fact(f) for f in step.adds}
+        self.expected -= set(step.deletes)
+        self.expected |= set(step.adds)
 
     def check(self, index: int, step, observed: set[Fact] | None = None) -> Check:
         """The step's observable effects against the world now."""
         observed = self.observe() if observed is None else observed
         facts = []
-        for text in step.adds:
-            fact = parse_fact(text)
+        for fact in step.adds:
             if fact[0] in OBSERVABLE:
                 facts.append((fact, True, fact in observed))
-        for text in step.deletes:
-            fact = parse_fact(text)
-            if fact[0] in OBSERVABLE and fact not in {parse_fact(a) for a in step.adds}:
+        for fact in step.deletes:
+            if fact[0] in OBSERVABLE and fact not in step.adds:
                 facts.append((fact, False, fact in observed))
         return Check(index, facts)
 

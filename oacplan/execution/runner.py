@@ -28,13 +28,14 @@ from oacplan.execution.arm_geometry import ArmGeometry
 from oacplan.execution.binding import Binder, Goal, learned_movements
 from oacplan.execution.executor import ChainOutcome, Executor
 from oacplan.execution.interrupts import deferred, signal_number
-from oacplan.execution.monitor import Monitor, fact_text
+from oacplan.execution.monitor import Monitor
 from oacplan.execution.places import stand_in_places, stranded
 from oacplan.execution.runlog import RunLog
 from oacplan.execution.simulation import ScriptedMotions, Simulation, read_simulation
 from oacplan.execution.video import check_video_path
 from oacplan.oac import Task, load_task
 from oacplan.outputs import check_file
+from oacplan.planning.fact import fact_text
 from oacplan.planning.planner import DEFAULT_PLANNER, NoPlan, plan
 from oacplan.world import ObjectSpec, World
 from oacplan.world.geometry import GeometryMirror
@@ -166,11 +167,9 @@ def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0) -> li
         b = binder.bind(index, step.action, step.args, start, holding)
         bound.append(b)
         start = b.goal
-        adds = [f.strip("()").split() for f in step.adds]
-        deletes = [f.strip("()").split() for f in step.deletes]
-        if any(d[0] == "holding" for d in deletes):
+        if any(d[0] == "holding" for d in step.deletes):
             holding = None
-        holding = next((a[1] for a in adds if a[0] == "holding"), holding)
+        holding = next((a[1] for a in step.adds if a[0] == "holding"), holding)
     return bound
 
 

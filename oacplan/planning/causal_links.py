@@ -8,6 +8,7 @@ node name the step that last achieved each goal fact.
 
 from __future__ import annotations
 
+from oacplan.planning.fact import fact_text
 from oacplan.planning.schema import Domain, Problem
 
 
@@ -17,12 +18,12 @@ def causal_graph(domain: Domain, problem: Problem, plan):
 
     graph = nx.MultiDiGraph(domain=domain.name, problem=problem.name)
     graph.add_node(0, label="init")
-    producer = {str(a): 0 for a in problem.init}
+    producer = {(a.predicate, *a.args): 0 for a in problem.init}
     for k, step in enumerate(plan.steps, 1):
         graph.add_node(k, label=str(step))
         for condition in step.conditions:
             if condition in producer:
-                graph.add_edge(producer[condition], k, fact=condition)
+                graph.add_edge(producer[condition], k, fact=fact_text(condition))
         for fact in step.deletes:
             producer.pop(fact, None)
         for fact in step.adds:
@@ -30,7 +31,7 @@ def causal_graph(domain: Domain, problem: Problem, plan):
     goal = len(plan.steps) + 1
     graph.add_node(goal, label="goal")
     for atom in problem.goal:
-        graph.add_edge(producer.get(str(atom), 0), goal, fact=str(atom))
+        graph.add_edge(producer.get((atom.predicate, *atom.args), 0), goal, fact=str(atom))
     return graph
 
 

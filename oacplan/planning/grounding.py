@@ -25,25 +25,50 @@ delete-relaxation heuristics take them into account instead of ignoring them.
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Callable
+from dataclasses import dataclass
 from operator import itemgetter
-from typing import Callable
 
+from oacplan.planning.fact import Fact, fact_text
 from oacplan.planning.schema import ActionSchema, Atom, Domain, Problem, is_variable
 from oacplan.planning.task import Operator, Task, bits
+
+
+@dataclass(frozen=True)
+class GroundAction:
+    """One action schema instantiated with objects: its ground pre-conditions and
+    effects as facts (Fast Downward's translator calls it a propositional action).
+
+    ``precondition`` keeps every positive ground pre-condition, static ones included
+    (what a plan step relies on); ``delete`` only facts that can hold at all.
+    """
+
+    schema: str
+    args: tuple[str, ...]
+    precondition: tuple[Fact, ...]
+    negative_precondition: tuple[Fact, ...]
+    add: tuple[Fact, ...]
+    delete: tuple[Fact, ...]
+    cost: int = 1
+
+    @property
+    def name(self) -> str:
+        """``(schema arg ...)``, as a plan prints the step."""
+        return fact_text((self.schema, *self.args))
 
 
 class _Index:
     """Facts by predicate and by (predicate, position, object), for the joins."""
 
     def __init__(self) -> None:
-        self.by_pred: dict[str, list[tuple[str, ...]]] = defaultdict(list)
-        self.by_arg: dict[tuple[str, int, str], list[tuple[str, ...]]] = defaultdict(list)
+        self.by_pred: dict[str, list[Fact]] = defaultdict(list)
+        self.by_arg: dict[tuple[str, int, str], list[Fact]] = defaultdict(list)
 
-    def add(self, fact: tuple[str, tuple[str, ...]]) -> None:
-        pred, args = fact
-        self.by_pred[pred].append(args)
-        for pos, arg in enumerate(args):
-            self.by_arg[pred, pos, arg].append(args)
+    def add(self, fact: Fact) -> None:
+        pred = fact[0]
+        self.by_pred[pred].append(fact)
+        for pos, arg in enumerate(fact[1:]):
+            self.by_arg[pred, pos, arg].append(fact)
 
 
 def objects_by_type(domain: Domain, problem: Problem) -> dict[str, list[str]]:
@@ -103,7 +128,7 @@ def _bindings(schema: ActionSchema, index: _Index, fits: dict[str, set[str]],
         for fact in candidates:
             new = dict(binding)
             ok = True
-            for arg, obj in zip(atom.args, fact):
+            for arg, obj in zip(atom.args, fact[1:]):
                 if is_variable(arg):
                     have = new.get(arg)
                     if have is None:
@@ -133,32 +158,47 @@ def _bindings(schema: ActionSchema, index: _Index, fits: dict[str, set[str]],
     yield from match(0, {})
 
 
-def _template(atoms, names: list[str]) -> list[tuple[str, Callable]]:
-    """Atoms as (predicate, function from the parameter tuple to the argument tuple)."""
+Maker = Callable[[tuple[str, ...]], Fact]
+
+
+def _maker(atom: Atom, position: dict[str, int]) -> Maker:
+    """The function from an action's parameter tuple to ``atom`` ground."""
+    pred = atom.predicate
+    if not all(is_variable(x) for x in atom.args):  # a constant among the arguments
+        spec = [(position[x], "") if is_variable(x) else (-1, x) for x in atom.args]
+
+        def with_constants(args: tuple[str, ...]) -> Fact:
+            return (pred, *(args[i] if i >= 0 else x for i, x in spec))
+        return with_constants
+    if len(atom.args) == 1:
+        i = position[atom.args[0]]
+
+        def unary(args: tuple[str, ...]) -> Fact:
+            return (pred, args[i])
+        return unary
+    # itemgetter of several positions returns a tuple, in C
+    get = itemgetter(*(position[x] for x in atom.args)) if atom.args else None
+
+    def general(args: tuple[str, ...]) -> Fact:
+        return (pred, *get(args)) if get is not None else (pred,)
+    return general
+
+
+def _template(atoms, names: list[str]) -> list[Maker]:
+    """Atoms as functions from the parameter tuple to the ground fact."""
     position = {name: i for i, name in enumerate(names)}
-    out = []
-    for atom in atoms:
-        spec = [position[x] if is_variable(x) else x for x in atom.args]
-        if not all(isinstance(x, int) for x in spec):
-            out.append((atom.predicate,
-                        lambda args, spec=spec: tuple(args[x] if isinstance(x, int) else x
-                                                      for x in spec)))
-        elif len(spec) == 1:
-            out.append((atom.predicate, lambda args, i=spec[0]: (args[i],)))
-        else:  # itemgetter of several positions returns the tuple directly, in C
-            out.append((atom.predicate, itemgetter(*spec) if spec else lambda args: ()))
-    return out
+    return [_maker(atom, position) for atom in atoms]
 
 
-def _instantiate(template, args: tuple[str, ...]) -> tuple[tuple[str, tuple], ...]:
-    return tuple([(pred, get(args)) for pred, get in template])
+def _instantiate(template, args: tuple[str, ...]) -> tuple[Fact, ...]:
+    return tuple([make(args) for make in template])
 
 
 COMPLEMENT = "not "  # prefix of the complement facts' predicate (no name has a space)
 
 
-def _complement(fact: tuple[str, tuple[str, ...]]) -> tuple[str, tuple[str, ...]]:
-    return COMPLEMENT + fact[0], fact[1]
+def _complement(fact: Fact) -> Fact:
+    return (COMPLEMENT + fact[0], *fact[1:])
 
 
 def is_complement(atom: Atom) -> bool:
@@ -167,17 +207,16 @@ def is_complement(atom: Atom) -> bool:
 
 
 def relaxed_reachability(domain: Domain, problem: Problem):
-    """The delete-relaxed fixpoint: (reachable facts as (predicate, args) tuples,
-    {schema index: parameter tuples}).
+    """The delete-relaxed fixpoint: (reachable facts, {schema index: parameter tuples}).
 
     Each schema's new facts join the index at once (so later schemas of the same pass
     see them); a pass that adds nothing proves the fixpoint, and its bindings are all.
     """
     objects_of = objects_by_type(domain, problem)
     fits = {t: set(objs) for t, objs in objects_of.items()}
-    reached: set = set()
+    reached: set[Fact] = set()
     index = _Index()
-    for fact in sorted((a.predicate, a.args) for a in problem.init):
+    for fact in sorted((a.predicate, *a.args) for a in problem.init):
         if fact not in reached:
             reached.add(fact)
             index.add(fact)
@@ -205,34 +244,37 @@ def ground(domain: Domain, problem: Problem) -> Task:
     negative goal facts that are true initially and never deleted.
     """
     reached, found = relaxed_reachability(domain, problem)
-    init = {(a.predicate, a.args) for a in problem.init}
+    init = {(a.predicate, *a.args) for a in problem.init}
 
-    candidates = []  # (schema, args, pre, neg, add, delete) as ground facts
-    deleted: set = set()
+    candidates: list[GroundAction] = []
+    deleted: set[Fact] = set()
     for k, schema in enumerate(domain.actions):
         names = [p.name for p in schema.parameters]
         parts = [_template(part, names) for part in
                  (schema.precondition, schema.negative_precondition, schema.add,
                   schema.delete)]
         for args in found[k]:
-            sub = [_instantiate(part, args) for part in parts]
-            candidates.append((schema, args, *sub))
-            deleted.update(sub[3])
+            pre, neg, add, delete = [_instantiate(part, args) for part in parts]
+            candidates.append(GroundAction(schema.name, args, pre, neg, add, delete,
+                                           schema.cost))
+            deleted.update(delete)
     constant = init - deleted
 
-    facts_needed: set = set()
-    kept = []
-    for schema, args, pre, neg, add, delete in candidates:
-        if any(a in constant for a in neg):
+    facts_needed: set[Fact] = set()
+    kept: list[GroundAction] = []
+    for action in candidates:
+        if any(a in constant for a in action.negative_precondition):
             continue
-        neg = tuple(a for a in neg if a in reached)
-        pre_fluent = tuple(a for a in pre if a not in constant)
-        delete = tuple(a for a in delete if a in reached)
-        kept.append((schema, args, pre, pre_fluent, neg, add, delete))
-        facts_needed.update(pre_fluent, neg, add, delete)
+        action = GroundAction(action.schema, action.args, action.precondition,
+                              tuple(a for a in action.negative_precondition if a in reached),
+                              action.add, tuple(a for a in action.delete if a in reached),
+                              action.cost)
+        kept.append(action)
+        facts_needed.update(a for a in action.precondition if a not in constant)
+        facts_needed.update(action.negative_precondition, action.add, action.delete)
 
-    goal = [(a.predicate, a.args) for a in problem.goal]
-    negative_goal = [(a.predicate, a.args) for a in problem.negative_goal]
+    goal = [(a.predicate, *a.args) for a in problem.goal]
+    negative_goal = [(a.predicate, *a.args) for a in problem.negative_goal]
     unreachable = [a for a in goal if a not in reached]
     unreachable += [a for a in negative_goal if a in constant]
     goal_fluent = [a for a in goal if a not in constant]
@@ -244,15 +286,8 @@ def ground(domain: Domain, problem: Problem) -> Task:
     # exactly when p does not), so the heuristics see them too.  Under delete-then-add
     # an operator makes "not p" true when it deletes p without adding it, false when
     # it adds p.
-    negated = {a for *_, neg, _, _ in kept for a in neg} | set(neg_goal_fluent)
-    compiled = []
-    for schema, args, pre, pre_fluent, neg, add, delete in kept:
-        added = set(add)
-        compiled.append((schema, args, pre, neg,
-                         pre_fluent + tuple(_complement(a) for a in neg),
-                         add + tuple(_complement(a) for a in delete
-                                     if a in negated and a not in added),
-                         delete + tuple(_complement(a) for a in add if a in negated)))
+    negated = {a for action in kept for a in action.negative_precondition}
+    negated |= set(neg_goal_fluent)
     goal_fluent += [_complement(a) for a in neg_goal_fluent]
     init_true = init | {_complement(a) for a in negated if a not in init}
     facts_needed.update(_complement(a) for a in negated)
@@ -260,15 +295,20 @@ def ground(domain: Domain, problem: Problem) -> Task:
     facts = sorted(facts_needed)
     number = {a: i for i, a in enumerate(facts)}
     operators = []
-    for schema, args, pre, neg, pre_fluent, add, delete in compiled:
+    for action in kept:
+        added = set(action.add)
+        needs = [a for a in action.precondition if a not in constant]
+        needs += [_complement(a) for a in action.negative_precondition]
+        makes = [*action.add, *(_complement(a) for a in action.delete
+                                if a in negated and a not in added)]
+        removes = [*action.delete, *(_complement(a) for a in action.add if a in negated)]
         operators.append(Operator(
-            name="(" + " ".join((schema.name, *args)) + ")", schema=schema.name, args=args,
-            pre=tuple(sorted({number[a] for a in pre_fluent})), neg=(),
-            add=tuple(sorted({number[a] for a in add})),
-            delete=tuple(sorted({number[a] for a in delete})),
-            cost=schema.cost, ground_pre=pre, ground_neg=neg))
-    return Task(problem.name, [Atom(*a) for a in facts],
+            name=action.name, schema=action.schema, args=action.args,
+            pre=tuple(sorted({number[a] for a in needs})), neg=(),
+            add=tuple(sorted({number[a] for a in makes})),
+            delete=tuple(sorted({number[a] for a in removes})),
+            cost=action.cost, action=action))
+    return Task(problem.name, [Atom(a[0], a[1:]) for a in facts],
                 bits(number[a] for a in init_true if a in number),
                 tuple(number[a] for a in goal_fluent), (), operators,
-                unreachable=tuple(Atom(*a) for a in unreachable))
-
+                unreachable=tuple(Atom(a[0], a[1:]) for a in unreachable))

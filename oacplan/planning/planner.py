@@ -25,9 +25,14 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from oacplan.planning.grounding import ground, is_complement
-from oacplan.planning.heuristics import (BlindHeuristic, FFHeuristic, HMaxHeuristic,
-                                         LmCutHeuristic)
+from oacplan.planning.fact import Fact
+from oacplan.planning.grounding import ground
+from oacplan.planning.heuristics import (
+    BlindHeuristic,
+    FFHeuristic,
+    HMaxHeuristic,
+    LmCutHeuristic,
+)
 from oacplan.planning.heuristics.relaxation import unreachable_goals
 from oacplan.planning.schema import Domain, Problem, validate
 from oacplan.planning.search import Limits, astar, breadth_first, greedy_best_first
@@ -53,14 +58,16 @@ class NoPlan(Exception):
 
 @dataclass(frozen=True)
 class Step:
-    """One plan step: the action (primitive) with its arguments, the ground
-    pre-conditions it relies on and the facts it adds and deletes."""
+    """One plan step: the action (primitive) with its arguments, the ground facts it
+    relies on (``conditions`` must hold, ``forbidden`` must not) and the facts it adds
+    and deletes.  A fact is a tuple ``(predicate, *args)`` (:mod:`.fact`)."""
 
     action: str
     args: tuple[str, ...]
-    conditions: tuple[str, ...]
-    adds: tuple[str, ...]
-    deletes: tuple[str, ...]
+    conditions: tuple[Fact, ...]
+    forbidden: tuple[Fact, ...]
+    adds: tuple[Fact, ...]
+    deletes: tuple[Fact, ...]
 
     def __str__(self) -> str:
         return "(" + " ".join((self.action, *self.args)) + ")"
@@ -144,12 +151,10 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
         raise NoPlan(reason, f"{reason}: {result.message}", result.expanded)
     steps = []
     for i in result.plan:
-        op = task.operators[i]
-        steps.append(Step(op.schema, op.args, op.conditions,
-                          tuple(str(task.facts[f]) for f in op.add
-                                if not is_complement(task.facts[f])),
-                          tuple(str(task.facts[f]) for f in op.delete
-                                if not is_complement(task.facts[f]))))
+        action = task.operators[i].action
+        assert action is not None  # grounding records every operator's ground action
+        steps.append(Step(action.schema, action.args, action.precondition,
+                          action.negative_precondition, action.add, action.delete))
     cost = validate_plan(domain, problem, [(s.action, s.args) for s in steps])
     unit = all(op.cost == 1 for op in task.operators)
     return Plan(steps, cost, planner, planner in _ASTAR or (planner == "bfs" and unit),

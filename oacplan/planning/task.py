@@ -20,8 +20,12 @@ so a fact that an operator both deletes and adds holds afterwards.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from oacplan.planning.schema import Atom
+
+if TYPE_CHECKING:
+    from oacplan.planning.grounding import GroundAction
 
 
 def bits(facts) -> int:
@@ -47,9 +51,8 @@ class Operator:
     """A ground action.
 
     ``pre``/``neg``/``add``/``delete`` are fact indices of the fluent facts only (static
-    facts were compiled away by grounding); ``conditions`` keeps every ground
-    pre-condition, static ones included, for explaining a plan (kept as
-    ``(predicate, args)`` pairs in ``ground_pre``/``ground_neg``, rendered on demand).
+    facts were compiled away by grounding); ``action`` is the ground action it was
+    compiled from (None for a hand-built task), whose facts explain a plan step.
     """
 
     name: str
@@ -60,8 +63,7 @@ class Operator:
     add: tuple[int, ...]
     delete: tuple[int, ...]
     cost: int = 1
-    ground_pre: tuple[tuple[str, tuple[str, ...]], ...] = ()
-    ground_neg: tuple[tuple[str, tuple[str, ...]], ...] = ()
+    action: GroundAction | None = field(default=None, repr=False, compare=False)
     pre_mask: int = field(init=False, repr=False)
     neg_mask: int = field(init=False, repr=False)
     add_mask: int = field(init=False, repr=False)
@@ -72,12 +74,6 @@ class Operator:
         self.neg_mask = bits(self.neg)
         self.add_mask = bits(self.add)
         self.del_mask = bits(self.delete)
-
-    @property
-    def conditions(self) -> tuple[str, ...]:
-        show = [" ".join((p, *args)) for p, args in self.ground_pre]
-        return tuple(f"({c})" for c in show) + tuple(
-            f"(not ({' '.join((p, *args))}))" for p, args in self.ground_neg)
 
     def applicable(self, state: int) -> bool:
         return state & self.pre_mask == self.pre_mask and not state & self.neg_mask

@@ -65,7 +65,7 @@ def test_static_facts_are_compiled_away():
     task = ground(domain, problem)
     assert {a.predicate for a in task.facts} == {"at-robby", "at", "free", "carry"}
     pick = next(op for op in task.operators if op.schema == "pick")
-    assert "(ball ball1)" in pick.conditions or pick.args[0] != "ball1"
+    assert ("ball", "ball1") in pick.action.precondition or pick.args[0] != "ball1"
     # ball/room/gripper typing facts restrict the parameters: 4 balls x 2 rooms x 2 grippers
     assert sum(op.schema == "pick" for op in task.operators) == 16
 
