@@ -8,6 +8,7 @@ checks types as it is read.  Every problem becomes one :class:`InputError`.
 
 from __future__ import annotations
 
+from collections import OrderedDict
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -17,9 +18,19 @@ from oacplan.errors import InputError
 from oacplan.planning.schema import Mark
 
 
+MAX_DEPTH = 64      # nesting of lists and mappings; far beyond any file of the formats
+
+
 class _Composer(yaml.SafeLoader):
-    """PyYAML's safe composer, refusing aliases: an alias makes one node appear in two
-    places (and a few of them an exponentially large document)."""
+    """PyYAML's safe composer, refusing aliases (an alias makes one node appear in two
+    places, and a few of them an exponentially large document) and nesting deeper than
+    :data:`MAX_DEPTH` (the composer recurses: Python's stack would end it without a
+    position).  PyYAML's Python parser, not libyaml's: the two read some flow lists
+    differently (``[(at ?x)]``), and a file must mean the same on every machine."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._depth = 0
 
     def compose_node(self, parent, index):
         if self.check_event(yaml.AliasEvent):
@@ -27,7 +38,15 @@ class _Composer(yaml.SafeLoader):
             raise yaml.composer.ComposerError(
                 None, None, "aliases (*name) are not supported: write the value out",
                 event.start_mark)
-        return super().compose_node(parent, index)
+        if self._depth >= MAX_DEPTH:
+            raise yaml.composer.ComposerError(
+                None, None, f"nested more than {MAX_DEPTH} levels deep",
+                self.peek_event().start_mark)
+        self._depth += 1
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
 
 def _position(text: str, offset: int) -> tuple[int, int]:
@@ -63,6 +82,24 @@ def read_yaml(path: Path, named_by: YNode | None = None, what: str = "file") -> 
         line = data.count(b"\n", 0, error.start) + 1
         column = error.start - (data.rfind(b"\n", 0, error.start) + 1) + 1
         raise InputError("expected UTF-8 text", file=file, line=line, column=column) from None
+    node = _compose(text, file)
+    if node is None:
+        raise InputError("the file is empty: expected a mapping", file=file, line=1, column=1)
+    return YNode(node, file, "")
+
+
+_COMPOSED: OrderedDict[tuple[str, str], yaml.Node | None] = OrderedDict()
+_KEEP = 256         # files whose composed nodes are kept (a library holds a few dozen)
+
+
+def _compose(text: str, file: str) -> yaml.Node | None:
+    """The node tree of a file's text, composed once per process for the same text (a
+    task loads its library's files; loading again, as a batch of tasks does, is free).
+    Nothing reads a composed node but :class:`YNode`, which never changes it."""
+    key = (file, text)
+    if key in _COMPOSED:
+        _COMPOSED.move_to_end(key)
+        return _COMPOSED[key]
     loader = None
     try:
         loader = _Composer(text)        # the reader checks the characters here
@@ -88,9 +125,10 @@ def read_yaml(path: Path, named_by: YNode | None = None, what: str = "file") -> 
     finally:
         if loader is not None:
             loader.dispose()
-    if node is None:
-        raise InputError("the file is empty: expected a mapping", file=file, line=1, column=1)
-    return YNode(node, file, "")
+    _COMPOSED[key] = node
+    if len(_COMPOSED) > _KEEP:
+        _COMPOSED.popitem(last=False)
+    return node
 
 
 _SCALARS = yaml.constructor.SafeConstructor()
@@ -151,7 +189,9 @@ class YNode:
         if not isinstance(self.node, yaml.ScalarNode):
             return _COLLECTION
         try:
-            return _SCALARS.construct_object(self.node)
+            value = _SCALARS.construct_object(self.node)
+            del _SCALARS.constructed_objects[self.node]    # the constructor's memo would
+            return value                                   # keep every node alive
         except (yaml.constructor.ConstructorError, ValueError) as error:
             problem = getattr(error, "problem", None) or str(error)
             raise self.error(f"cannot read this value: {problem}") from None
