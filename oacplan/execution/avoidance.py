@@ -2,7 +2,7 @@
 
 Pastor's coupling term steers the end effector's velocity away from a point obstacle.
 Here the point and the distance come from python-fcl against the obstacle's real shape
-(:class:`~oacplan.execution.arm_geometry.ArmGeometry`): for each obstacle the nearest
+(:class:`~oacplan.world.arm_geometry.ArmGeometry`): for each obstacle the nearest
 pair of points ``a`` on the arm (the hand, or the wrist and forearm, or the held object)
 and ``o`` on the obstacle.  The term acts on the DMP's position ``y`` (the TCP), so the
 obstacle is presented to it as seen from the arm's nearest point:
@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from oacplan.dmp import CouplingTerm, ObstacleAvoidance
-from oacplan.execution.arm_geometry import Clearance
+from oacplan.world.arm_geometry import Clearance
 
 INFLUENCE = 0.10        # m: nearer obstacles couple into the movement
 # m: a grasp's approach couples only what it is about to touch: it must arrive where and

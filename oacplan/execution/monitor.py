@@ -82,10 +82,10 @@ class Monitor:
         """The step's observable effects against the world now."""
         observed = self.observe() if observed is None else observed
         facts = []
-        for fact in step.adds:
+        for fact in sorted(step.adds):          # in the order of the facts, as logged
             if fact[0] in OBSERVABLE:
                 facts.append((fact, True, fact in observed))
-        for fact in step.deletes:
+        for fact in sorted(step.deletes):
             if fact[0] in OBSERVABLE and fact not in step.adds:
                 facts.append((fact, False, fact in observed))
         return Check(index, facts)

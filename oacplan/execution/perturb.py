@@ -18,12 +18,9 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
-from oacplan.world.arm import TCP_LINK
 from oacplan.world.facts import holding
-from oacplan.world.frames import from_axis_angle, from_pybullet, to_matrix, to_pybullet
-from oacplan.world.particles import inside, positions
+from oacplan.world.frames import from_axis_angle
 from oacplan.world.perception import Perception
 
 PUSH_FORCE = 30.0       # N on the hand
@@ -73,10 +70,7 @@ class Perturber:
         if self.pushing is not None:
             until, force = self.pushing
             if world.time < until:
-                pybullet.applyExternalForce(world.arm.body, TCP_LINK, force.tolist(),
-                                            world.arm.tcp_pose()[0].tolist(),
-                                            pybullet.WORLD_FRAME,
-                                            physicsClientId=world.client)
+                world.push_hand(force.tolist())
             else:
                 self.pushing = None
         for k, fault in enumerate(self.faults):
@@ -90,8 +84,7 @@ class Perturber:
         """Not held, and the arm at least HAND_CLEARANCE away (a person does not take a
         cup from between opening fingers)."""
         world = self.world
-        return not holding(world, name) and not pybullet.getClosestPoints(
-            world.arm.body, world.bodies[name].id, HAND_CLEARANCE, physicsClientId=world.client)
+        return not holding(world, name) and not world.arm_within(name, HAND_CLEARANCE)
 
     def _free_offset(self, name: str, offset: np.ndarray) -> np.ndarray | None:
         """The drawn offset, or it turned by 45 degree steps, that sets ``name`` down on
@@ -143,20 +136,5 @@ class Perturber:
         else:
             raise ValueError(f"fault.kind: expected push, move or knock, got {fault.kind!r}")
         # the water inside goes with its container (the particles are bodies of their own)
-        old_position, old_orientation = pybullet.getBasePositionAndOrientation(
-            body.id, physicsClientId=world.client)
-        water = [p for p, yes in zip(world.particles, inside(
-            world.client, body, positions(world.client, world.particles))) if yes]
-        pybullet.resetBasePositionAndOrientation(body.id, position.tolist(),
-                                                 to_pybullet(orientation),
-                                                 physicsClientId=world.client)
-        pybullet.resetBaseVelocity(body.id, [0, 0, 0], [0, 0, 0], physicsClientId=world.client)
-        turn = to_matrix(orientation) @ to_matrix(from_pybullet(old_orientation)).T
-        for particle in water:
-            p, _ = pybullet.getBasePositionAndOrientation(particle, physicsClientId=world.client)
-            moved = position + turn @ (np.asarray(p) - np.asarray(old_position))
-            pybullet.resetBasePositionAndOrientation(particle, moved.tolist(), [0, 0, 0, 1],
-                                                     physicsClientId=world.client)
-            pybullet.resetBaseVelocity(particle, [0, 0, 0], [0, 0, 0],
-                                       physicsClientId=world.client)
+        world.move_object(fault.target, position, orientation, water=True)
         return True

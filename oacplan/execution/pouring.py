@@ -35,12 +35,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
-from oacplan.world.frames import (error_vector, from_axis_angle, from_pybullet, multiply,
-                                  to_matrix)
 from oacplan.execution.held import HeldPose
-from oacplan.world.particles import count_inside, inside, positions
+from oacplan.world.frames import error_vector, from_axis_angle, multiply, to_matrix
 
 MAX_HOLD = 4.0          # s at full tilt without reaching the target: give up
 FULL_TILT = np.radians(0.5)     # rad below the largest taught tilt that still counts as it
@@ -169,14 +166,11 @@ class PourFeedback:
         self.last_poured, self.stalled = 0, 0.0
 
     def _inside(self, name: str) -> int:
-        return count_inside(self.world.client, self.world.bodies[name],
-                            self.world.particles, max_speed=None)
+        return self.world.count_inside(name, resting=False)
 
     def _tilt(self) -> float:
         """Degrees between the pourer's axis and the vertical."""
-        _, orientation = pybullet.getBasePositionAndOrientation(
-            self.world.bodies[self.pourer].id, physicsClientId=self.world.client)
-        axis = to_matrix(from_pybullet(orientation))[:, 2]
+        axis = to_matrix(self.world.pose(self.pourer).orientation)[:, 2]
         return float(np.degrees(np.arccos(np.clip(axis[2], -1.0, 1.0))))
 
     def poured(self) -> int:
@@ -189,11 +183,11 @@ class PourFeedback:
         particles already on their way; counted on leaving the pourer, the ones that
         land beside the cup would count (measured: a quarter of them at spot_g)."""
         world = self.world
-        points = positions(world.client, world.particles)
+        points = world.particle_positions()
         contained = np.zeros(len(points), dtype=bool)
-        for body in world.bodies.values():
+        for name, body in world.bodies.items():
             if body.shape == "container":
-                contained |= inside(world.client, body, points)
+                contained |= world.inside(name, points)
         falling = int(np.sum((points[:, 2] > AIRBORNE) & ~contained))
         return self._inside(self.receptacle) + falling
 

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 
-from oacplan.execution.arm_geometry import ArmGeometry
+from oacplan.world.arm_geometry import ArmGeometry
 from oacplan.execution.binding import Binder, Goal, learned_movements
 from oacplan.execution.executor import ChainOutcome, Executor
 from oacplan.execution.interrupts import deferred, signal_number

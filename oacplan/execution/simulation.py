@@ -22,11 +22,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
 from oacplan.oac.source import read_yaml
-from oacplan.world.frames import to_pybullet
-from oacplan.world.perception import Perception
 from oacplan.world.scripted import min_jerk
 
 KEYS = ("fill_share", "motions")
@@ -102,15 +99,11 @@ class ScriptedMotions:
                 continue
             body = self.world.bodies[motion.object]
             if motion.object not in self.origins:
-                pose = Perception(self.world).true_pose(motion.object)
+                pose = self.world.pose(motion.object)
                 self.origins[motion.object] = (pose.position, pose.orientation)
             origin, orientation = self.origins[motion.object]
             s, ds = min_jerk((t - motion.after) / motion.duration)
             move = np.array([*motion.move, 0.0])
             position = origin + s * move + [0.0, 0.0, body.com_height]
-            pybullet.resetBasePositionAndOrientation(body.id, position.tolist(),
-                                                     to_pybullet(orientation),
-                                                     physicsClientId=self.world.client)
             velocity = (ds / motion.duration) * move
-            pybullet.resetBaseVelocity(body.id, velocity.tolist(), [0.0, 0.0, 0.0],
-                                       physicsClientId=self.world.client)
+            self.world.move_object(motion.object, position, orientation, velocity.tolist())

@@ -1,6 +1,6 @@
 """Video of a run: an offscreen camera rendered every few ticks, written as GIF or MP4.
 
-PyBullet's TinyRenderer draws without a window (headless).  ``.gif`` is written with
+The world draws each frame without a window (:meth:`oacplan.world.World.render`).  ``.gif`` is written with
 Pillow (matplotlib's dependency); ``.mp4`` with matplotlib's ffmpeg writer when ffmpeg
 is installed (an :class:`InputError` otherwise, before the run starts).
 """
@@ -11,13 +11,13 @@ import shutil
 from pathlib import Path
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
 from oacplan.errors import InputError
 from oacplan.outputs import check_file, write_whole
 
 FPS = 15
 SIZE = (320, 240)
+EYE, TARGET = (1.25, -0.65, 0.75), (0.45, 0.0, 0.1)     # m: the table from the front right
 
 
 def check_video_path(path, inputs=()) -> Path:
@@ -40,17 +40,12 @@ class VideoRecorder:
         self.fps = fps
         self.frames: list[np.ndarray] = []
         self.count = 0
-        self.view = pybullet.computeViewMatrix([1.25, -0.65, 0.75], [0.45, 0.0, 0.1], [0, 0, 1])
-        self.projection = pybullet.computeProjectionMatrixFOV(45.0, SIZE[0] / SIZE[1], 0.05, 5.0)
 
     def tick(self) -> None:
         self.count += 1
         if self.count % self.every:
             return
-        _, _, rgba, _, _ = pybullet.getCameraImage(
-            SIZE[0], SIZE[1], self.view, self.projection, renderer=pybullet.ER_TINY_RENDERER,
-            physicsClientId=self.world.client)
-        self.frames.append(np.reshape(np.asarray(rgba, dtype=np.uint8), (SIZE[1], SIZE[0], 4))[:, :, :3])
+        self.frames.append(self.world.render(SIZE, EYE, TARGET))
 
     def close(self) -> None:
         """Write the frames (whole, or not at all: :func:`oacplan.outputs.write_whole`)."""

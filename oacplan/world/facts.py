@@ -19,34 +19,24 @@ step's expected effects, and to build a new initial state when they differ.
 from __future__ import annotations
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
-from oacplan.world.arm import FINGER_JOINTS
-from oacplan.world.particles import RESTING, count_inside
-from oacplan.world.perception import Perception
 from oacplan.world.frames import to_matrix
+from oacplan.world.perception import Perception
+
 
 UPRIGHT = np.radians(15.0)     # largest tilt (rad) of a standing object
 ON_TABLE = 0.02                # m: bottom at most this high to be "at" a spot
 STACK_TOLERANCE = 0.01         # m between X's bottom and Y's top for "on"
 
 
-def _touches(world, a: int, b: int, link: int | None = None) -> bool:
-    kwargs = {} if link is None else {"linkIndexA": link}
-    return bool(pybullet.getContactPoints(bodyA=a, bodyB=b, physicsClientId=world.client,
-                                          **kwargs))
-
-
 def holding(world, name: str) -> bool:
     """Both fingers are in contact with object ``name``."""
-    body = world.bodies[name].id
-    return all(_touches(world, world.arm.body, body, link) for link in FINGER_JOINTS)
+    return all(world.fingers_touching(name))
 
 
 def hand_empty(world) -> bool:
     """No finger touches any object (water particles do not count)."""
-    return not any(_touches(world, world.arm.body, b.id, link)
-                   for b in world.bodies.values() for link in FINGER_JOINTS)
+    return not any(any(world.fingers_touching(name)) for name in world.bodies)
 
 
 def upright(world, name: str) -> bool:
@@ -81,8 +71,7 @@ def filled(world, name: str, share: float, resting: bool = True) -> bool:
     particles = world.particles
     if not particles:
         return False
-    inside = count_inside(world.client, world.bodies[name], particles,
-                          max_speed=RESTING if resting else None)
+    inside = world.count_inside(name, resting=resting)
     return inside >= share * len(particles)
 
 
@@ -95,8 +84,7 @@ def on(world, name: str, support: str) -> bool:
     surface = top.position + to_matrix(top.orientation)[:, 2] * base.height
     near = np.linalg.norm(pose.position[:2] - surface[:2]) <= base.radius
     level = abs(pose.position[2] - surface[2]) <= STACK_TOLERANCE
-    return bool(near and level and upright(world, name)
-                and _touches(world, world.bodies[name].id, base.id))
+    return bool(near and level and upright(world, name) and world.touching(name, support))
 
 
 def observe(world, share: float = 0.5, supports=None) -> set[tuple[str, ...]]:

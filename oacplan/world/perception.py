@@ -15,9 +15,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
-from oacplan.world.frames import from_axis_angle, from_pybullet, multiply, to_matrix
+from oacplan.world.frames import from_axis_angle, multiply
 
 
 @dataclass(frozen=True)
@@ -55,11 +54,7 @@ class Perception:
 
     def true_pose(self, name: str) -> Pose:
         """The exact pose of object ``name`` in the simulator."""
-        body = self.world.bodies[name]
-        position, orientation = pybullet.getBasePositionAndOrientation(
-            body.id, physicsClientId=self.world.client)
-        q = from_pybullet(orientation)
-        return Pose(np.asarray(position) - to_matrix(q)[:, 2] * body.com_height, q)
+        return self.world.pose(name)
 
     def pose(self, name: str) -> Pose:
         """The perceived pose of object ``name`` (exact when there is no noise)."""

@@ -20,11 +20,14 @@ import numpy as np
 
 from oacplan.oac.kinds import read_kind
 from oacplan.oac.scene import Scene, read_scene
-from oacplan.world.arm import Panda
+from oacplan.world.arm import FINGER_JOINTS, TCP_LINK, Panda
 from oacplan.world.assets import Body, build_body, build_particles, build_table
 from oacplan.world.bullet import pybullet
 from oacplan.world.control import TaskSpaceController
 from oacplan.world.filling import fill_positions
+from oacplan.world.frames import from_pybullet, to_matrix, to_pybullet
+from oacplan.world.particles import RESTING, count_inside, inside, positions
+from oacplan.world.perception import Pose
 from oacplan.world.objects import SIM_DIR, ObjectSpec
 from oacplan.world.placement import check_objects
 
@@ -152,6 +155,93 @@ class World:
     def particles(self) -> list[int]:
         """All water particle ids, in build order."""
         return [i for ids in self.water.values() for i in ids]
+
+    # -- what execution asks of the world (no simulator calls outside oacplan.world) --
+
+    def pose(self, name: str) -> Pose:
+        """Object ``name``'s exact pose: the frame at its bottom centre, ``(w, x, y, z)``."""
+        body = self.bodies[name]
+        position, orientation = pybullet.getBasePositionAndOrientation(
+            body.id, physicsClientId=self.client)
+        q = from_pybullet(orientation)
+        return Pose(np.asarray(position) - to_matrix(q)[:, 2] * body.com_height, q)
+
+    def move_object(self, name: str, base_position, orientation, velocity=(0.0, 0.0, 0.0),
+                    water: bool = False) -> None:
+        """Put object ``name``'s base (inertial) frame at ``base_position`` with
+        ``orientation`` and linear ``velocity``, as a hand outside the simulation would
+        (no angular velocity); with ``water`` the particles inside it go along, turned
+        and shifted with it and at rest."""
+        body = self.bodies[name]
+        position = np.asarray(base_position, dtype=float)
+        if water:
+            old_position, old_orientation = pybullet.getBasePositionAndOrientation(
+                body.id, physicsClientId=self.client)
+            carried = [p for p, yes in zip(self.particles, self.inside(
+                name, self.particle_positions())) if yes]
+        pybullet.resetBasePositionAndOrientation(body.id, position.tolist(),
+                                                 to_pybullet(orientation),
+                                                 physicsClientId=self.client)
+        pybullet.resetBaseVelocity(body.id, list(velocity), [0.0, 0.0, 0.0],
+                                   physicsClientId=self.client)
+        if not water:
+            return
+        turn = to_matrix(orientation) @ to_matrix(from_pybullet(old_orientation)).T
+        for particle in carried:
+            p, _ = pybullet.getBasePositionAndOrientation(particle, physicsClientId=self.client)
+            moved = position + turn @ (np.asarray(p) - np.asarray(old_position))
+            pybullet.resetBasePositionAndOrientation(particle, moved.tolist(), [0, 0, 0, 1],
+                                                     physicsClientId=self.client)
+            pybullet.resetBaseVelocity(particle, [0, 0, 0], [0, 0, 0],
+                                       physicsClientId=self.client)
+
+    def push_hand(self, force) -> None:
+        """Apply ``force`` (N, world frame) at the TCP for this physics step."""
+        pybullet.applyExternalForce(self.arm.body, TCP_LINK, list(force),
+                                    self.arm.tcp_pose()[0].tolist(), pybullet.WORLD_FRAME,
+                                    physicsClientId=self.client)
+
+    def arm_within(self, name: str, distance: float) -> bool:
+        """Whether any part of the arm is within ``distance`` (m) of object ``name``."""
+        return bool(pybullet.getClosestPoints(self.arm.body, self.bodies[name].id, distance,
+                                              physicsClientId=self.client))
+
+    def touching(self, a: str, b: str) -> bool:
+        """Whether objects ``a`` and ``b`` are in contact."""
+        return bool(pybullet.getContactPoints(bodyA=self.bodies[a].id,
+                                              bodyB=self.bodies[b].id,
+                                              physicsClientId=self.client))
+
+    def fingers_touching(self, name: str) -> tuple[bool, ...]:
+        """Whether each finger touches object ``name``."""
+        return tuple(bool(pybullet.getContactPoints(bodyA=self.arm.body,
+                                                    bodyB=self.bodies[name].id,
+                                                    linkIndexA=finger,
+                                                    physicsClientId=self.client))
+                     for finger in FINGER_JOINTS)
+
+    def particle_positions(self) -> np.ndarray:
+        """Every water particle's centre (n, 3), in build order."""
+        return positions(self.client, self.particles)
+
+    def inside(self, container: str, points) -> np.ndarray:
+        """Which of ``points`` (n, 3) lie inside ``container`` (n,) bool."""
+        return inside(self.client, self.bodies[container], points)
+
+    def count_inside(self, container: str, resting: bool = True) -> int:
+        """Particles inside ``container`` (with ``resting``, only those at rest in it)."""
+        return count_inside(self.client, self.bodies[container], self.particles,
+                            RESTING if resting else None)
+
+    def render(self, size: tuple[int, int], eye, target, fov: float = 45.0) -> np.ndarray:
+        """An RGB image (height, width, 3) from a camera at ``eye`` looking at ``target``
+        (z up), drawn by PyBullet's software renderer (no window needed)."""
+        view = pybullet.computeViewMatrix(list(eye), list(target), [0, 0, 1])
+        projection = pybullet.computeProjectionMatrixFOV(fov, size[0] / size[1], 0.05, 5.0)
+        _, _, rgba, _, _ = pybullet.getCameraImage(
+            size[0], size[1], view, projection, renderer=pybullet.ER_TINY_RENDERER,
+            physicsClientId=self.client)
+        return np.reshape(np.asarray(rgba, dtype=np.uint8), (size[1], size[0], 4))[:, :, :3]
 
     def close(self) -> None:
         """Disconnect the simulator (idempotent)."""
