@@ -45,17 +45,12 @@ from oacplan.oac.demonstration import Demonstration
 from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.kinds import read_kind
 from oacplan.oac.movement import Binding, Movement
-from oacplan.world.arm import MAX_OPENING
 from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
 from oacplan.world.grasp import approach_direction, grasp_point
 from oacplan.world.placement import grip_width
-from oacplan.world.teacher import POUR_HEIGHT, POUR_SHORT
-from oacplan.world.trials import reach_end
+from oacplan.world.gripper import MAX_OPENING, reach_end
+from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
 
-# Where the hand holds a pourer to pour into a cup (POUR_SHORT before the cup's axis
-# along the pouring direction, POUR_HEIGHT above the table) is the geometry of the
-# teacher's pour (oacplan.world.teacher, oacplan.world.scripted.pour_waypoints).
-PLACE_GAP = 0.003       # m above the surface a carried object is set down (as taught)
 # The fastest a movement may ask the hand to turn and move.  Measured at the start
 # posture (oacplan.world.control): the joint speeds saturate at about 3.2 rad/s of hand
 # rotation; 15 % is left to the feedback.  Translation: Franka's documented Cartesian

@@ -31,9 +31,8 @@ from oacplan.dmp._dmp import DEFAULT_PHASE_STOP_GAIN
 from oacplan.execution.avoidance import GRASP_INFLUENCE, INFLUENCE, coupling_terms
 from oacplan.execution.binding import BoundStep, set_down_upright, sets_down
 from oacplan.execution.pouring import PourFeedback, is_pour
-from oacplan.world.arm import MAX_OPENING
 from oacplan.world.scripted import Script, Waypoint
-from oacplan.world.trials import CLOSING, grip_command
+from oacplan.world.gripper import CLOSING, MAX_OPENING, grip_command
 
 SWITCH = 0.97          # share of tau after which a flowing step hands over
 END_PHASE = 0.0101     # phase at which a movement has ended (x(tau) = 0.01)
@@ -109,7 +108,7 @@ def finger_command(bound: BoundStep, state) -> float:
     Opening: wide open at once, so the fingers let go before the hand backs away (the
     taught opening is the fingers' measured one, which lags their command).  Closing
     on an object: the value pressed
-    (:func:`oacplan.world.trials.grip_command`) until the fingers reach the object's
+    (:func:`oacplan.world.gripper.grip_command`) until the fingers reach the object's
     width; from then on, and through every step that carries it, the command is 0 so
     the fingers squeeze with their force limit, as the teacher held what it carried.
     """

@@ -27,6 +27,7 @@ from oacplan.world.bullet import pybullet
 from oacplan.errors import InputError
 from oacplan.oac.demonstration import COLUMNS, read_demonstration
 from oacplan.world.facts import filled, hand_empty, holding
+from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.particles import count_inside
 from oacplan.world.perception import Perception
@@ -57,8 +58,6 @@ BOTTLE_HOME = (0.55, -0.30)
 # (oacplan.execution.pouring) -- a longer taught hold would pour before the executor
 # can stop it (measured: 22 of 40 with 0.6 s).
 POUR_TILT = np.radians(94.0)
-POUR_SHORT = 0.135
-POUR_HEIGHT = 0.20
 POUR_DURATIONS = (1.5, 1.5, 0.3)    # s: carry over the cup, tilt, hold tilted
 POUR_BACK = 1.0                     # s: tilt back upright
 # s upright over the cup before tilting: a pour generalized to another start reaches the
@@ -175,7 +174,7 @@ class Teacher:
         with self._world([ObjectSpec("obj", kind, tuple(start))]) as world:
             orientation = grasp(world, "obj", approach)
             body = world.bodies["obj"]
-            down = grasp_point(body, [goal[0], goal[1], 0.0]) + [0.0, 0.0, 0.003]
+            down = grasp_point(body, [goal[0], goal[1], 0.0]) + [0.0, 0.0, PLACE_GAP]
             waypoints = self._vary([Waypoint(down + [0.0, 0.0, 0.12], orientation, 0.0, 1.5),
                                     Waypoint(down, orientation, 0.0, 1.0)])
             demo = self._record(world, waypoints, name, query=tuple(goal))
@@ -232,7 +231,7 @@ class Teacher:
                                          tilt=POUR_TILT)
             p, q = world.arm.tcp_pose()
             run(world, Script(p, q, 0.0, [carry]))
-            down = grasp_point(world.bodies["bottle"], [bottle[0], bottle[1], 0.0]) + [0, 0, 0.003]
+            down = grasp_point(world.bodies["bottle"], [bottle[0], bottle[1], 0.0]) + [0, 0, PLACE_GAP]
             waypoints = self._vary([Waypoint(down + [0.0, 0.0, 0.12], orientation, 0.0, 1.5),
                                     Waypoint(down, orientation, 0.0, 1.0)])
             demo = self._record(world, waypoints, name)

@@ -17,10 +17,7 @@ The hand orientation is Pastor IV-B's in both: propagate the position DMP, avera
 velocity over the end of the reach -- the samples before the fingers start to close,
 since the grasp primitive lifts the object afterwards -- and point the hand along it.
 
-A demonstrated gripper channel is the measured finger opening, which ends at the
-object's width; commanded as is, the fingers would touch without force.  So a target
-narrower than the open hand is commanded :data:`PRELOAD` narrower still and the finger
-position controller presses with its force limit.
+The fingers are commanded as movements command them (:func:`oacplan.world.gripper.grip_command`).
 """
 
 from __future__ import annotations
@@ -31,9 +28,9 @@ from pathlib import Path
 import numpy as np
 
 from oacplan.dmp import CartesianDMP, ExampleLibrary
-from oacplan.world.arm import MAX_OPENING
 from oacplan.world.facts import ON_TABLE, holding, upright
 from oacplan.world.frames import multiply, to_matrix
+from oacplan.world.gripper import MAX_OPENING, grip_command, reach_end
 from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.perception import Perception
@@ -41,20 +38,7 @@ from oacplan.world.scene import World
 from oacplan.world.scripted import grasp
 from oacplan.world.teacher import APPROACH, SINGLE, Demo, read_csv, read_grid
 
-PRELOAD = 0.015       # m narrower than a closing target, so the fingers press
-CLOSING = 0.002       # m below the initial opening at which the fingers count as closing
 PLACE_RADIUS = 0.02   # m: a placed object's bottom centre this near the target (as taught)
-
-
-def grip_command(opening: float, open_width: float) -> float:
-    """The finger command for a target ``opening`` (see the module docstring)."""
-    return opening - PRELOAD if opening < open_width - CLOSING else opening
-
-
-def reach_end(gripper: np.ndarray) -> int:
-    """Index of the first sample at which the fingers start to close."""
-    closing = np.nonzero(gripper < gripper[0] - CLOSING)[0]
-    return int(closing[0]) if len(closing) else len(gripper)
 
 
 def follow(world, position, velocity, quaternion, angular_velocity, gripper,
