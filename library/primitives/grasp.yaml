@@ -17,6 +17,7 @@ delete:
   - hand_empty
   - (at ?obj ?from)
 # A can is grasped differently from a pen (Pastor Fig. 4): one movement per object type.
+behaviour: grasp   # the fingers close on ?obj (execution.behaviours.Grasp)
 variants:
   # The cup grasp is generalized from 19 demonstrations over the arm's workspace by
   # locally weighted regression at the perceived cup position (Ude section 3); the query

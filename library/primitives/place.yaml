@@ -16,6 +16,7 @@ add:
 delete:
   - (lifted_from ?obj ?from)
   - (clear ?to)
+behaviour: place   # sets the held object down (execution.behaviours.Place)
 variants:
   # The cup place is generalized like the cup grasp: LWR over 19 demonstrations, each
   # setting the cup down at one point of oacplan.world.teacher.GRID (the query: the

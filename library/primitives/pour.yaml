@@ -16,6 +16,7 @@ pre:
 add:
   - (filled ?cup)
   - (pouring ?src)
+behaviour: pour   # held at full tilt for its water (execution.behaviours.Pour)
 movement:
   demo: ../demos/pour.csv
   dmp: ../dmps/pour.npz

@@ -10,6 +10,7 @@ add:
   - hand_empty
 delete:
   - (holding ?obj)
+behaviour: release   # the fingers open (execution.behaviours.Release)
 movement:
   demo: ../demos/release.csv
   dmp: ../dmps/release.npz

@@ -15,6 +15,7 @@ delete:
   - (pouring ?src)
   - (lifted_from ?src ?from)
   - (clear ?from)
+behaviour: place   # sets the held object down (execution.behaviours.Place)
 movement:
   demo: ../demos/retreat.csv
   dmp: ../dmps/retreat.npz

@@ -11,8 +11,9 @@ obstacle is presented to it as seen from the arm's nearest point:
 
 and :class:`oacplan.dmp.ObstacleAvoidance` (eq. 10 with its distance falloff) is evaluated
 at that point: the arm part moves with the hand, so turning the hand's velocity away
-from ``o_eff`` turns the part away from the obstacle.  Obstacles farther than
-:data:`INFLUENCE` contribute nothing (the falloff has made the term negligible there).
+from ``o_eff`` turns the part away from the obstacle.  Obstacles farther than the
+step's influence contribute nothing (the falloff has made the term negligible there);
+the gains are :class:`~oacplan.execution.parameters.AvoidanceParameters`.
 """
 
 from __future__ import annotations
@@ -20,22 +21,8 @@ from __future__ import annotations
 import numpy as np
 
 from oacplan.dmp import CouplingTerm, ObstacleAvoidance
+from oacplan.execution.parameters import AvoidanceParameters
 from oacplan.world.arm_geometry import Clearance
-
-INFLUENCE = 0.10        # m: nearer obstacles couple into the movement
-# m: a grasp's approach couples only what it is about to touch: it must arrive where and
-# as it was bound, and a hand turned aside by a cup it passes closes off the object's
-# axis and tilts it in the fingers (measured in serve_far: the bottle grasped at spot_a,
-# the hand passing 21-28 mm from the cup at spot_c, sat 5.8 degrees over in the hand,
-# and its pours ran out in gushes; with this influence, 0.0 degrees)
-GRASP_INFLUENCE = 0.02
-GAMMA = 500.0           # half Pastor's 1000 (section II-C): the Panda follows less
-FALLOFF = 0.02          # m, distance falloff of the term (see ObstacleAvoidance)
-BETA = 1.0              # 1/rad, angular falloff: steering peaks 57 degrees off the heading,
-                        # so an obstacle beside the path (a wrist over a cup) is avoided too
-LIMIT = 10.0            # m/s^2, bound of the coupling's acceleration
-FADE_PHASE = 0.1        # below this phase the term fades linearly to 0
-
 
 class BoundedAvoidance(CouplingTerm):
     """The sum of eq. 10 terms, its acceleration bounded by ``limit`` (m/s^2).
@@ -56,16 +43,17 @@ class BoundedAvoidance(CouplingTerm):
         return p if norm <= self.bound else p * (self.bound / norm)
 
 
-def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float = 1.0,
-                   influence: float = INFLUENCE, gamma: float = GAMMA,
-                   falloff: float = FALLOFF, beta: float = BETA,
-                   limit: float = LIMIT) -> list[CouplingTerm]:
-    """Eq. 10 terms for the obstacles within ``influence`` of the arm (bounded).
+def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float,
+                   influence: float,
+                   parameters: AvoidanceParameters = AvoidanceParameters()
+                   ) -> list[CouplingTerm]:
+    """Eq. 10 terms for the obstacles within ``influence`` (m) of the arm (bounded).
 
-    The term fades with the phase (linearly below FADE_PHASE): near its
-    goal the movement must arrive where it was bound to (a grasp beside an obstacle),
-    and the collision check still guards that last part.
+    The term fades with the phase (linearly below ``fade_phase``): near its goal the
+    movement must arrive where it was bound to (a grasp beside an obstacle), and the
+    collision check still guards that last part.
     """
+    p = parameters
     y = np.asarray(tcp, dtype=float)
     terms = []
     for c in clearances:
@@ -74,6 +62,7 @@ def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float = 
         gap = c.on_obstacle - c.on_arm
         if np.linalg.norm(gap) < 1e-6:       # touching: no direction to turn away from
             continue
-        terms.append(ObstacleAvoidance(y + gap, gamma=gamma, beta=beta, falloff=falloff))
-    return [BoundedAvoidance(terms, tau, limit, min(1.0, phase / FADE_PHASE))] \
+        terms.append(ObstacleAvoidance(y + gap, gamma=p.gamma, beta=p.beta,
+                                       falloff=p.falloff))
+    return [BoundedAvoidance(terms, tau, p.limit, min(1.0, phase / p.fade_phase))] \
         if terms else []

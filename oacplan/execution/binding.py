@@ -34,13 +34,13 @@ times learns the pouring movement once.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from oacplan.dmp import CartesianDMP
-from oacplan.execution.held import HeldPose
-from oacplan.execution.pouring import full_tilt_time, is_pour, pour_goal_offset
+from oacplan.execution.behaviours import BEHAVIOURS, Behaviour
+from oacplan.execution.parameters import ExecutionParameters, SpeedLimits
 from oacplan.oac.demonstration import Demonstration
 from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.kinds import read_kind
@@ -51,19 +51,10 @@ from oacplan.world.placement import grip_width
 from oacplan.world.gripper import MAX_OPENING, reach_end
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
 
-# The fastest a movement may ask the hand to turn and move.  Measured at the start
-# posture (oacplan.world.control): the joint speeds saturate at about 3.2 rad/s of hand
-# rotation; 15 % is left to the feedback.  Translation: Franka's documented Cartesian
-# limit, 1.7 m/s, likewise.  The cup grasp taught in 5.5 s and run in its 2.0 s turned
-# the hand at 4.8 rad/s: the arm lagged the movement by 14 cm and 45 degrees.
-MAX_TURN_RATE = 2.7     # rad/s
-MAX_SPEED = 1.5         # m/s
-
-
-def shortest_tau(demo: Demonstration) -> float:
+def shortest_tau(demo: Demonstration, limits: SpeedLimits = SpeedLimits()) -> float:
     """The shortest duration (s) at which the demonstration's peak speed and turn rate
-    stay within :data:`MAX_SPEED` and :data:`MAX_TURN_RATE` (a DMP run at ``tau``
-    scales the taught velocities by ``T / tau``)."""
+    stay within ``limits`` (a DMP run at ``tau`` scales the taught velocities by
+    ``T / tau``)."""
     dt = np.diff(demo.t)
     speed = np.linalg.norm(np.diff(demo.position, axis=0), axis=1) / dt
     # the angle between samples, 2 asin |vector part of q_{k+1} q_k*|: well conditioned
@@ -73,8 +64,8 @@ def shortest_tau(demo: Demonstration) -> float:
     relative = w[:-1] * v[1:] - w[1:] * v[:-1] - np.cross(v[1:], v[:-1])
     turn_rate = 2.0 * np.arcsin(np.minimum(1.0, np.linalg.norm(relative, axis=1))) / dt
     duration = float(demo.t[-1] - demo.t[0])
-    return duration * max(float(speed.max()) / MAX_SPEED,
-                          float(turn_rate.max()) / MAX_TURN_RATE)
+    return duration * max(float(speed.max()) / limits.max_speed,
+                          float(turn_rate.max()) / limits.max_turn_rate)
 
 
 @dataclass(frozen=True)
@@ -108,13 +99,17 @@ class BoundStep:
     start : Goal
         The start the goal was bound from (predicted for later steps of a chain).
     obstacles : list of str
-        Objects this step must stay clear of: all but its arguments and what is held,
-        and a pour's receptacle too.
+        Objects this step must stay clear of: all but those its behaviour may touch
+        and what is held.
     carried : str or None
         The object the hand carries during the step.
+    behaviour : Behaviour
+        The kind of step (:mod:`.behaviours`), declared by its primitive.
+    follows_hand : bool
+        The goal orientation is the hand's when the step starts (``orientation: start``).
     stop : bool
         Whether the movement comes to rest at the end (the next one opens or closes
-        the gripper, or it is the last one).
+        the gripper, it comes to rest itself, or it is the last one).
     """
 
     index: int
@@ -128,29 +123,14 @@ class BoundStep:
     goal: Goal
     start: Goal
     offset: np.ndarray
+    behaviour: Behaviour
     obstacles: list[str] = field(default_factory=list)
     carried: str | None = None
+    follows_hand: bool = False
     stop: bool = False
 
     def describe(self) -> str:
         return "(" + " ".join((self.action, *self.args)) + ")"
-
-
-def sets_down(bound: BoundStep) -> bool:
-    """Whether the step sets its carried object down (its goal is a ``top``)."""
-    return bound.carried is not None and bound.movement.goal["position"].attribute == "top"
-
-
-def set_down_upright(world, bound: BoundStep) -> None:
-    """Move a place's goal so that the carried object, as it sits in the hand now, ends
-    upright where the taught place sets it (:class:`~oacplan.execution.held.HeldPose`,
-    at full weight: the goal moves before the movement does).  Measured at
-    swap_coasters with a cup moved 6 cm: grasped 14 degrees over, set down as taught it
-    landed on its edge and fell."""
-    position, quaternion = HeldPose(world, bound.carried, bound.demo.orientation[-1]).hand(
-        bound.goal.position, bound.goal.quaternion)
-    bound.offset = bound.offset + (position - bound.goal.position)
-    bound.goal = replace(bound.goal, position=position, quaternion=quaternion)
 
 
 def movement_key(movement: Movement) -> tuple:
@@ -184,10 +164,12 @@ class Binder:
         Where object poses come from (never the task file's poses).
     """
 
-    def __init__(self, task, world, perception, movements: dict | None = None):
+    def __init__(self, task, world, perception, movements: dict | None = None,
+                 parameters: ExecutionParameters = ExecutionParameters()):
         self.task = task
         self.world = world
         self.perception = perception
+        self.parameters = parameters
         self._learned = learned_movements(task) if movements is None else movements
 
     # -- learned movements --------------------------------------------------------
@@ -265,20 +247,6 @@ class Binder:
         """The object a step's primitive ``variable`` (``"?cup"``) is bound to."""
         return self._parameters(self.task.variant(bound.action), bound.args)[variable]
 
-    def restart(self, bound: BoundStep, start: Goal) -> None:
-        """The step starts from ``start`` (the hand-over state, not the predicted one):
-        a pour's goal correction (:func:`.pouring.pour_goal_offset`) follows it, and a
-        place's goal is moved by the carried object's pose in the hand now
-        (:func:`set_down_upright`)."""
-        if is_pour(bound.movement):
-            # a pour does not close the hand: its offset is the correction alone
-            point = self.goal_position(bound) - bound.offset
-            hold = full_tilt_time(bound.demo.t, bound.demo.orientation)
-            bound.offset = pour_goal_offset(bound.dmp, hold, start.position, point)
-        bound.start = start
-        if sets_down(bound):
-            set_down_upright(self.world, bound)
-
     def goal_position(self, bound: BoundStep) -> np.ndarray:
         """The step's goal position from the perceived world now (moving goals)."""
         variant = self.task.variant(bound.action)
@@ -297,36 +265,32 @@ class Binder:
         if movement.goal["position"].kind == "keyword":
             # relative: the taught movement in the hand's frame, turned to the hand now
             dmp = _turned(dmp, to_matrix(start.quaternion) @ to_matrix(demo.orientation[0]).T)
+        behaviour = BEHAVIOURS[variant.behaviour](self.parameters)
+        offset = demo.position[-1] - demo.position[behaviour.goal_anchor(demo)]
+        carried = behaviour.carried(holding)
         gripper_binding = movement.goal.get("gripper", Binding("keyword", value="start"))
-        closes = gripper_binding.kind == "width"
-        anchor = reach_end(demo.gripper) - 1 if closes else len(demo.t) - 1
-        offset = demo.position[-1] - demo.position[max(anchor, 0)]
-        carried = None if closes else holding
         gripper = self._gripper(gripper_binding, values, start.gripper, demo)
         orientation_binding = movement.goal.get("orientation", Binding("keyword",
                                                                        value="demo"))
         # The pour point depends on the orientation; the approach on the position: bind
         # the orientation first unless it is the approach.
         quaternion = self._orientation(orientation_binding, values, start, dmp)
-        tau = max(float(movement.duration), shortest_tau(demo))
+        tau = max(float(movement.duration), shortest_tau(demo, self.parameters.speed))
         position = self.point(movement.goal["position"], values,
                               quaternion if quaternion is not None else start.quaternion,
                               carried, start, demo) + offset
-        if is_pour(movement):
-            correction = pour_goal_offset(dmp, full_tilt_time(demo.t, demo.orientation),
-                                          start.position, position)
+        correction = behaviour.goal_correction(dmp, demo, start.position, position)
+        if correction is not None:
             offset, position = offset + correction, position + correction
         if quaternion is None:     # approach: Pastor IV-B
             quaternion = self.approach(dmp, demo, start, position, tau)
-        # A pour's receptacle is an obstacle of it too: chained from the previous pour
-        # (5 cm below the taught start), eq. 6's start term dips and bends the carry --
-        # measured: the bottle's bottom 2 cm below the rim, 5 cm from the cup's axis
-        named = set(args) - ({values[movement.goal["position"].variable]}
-                             if is_pour(movement) else set())
-        obstacles = [n for n in self.world.bodies if n not in named and n != holding]
+        touched = behaviour.may_touch(args, values, movement)
+        obstacles = [n for n in self.world.bodies if n not in touched and n != holding]
+        follows_hand = orientation_binding.kind == "keyword" and \
+            orientation_binding.value == "start"
         return BoundStep(index, action, tuple(args), variant.primitive, movement, dmp, demo,
-                         tau, Goal(position, quaternion, gripper), start, offset,
-                         obstacles, carried)
+                         tau, Goal(position, quaternion, gripper), start, offset, behaviour,
+                         obstacles, carried, follows_hand)
 
     def approach(self, dmp: CartesianDMP, demo: Demonstration, start: Goal, goal: np.ndarray,
                  tau: float) -> np.ndarray:

@@ -19,14 +19,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from oacplan.execution.parameters import FaultParameters
 from oacplan.world.facts import holding
 from oacplan.world.frames import from_axis_angle
 from oacplan.world.perception import Perception
 
-PUSH_FORCE = 30.0       # N on the hand
-PUSH_TIME = 0.15        # s
-MOVE_DISTANCE = 0.06    # m a drawn move shifts an object (beyond a place's 4 cm radius)
-HAND_CLEARANCE = 0.03   # m between the arm and an object a drawn move or knock may take
 KINDS = ("push", "move", "knock")
 
 
@@ -46,9 +43,11 @@ class Perturber:
     """Applies faults as the executor ticks."""
 
     def __init__(self, world, seed: int, faults=(), random: str | None = None, log=None,
-                 reach: tuple[float, float] = (0.0, float("inf"))):
+                 reach: tuple[float, float] = (0.0, float("inf")),
+                 parameters: FaultParameters = FaultParameters()):
         self.world = world
         self.log = log
+        self.parameters = parameters
         self.reach = reach          # where a moved object may be set down (the library's)
         self.faults = list(faults)
         self.rng = np.random.default_rng([seed, 7])
@@ -60,7 +59,7 @@ class Perturber:
             direction /= np.linalg.norm(direction)
             step, at = int(self.rng.integers(0, 2)), float(self.rng.uniform(0.3, 0.8))
             self.faults.append(Fault(random, step, at, direction=tuple(direction),
-                                     offset=tuple(MOVE_DISTANCE * direction[:2])))
+                                     offset=tuple(parameters.move_distance * direction[:2])))
         self.done: set[int] = set()
         self.pushing: tuple[float, np.ndarray] | None = None
 
@@ -81,10 +80,10 @@ class Perturber:
                 self.done.add(k)
 
     def _clear_of_hand(self, name: str) -> bool:
-        """Not held, and the arm at least HAND_CLEARANCE away (a person does not take a
-        cup from between opening fingers)."""
+        """Not held, and the arm at least ``hand_clearance`` away (a person does not take
+        a cup from between opening fingers)."""
         world = self.world
-        return not holding(world, name) and not world.arm_within(name, HAND_CLEARANCE)
+        return not holding(world, name) and not world.arm_within(name, self.parameters.hand_clearance)
 
     def _free_offset(self, name: str, offset: np.ndarray) -> np.ndarray | None:
         """The drawn offset, or it turned by 45 degree steps, that sets ``name`` down on
@@ -122,8 +121,8 @@ class Perturber:
             self.log.write("perturb", fault=fault.kind, step=fault.step, target=fault.target,
                            offset=list(fault.offset), direction=list(fault.direction))
         if fault.kind == "push":
-            self.pushing = (world.time + PUSH_TIME,
-                            PUSH_FORCE * np.asarray(fault.direction, dtype=float))
+            self.pushing = (world.time + self.parameters.push_time,
+                            self.parameters.push_force * np.asarray(fault.direction, dtype=float))
             return True
         body = world.bodies[fault.target]
         pose = Perception(world).true_pose(fault.target)

@@ -14,11 +14,10 @@ So the pour is closed on the water it has given, as a person pours while watchin
 stream: at the phase where the demonstration starts tilting back, the DMP's phase is
 held -- Pastor's phase stopping (eq. 2 with ``ẋ = -α_x x / (τ (1 + α_px e²))``) with
 the shortfall of water as the error, at its limit ``ẋ = 0`` -- until the particles in
-the cup or falling (:meth:`PourFeedback.delivered`) reach the share plus
-:data:`MARGIN`; then the movement goes on and tilts back.  When the stream stalls the
-hand tilts the pourer further (:data:`STALL`); a pour that has not delivered after
-:data:`MAX_HOLD` seconds (an empty bottle) lets the movement go on, and its effect
-check fails.  Where the hand holds the pourer at the tilt is set by the goal
+the cup or falling (:meth:`PourFeedback.delivered`) reach the share plus a margin; then the movement goes
+on and tilts back, quickly at first.  When the stream stalls the hand tilts the pourer
+further; a pour that has not delivered after ``max_hold`` seconds (an empty bottle) lets
+the movement go on, and its effect check fails (:class:`~oacplan.execution.parameters.PourParameters`).  Where the hand holds the pourer at the tilt is set by the goal
 (:func:`pour_goal_offset`).
 
 The movement is the hand's, taught with the pourer upright in it; a pourer that sits
@@ -37,57 +36,21 @@ import math
 import numpy as np
 
 from oacplan.execution.held import HeldPose
+from oacplan.execution.parameters import PourParameters
 from oacplan.world.frames import error_vector, from_axis_angle, multiply, to_matrix
 
-MAX_HOLD = 4.0          # s at full tilt without reaching the target: give up
-FULL_TILT = np.radians(0.5)     # rad below the largest taught tilt that still counts as it
-# When the stream stalls (nothing has left the pourer for STALL seconds) the hand tilts
-# the pourer further, at TILT_RATE up to MAX_EXTRA, as a person does; after the hold the
-# extra tilt fades.  Measured: a bottle turned in the hand by a push,
-# or poured from a replanned start, stood at 88-89 degrees and gave 0-3 particles in
-# the whole hold.
-STALL = 0.3             # s
-TILT_RATE = np.radians(5.0)     # rad/s
-MAX_EXTRA = np.radians(12.0)    # rad
-# At the release the hand first tilts the pourer back by QUICK_BACK at QUICK_RATE (the
-# Panda's wrist, joint 7, turns at most 2.6 rad/s), on top of the taught tilt back, whose
-# start from rest is slow: the water layer slides on and leaves the pourer for 0.2 s
-# after the release (measured, water_serving: 3-10 particles after a target of 7).
-# Measured on water_serving seeds 0, 1, 9 and 18 with the push: pours of 9-17 particles
-# become 8-15, and 9 and 18 no longer run dry.  Then the extra fades at FADE_RATE: gone
-# 0.6 s after the release, before the taught movement ends (0.9 s), so the next step
-# starts from the movement's own orientation.
-QUICK_BACK = np.radians(15.0)   # rad
-QUICK_RATE = np.radians(150.0)  # rad/s
-FADE_RATE = np.radians(30.0)    # rad/s
-# Particles delivered above the share (in the cup or on their way): one may still land
-# beside it.
-MARGIN = 1
-AIRBORNE = 0.02         # m above the table: a particle outside every container is falling
-
-
-def is_pour(movement) -> bool:
-    """Whether ``movement`` (:class:`oacplan.oac.movement.Movement`) pours: its goal is
-    bound to a receptacle's pour point."""
-    return movement.goal["position"].attribute == "pour_point"
-
-
-def full_tilt_time(t: np.ndarray, quaternions: np.ndarray) -> float:
-    """Time (s) of the last sample within :data:`FULL_TILT` of the demonstration's largest
-    turn from its first sample, past level: where it starts tilting the pourer back.
-
-    The hold is there, at the taught full tilt, not where the tilt back crosses level
-    again: held at 90 degrees, a bottle with 25 particles or fewer stalled, the extra
-    tilt then started it as a gush and most of it landed short of the cup (measured in
-    serve_far: 23 poured, 2 in the cup); held at full tilt, serve_far 19/20 and
-    water_serving 20/20 (from 19/20 each), with no stall.
-    """
+def full_tilt_time(t: np.ndarray, quaternions: np.ndarray,
+                   full_tilt: float = PourParameters.full_tilt) -> float:
+    """Time (s) of the last sample within ``full_tilt`` (rad) of the demonstration's
+    largest turn from its first sample, past level: where it starts tilting the pourer
+    back.  The hold is there, at the taught full tilt, not where the tilt back crosses
+    level again, where a low pourer stalls (``docs/tuning.md``)."""
     q = np.asarray(quaternions, dtype=float)
     cosine = np.abs(q @ q[0]) / (np.linalg.norm(q, axis=1) * np.linalg.norm(q[0]))
     turn = 2.0 * np.arccos(np.clip(cosine, 0.0, 1.0))
     if turn.max() <= np.pi / 2.0:
         raise ValueError("quaternions: the pour never tilts past level")
-    return float(np.asarray(t)[np.flatnonzero(turn >= turn.max() - FULL_TILT)[-1]])
+    return float(np.asarray(t)[np.flatnonzero(turn >= turn.max() - full_tilt)[-1]])
 
 
 def pour_goal_offset(dmp, hold_time: float, start, pour_point, dt: float = 0.01) -> np.ndarray:
@@ -140,18 +103,20 @@ class PourFeedback:
         and duration ``T`` (Pastor eq. 2; the same at every tau).
     share : float
         The task's fill share (of all particles) a cup needs.
+    parameters : PourParameters
     """
 
     def __init__(self, world, pourer: str, receptacle: str, demo, alpha_x: float,
-                 share: float):
+                 share: float, parameters: PourParameters = PourParameters()):
         self.world, self.pourer, self.receptacle = world, pourer, receptacle
+        self.parameters = p = parameters
         self.in_hand = HeldPose(world, pourer, demo.orientation[0])
         self.shift = np.zeros(3)        # m the last command moved the hand
-        t_back = full_tilt_time(demo.t, demo.orientation)
+        t_back = full_tilt_time(demo.t, demo.orientation, p.full_tilt)
         self.hold_phase = math.exp(-alpha_x * t_back / float(demo.t[-1]))
         self.before = self._inside(pourer)
         needed = math.ceil(share * len(world.particles) - 1e-9)
-        self.target = min(self.before, needed + MARGIN)
+        self.target = min(self.before, needed + p.margin)
         self.held = 0.0
         self.released = False
         self.poured_at_release: int | None = None
@@ -162,7 +127,7 @@ class PourFeedback:
         turn = error_vector(demo.orientation[hold], demo.orientation[0])
         self.sense = float(np.sign(turn @ to_matrix(demo.orientation[0])[:, 2])) or 1.0
         self.extra = self.extra_at_release = 0.0    # rad of tilt beyond the movement's
-        self.tilting_back = False                   # from the release to QUICK_BACK
+        self.tilting_back = False                   # from the release to its quick tilt back
         self.last_poured, self.stalled = 0, 0.0
 
     def _inside(self, name: str) -> int:
@@ -188,22 +153,23 @@ class PourFeedback:
         for name, body in world.bodies.items():
             if body.shape == "container":
                 contained |= world.inside(name, points)
-        falling = int(np.sum((points[:, 2] > AIRBORNE) & ~contained))
+        falling = int(np.sum((points[:, 2] > self.parameters.airborne) & ~contained))
         return self._inside(self.receptacle) + falling
 
     def holds(self, phase: float, dt: float) -> bool:
         """Whether the DMP's phase is held this tick (it has reached the hold's phase and
         the target has not left the pourer yet)."""
+        p = self.parameters
         if self.tilting_back:
-            self.extra -= QUICK_RATE * dt
-            self.tilting_back = self.extra > self.extra_at_release - QUICK_BACK
+            self.extra -= p.quick_rate * dt
+            self.tilting_back = self.extra > self.extra_at_release - p.quick_back
         if self.released or phase > self.hold_phase:
             if not self.tilting_back:
-                self.extra = math.copysign(max(0.0, abs(self.extra) - FADE_RATE * dt),
+                self.extra = math.copysign(max(0.0, abs(self.extra) - p.fade_rate * dt),
                                            self.extra)
             return False
         poured, delivered = self.poured(), self.delivered()
-        if delivered >= self.target or self.held >= MAX_HOLD:
+        if delivered >= self.target or self.held >= p.max_hold:
             self.released, self.poured_at_release = True, delivered
             self.tilt_at_release, self.extra_at_release = self._tilt(), self.extra
             self.tilting_back = True
@@ -211,8 +177,8 @@ class PourFeedback:
         self.held += dt
         self.stalled = 0.0 if poured > self.last_poured else self.stalled + dt
         self.last_poured = poured
-        if self.stalled >= STALL:
-            self.extra = min(MAX_EXTRA, self.extra + TILT_RATE * dt)
+        if self.stalled >= p.stall:
+            self.extra = min(p.max_extra, self.extra + p.tilt_rate * dt)
         return True
 
     def command(self, position, quaternion) -> tuple[np.ndarray, np.ndarray]:

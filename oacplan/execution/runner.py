@@ -25,10 +25,12 @@ from pathlib import Path
 
 
 from oacplan.world.arm_geometry import ArmGeometry
+from oacplan.execution.behaviours import BEHAVIOURS
 from oacplan.execution.binding import Binder, Goal, learned_movements
 from oacplan.execution.executor import ChainOutcome, Executor
 from oacplan.execution.interrupts import deferred, signal_number
 from oacplan.execution.monitor import Monitor
+from oacplan.execution.parameters import ExecutionParameters
 from oacplan.execution.places import stand_in_places, stranded
 from oacplan.execution.runlog import RunLog
 from oacplan.execution.simulation import ScriptedMotions, Simulation, read_simulation
@@ -43,7 +45,6 @@ from oacplan.world.perception import Perception
 from oacplan.world.placement import object_specs
 
 MAX_REPLANS = 3
-REPOSITION = 0.10      # m below its taught start from which a step starts from the start posture
 
 
 @dataclass
@@ -61,6 +62,7 @@ class RunOptions:
     avoid: bool = True               # Pastor eq. 10 coupling on (the check runs anyway)
     progress: object = None          # callable(step, action, simulated time)
     faults: list = field(default_factory=list)   # explicit faults (see perturb.Fault)
+    parameters: ExecutionParameters = field(default_factory=ExecutionParameters)
 
 
 @dataclass
@@ -108,6 +110,20 @@ def input_files(task: Task) -> set[Path]:
     return files
 
 
+def check_behaviours(task: Task) -> None:
+    """Every primitive's behaviour is a known one and fits its movement (at the
+    primitive file's ``behaviour:``)."""
+    for variant in task.library.variants.values():
+        kind = BEHAVIOURS.get(variant.behaviour)
+        mark = variant.behaviour_mark
+        if kind is None:
+            raise mark.error(f"unknown behaviour '{variant.behaviour}' (known: "
+                             f"{', '.join(BEHAVIOURS)})", "behaviour")
+        problem = kind.check(variant.movement)
+        if problem is not None:
+            raise mark.error(problem, "behaviour")
+
+
 def prepare(path_or_task, options: RunOptions) -> PreparedRun:
     """Load and check everything a run will read -- the task, its ``simulation``
     section, the objects against the world's rules, every movement a plan could bind --
@@ -116,6 +132,7 @@ def prepare(path_or_task, options: RunOptions) -> PreparedRun:
     task = path_or_task if not isinstance(path_or_task, (str, Path)) else load_task(path_or_task)
     simulation = read_simulation(task)
     objects = object_specs(task.objects, task.scene, options.randomize, options.seed)
+    check_behaviours(task)
     movements = learned_movements(task)
     inputs = input_files(task)
     if options.log:
@@ -135,7 +152,8 @@ class _Run:
         self.perception = Perception(self.world)
         self.mirror = GeometryMirror(self.perception)
         self.arm = ArmGeometry(self.world)
-        self.binder = Binder(task, self.world, self.perception, prepared.movements)
+        self.binder = Binder(task, self.world, self.perception, prepared.movements,
+                             options.parameters)
         self.monitor = Monitor(self.world, task.domain, task.problem,
                                prepared.simulation.fill_share)
         self.motions = ScriptedMotions(self.world, prepared.simulation.motions)
@@ -148,11 +166,12 @@ class _Run:
             from oacplan.execution.perturb import Perturber
             self.perturber = Perturber(self.world, options.seed, options.faults,
                                        random=options.perturb, log=self.log,
-                                       reach=task.library.geometry.arm_reach)
+                                       reach=task.library.geometry.arm_reach,
+                                       parameters=options.parameters.faults)
         self.executor = Executor(self.world, self.binder, self.perception, self.mirror,
                                  self.arm, self.monitor, self.log, self.motions,
                                  self.perturber, options.progress, self.recorder,
-                                 options.avoid)
+                                 options.avoid, options.parameters)
 
 
 def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0) -> list:
@@ -173,11 +192,11 @@ def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0) -> li
     return bound
 
 
-def far_below_taught_start(bound) -> bool:
-    """Whether a step starts :data:`REPOSITION` or more below where its movement was
+def far_below_taught_start(bound, reposition: float) -> bool:
+    """Whether a step starts ``reposition`` (m) or more below where its movement was
     taught to start (a grasp chained after a release near the table): replayed from
     there, the taught descent would go into the table."""
-    return bound.start.position[2] < bound.demo.position[0][2] - REPOSITION
+    return bound.start.position[2] < bound.demo.position[0][2] - reposition
 
 
 def run_plan(run: _Run, steps, home, timing: dict) -> ChainOutcome:
@@ -195,8 +214,9 @@ def run_plan(run: _Run, steps, home, timing: dict) -> ChainOutcome:
         clock = time.perf_counter()
         bound = bind_plan(run.binder, run.world, steps[first:], run.monitor.expected, first)
         timing["binding"] += time.perf_counter() - clock
-        end = next((k for k in range(1, len(bound)) if far_below_taught_start(bound[k])),
-                   len(bound))
+        reposition = run.options.parameters.chain.reposition
+        end = next((k for k in range(1, len(bound))
+                    if far_below_taught_start(bound[k], reposition)), len(bound))
         clock = time.perf_counter()
         outcome = run.executor.run(bound[:end], steps[first:first + end])
         timing["execution"] += time.perf_counter() - clock

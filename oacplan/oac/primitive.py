@@ -9,6 +9,8 @@ Format (one file per primitive in ``library/primitives/``)::
     add:    [(holding ?obj), (lifted_from ?obj ?from), (clear ?from)]
     delete: [hand_empty, (at ?obj ?from)]
     cost: 1                                         # optional, default 1
+    behaviour: grasp                                # how it runs: grasp, place, release,
+                                                    # pour or move (the default)
     movement: {...}                                 # see oacplan.oac.movement
     variants:                                       # optional
       cup:    {parameters: {obj: cup}, movement: {...}}
@@ -18,6 +20,10 @@ A variant narrows parameter types and brings its own movement (Pastor Fig. 4, ri
 can is grasped differently from a pen); the conditions and effects are the primitive's,
 since the action is the same.  Each variant is one schema for the planner, named
 ``PRIMITIVE_VARIANT`` (``grasp_cup``), so the types pick the variant and the plan names it.
+
+``behaviour`` names the kind of step execution runs it as (:mod:`oacplan.execution.behaviours`:
+what the hand does beyond following the movement -- close on an object, set one down,
+let go, pour); the planner ignores it, and a run checks it before it starts.
 """
 
 from __future__ import annotations
@@ -31,8 +37,9 @@ from oacplan.oac.source import YNode, read_yaml
 from oacplan.oac.vocabulary import Vocabulary, parameter_name
 from oacplan.planning.schema import ActionSchema, Atom, Mark, Parameter, is_variable
 
-KEYS = ("name", "description", "parameters", "pre", "add", "delete", "cost", "movement",
-        "variants")
+KEYS = ("name", "description", "parameters", "pre", "add", "delete", "cost", "behaviour",
+        "movement", "variants")
+DEFAULT_BEHAVIOUR = "move"
 
 
 @dataclass(frozen=True)
@@ -45,6 +52,8 @@ class Variant:
     parameters: dict[str, str]
     movement: Movement
     schema: ActionSchema
+    behaviour: str = DEFAULT_BEHAVIOUR
+    behaviour_mark: Mark = Mark()
 
     @property
     def schema_name(self) -> str:
@@ -88,6 +97,9 @@ def read_primitive(path: Path, vocabulary: Vocabulary, named_by: YNode | None = 
     add = conditions("add", False, False, "an add effect")
     delete = conditions("delete", False, False, "a delete effect")
     cost = entries["cost"].integer(minimum=0) if "cost" in entries else 1
+    behaviour = entries["behaviour"].name("a behaviour (grasp, place, release, pour, move)") \
+        if "behaviour" in entries else DEFAULT_BEHAVIOUR
+    behaviour_mark = (entries["behaviour"] if "behaviour" in entries else root).mark
     for condition in (*pre, *add, *delete):
         for index, arg in enumerate(condition.args, start=1):
             if not is_variable(arg):
@@ -134,7 +146,8 @@ def read_primitive(path: Path, vocabulary: Vocabulary, named_by: YNode | None = 
     variants = tuple(
         Variant(name, variant, narrowed, movement,
                 _schema(name if variant is None else f"{name}_{variant}", narrowed,
-                        parameter_nodes, pre, add, delete, cost, vocabulary, spec))
+                        parameter_nodes, pre, add, delete, cost, vocabulary, spec),
+                behaviour, behaviour_mark)
         for variant, narrowed, movement, spec in variant_specs)
     return Primitive(name, path, parameters, pre, add, delete, cost, variants, description,
                      entries["name"].mark)

@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from oacplan.execution.binding import MAX_SPEED, MAX_TURN_RATE, shortest_tau
+from oacplan.execution.binding import shortest_tau
+from oacplan.execution.parameters import SpeedLimits
 from oacplan.oac.demonstration import Demonstration
 from oacplan.world.frames import from_axis_angle
 
@@ -24,5 +25,6 @@ def _demo(duration: float, distance: float, angle: float) -> Demonstration:
                                                        (4.0, 0.1, 0.2)])
 def test_the_shortest_tau_keeps_the_peak_speeds_within_the_limits(duration, distance, angle):
     # constant rates: distance / T and angle / T, run at tau scaled by T / tau
-    expected = max(distance / MAX_SPEED, angle / MAX_TURN_RATE)
+    limits = SpeedLimits()
+    expected = max(distance / limits.max_speed, angle / limits.max_turn_rate)
     assert shortest_tau(_demo(duration, distance, angle)) == pytest.approx(expected, rel=1e-6)

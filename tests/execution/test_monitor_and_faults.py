@@ -8,7 +8,7 @@ import pytest
 from execution_tasks import write_task
 from oacplan.errors import InputError
 from oacplan.execution import RunOptions, run_task
-from oacplan.execution.avoidance import GRASP_INFLUENCE
+from oacplan.execution.parameters import AvoidanceParameters
 from oacplan.execution.perturb import Fault
 from oacplan.oac import load_task
 from oacplan.execution.simulation import read_simulation
@@ -77,7 +77,7 @@ def test_avoidance_keeps_a_carried_cup_clear_of_a_ball_in_its_way(tmp_path):
 
 def test_a_grasp_couples_only_what_it_is_about_to_touch(tmp_path):
     # A ball 0.14 m across 2.8 mm from the arm on the cup grasp's way in: the grasp's
-    # coupling (within GRASP_INFLUENCE) keeps it 10 mm clear, and the cup is still
+    # coupling (within the grasp's influence) keeps it 10 mm clear, and the cup is still
     # held; an obstacle it passes farther off does not turn its approach.
     def grasp(avoid):
         task = write_task(tmp_path, "near", "  cup: {type: cup, at: spot_a}\n"
@@ -88,5 +88,5 @@ def test_a_grasp_couples_only_what_it_is_about_to_touch(tmp_path):
         return result, end["min_clearance"]
     _, blind = grasp(False)
     result, coupled = grasp(True)
-    assert blind < GRASP_INFLUENCE and coupled > blind + 0.005
+    assert blind < AvoidanceParameters().grasp_influence and coupled > blind + 0.005
     assert result.success

@@ -12,11 +12,13 @@ import pytest
 
 from execution_tasks import ROOT
 from oacplan.dmp import CartesianDMP
-from oacplan.execution.pouring import (FADE_RATE, MARGIN, MAX_HOLD, QUICK_BACK, QUICK_RATE,
-                                       PourFeedback, full_tilt_time, pour_goal_offset)
+from oacplan.execution.parameters import PourParameters
+from oacplan.execution.pouring import PourFeedback, full_tilt_time, pour_goal_offset
 from oacplan.world import ObjectSpec, World
 from oacplan.world.frames import from_pybullet, to_matrix
 from oacplan.world.teacher import POUR_DURATIONS, POUR_TILT, POUR_WAIT, read_csv
+
+POUR = PourParameters()
 
 DT = 0.01
 
@@ -83,28 +85,28 @@ def _standing_bottle(demo, dmp, particles: int, settle: float):
 def test_a_hold_waits_for_the_water_and_gives_up_when_none_comes(pour):
     demo, dmp = pour
     with _standing_bottle(demo, dmp, particles=30, settle=0.3) as (world, feedback):
-        assert feedback.before == 30 and feedback.target == 6 + MARGIN
+        assert feedback.before == 30 and feedback.target == 6 + POUR.margin
         assert not feedback.holds(feedback.hold_phase * 1.01, world.dt)   # not there yet
         # the bottle stands upright: nothing leaves it, so the phase is held ...
         ticks = 0
         while feedback.holds(feedback.hold_phase, world.dt):
             world.step()
             ticks += 1
-        # ... until MAX_HOLD, then the movement goes on with nothing poured
-        assert ticks * world.dt == pytest.approx(MAX_HOLD, abs=2 * world.dt)
+        # ... until max_hold, then the movement goes on with nothing poured
+        assert ticks * world.dt == pytest.approx(POUR.max_hold, abs=2 * world.dt)
         assert feedback.released and feedback.poured_at_release == 0
         assert not feedback.holds(0.0, world.dt)
         summary = feedback.summary()
         assert summary["in_pourer"] == 30 and summary["in_receptacle"] == 0
-        # at the release the pourer is tilted back quickly by QUICK_BACK, then that fades
-        quick = int(np.ceil(QUICK_BACK / QUICK_RATE / world.dt))
+        # at the release the pourer is tilted back quickly by quick_back, then that fades
+        quick = int(np.ceil(POUR.quick_back / POUR.quick_rate / world.dt))
         extras = []
-        for _ in range(quick + int(np.ceil(QUICK_BACK / FADE_RATE / world.dt)) + 2):
+        for _ in range(quick + int(np.ceil(POUR.quick_back / POUR.fade_rate / world.dt)) + 2):
             feedback.holds(0.0, world.dt)
             extras.append(feedback.extra)
         # (from the extra tilt it had reached: the upright bottle stalled)
         assert feedback.extra_at_release > 0.0
-        assert min(extras) <= feedback.extra_at_release - QUICK_BACK + 1e-9
+        assert min(extras) <= feedback.extra_at_release - POUR.quick_back + 1e-9
         assert int(np.argmin(extras)) <= quick
         assert extras[-1] == 0.0 and np.all(np.diff(extras[int(np.argmin(extras)):]) >= 0.0)
         # gone before the taught movement ends: the next step starts from its orientation

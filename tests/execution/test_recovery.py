@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from oacplan.execution import RunOptions, run_task
-from oacplan.execution.perturb import MOVE_DISTANCE, Fault
+from oacplan.execution.parameters import FaultParameters
+from oacplan.execution.perturb import Fault
 
 from execution_tasks import ROOT
 
@@ -53,7 +54,7 @@ def test_a_drawn_move_during_the_reach_is_followed_by_the_grasp():
     result = run_task(ROOT / "domains/pick_and_place.yaml", RunOptions(seed=5, perturb="move"))
     fault = next(r for r in result.records if r["record"] == "perturb")
     assert fault["fault"] == "move" and fault["target"] == "red_cup" and fault["step"] == 0
-    assert np.hypot(*fault["offset"]) == pytest.approx(MOVE_DISTANCE, abs=1e-5)   # logged rounded
+    assert np.hypot(*fault["offset"]) == pytest.approx(FaultParameters().move_distance, abs=1e-5)   # logged rounded
     start = next(r for r in result.records
                  if r["record"] == "step_start" and r["primitive"] == "grasp")
     end = next(r for r in result.records

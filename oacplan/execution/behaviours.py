@@ -1,0 +1,284 @@
+"""Step behaviours: what the hand does beyond following a step's movement.
+
+A primitive declares its behaviour in its file (``behaviour: grasp``); the run checks the
+declaration against the movement before it starts (:meth:`Behaviour.check`) and binds
+each step with an instance (:attr:`oacplan.execution.binding.BoundStep.behaviour`),
+which the control loop (:mod:`.executor`) asks, every tick, for what differs from a
+plain movement:
+
+=========  ==============================================================================
+``move``   follows its movement, carrying what the hand holds (the default)
+``grasp``  closes the fingers on its object where they were taught to close: the phase
+           waits for a lagging hand (Pastor eq. 2), the obstacle coupling acts only very
+           near, and the goal is where the fingers close, not where the lift ends
+``place``  sets the carried object down upright as it sits in the hand now
+           (:class:`~oacplan.execution.held.HeldPose`)
+``release``opens the fingers
+``pour``   holds the pourer at full tilt until its share of water has left it
+           (:class:`~oacplan.execution.pouring.PourFeedback`); its receptacle is an
+           obstacle; it comes to rest upright at its end
+=========  ==============================================================================
+
+Grasp and release change the gripper: the movement before them comes to rest first.
+A behaviour a user adds is a subclass registered in :data:`BEHAVIOURS`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from oacplan.execution.held import HeldPose
+from oacplan.execution.parameters import ExecutionParameters
+from oacplan.execution.pouring import PourFeedback, full_tilt_time, pour_goal_offset
+from oacplan.world.gripper import CLOSING, MAX_OPENING, grip_command, reach_end
+
+
+class Behaviour:
+    """A plain movement (``move``), and the hooks every behaviour answers.
+
+    Parameters
+    ----------
+    parameters : ExecutionParameters
+        The run's tuned parameters.
+    """
+
+    name = "move"
+    changes_gripper = False     # the fingers open or close: the step before stops first
+    comes_to_rest = False       # the movement ends at rest, not handed over in flight
+
+    def __init__(self, parameters: ExecutionParameters):
+        self.parameters = parameters
+
+    # -- before the run --------------------------------------------------------------
+
+    @classmethod
+    def check(cls, movement) -> str | None:
+        """What is wrong with declaring this behaviour for ``movement`` (None: nothing)."""
+        gripper = movement.goal.get("gripper")
+        if gripper is not None and not (gripper.kind == "keyword" and gripper.value == "start"):
+            return (f"a {cls.name} keeps the fingers as they are (gripper: start); a "
+                    "movement that opens or closes them is a grasp or a release")
+        return None
+
+    # -- binding ---------------------------------------------------------------------
+
+    def goal_anchor(self, demo) -> int:
+        """The sample of the demonstration its bound goal point stands for."""
+        return len(demo.t) - 1
+
+    def carried(self, holding: str | None) -> str | None:
+        """What the hand carries during the step, given what it holds before it."""
+        return holding
+
+    def may_touch(self, args, values: dict[str, str], movement) -> set[str]:
+        """The objects the step may touch (the others are its obstacles)."""
+        return set(args)
+
+    def goal_correction(self, dmp, demo, start_position, goal_position):
+        """An offset added to the bound goal, or None."""
+        return None
+
+    # -- running ---------------------------------------------------------------------
+
+    def begin(self, executor, bound, start) -> None:
+        """The step becomes the active one; ``start`` is the hand-over state (None for
+        the first step of a chain, which starts where it was bound from)."""
+        if start is not None:
+            bound.start = start
+
+    def holds(self, phase: float, dt: float) -> bool:
+        """Whether the movement's phase is held this tick."""
+        return False
+
+    @property
+    def influence(self) -> float:
+        """How near (m) an obstacle must be to couple into the movement."""
+        return self.parameters.avoidance.influence
+
+    def goal_quaternion(self, bound):
+        """The goal orientation to follow this tick (None: the sequencer's)."""
+        return None
+
+    def hand_shift(self):
+        """How far (m) the hand's command is moved from the movement (phase stopping
+        compares the movement with the hand less this)."""
+        return 0.0
+
+    def command(self, position, quaternion) -> tuple[np.ndarray, np.ndarray]:
+        """The hand's commanded pose for the movement's pose."""
+        return position, quaternion
+
+    def finger_command(self, bound, state) -> float:
+        """The fingers' command from the movement's opening.
+
+        Opening: wide open at once, so the fingers let go before the hand backs away
+        (the taught opening is the fingers' measured one, which lags their command).
+        Closing on an object: the value pressed (:func:`~oacplan.world.gripper.grip_command`)
+        until the fingers reach the object's width; from then on, and through every
+        step that carries it, 0, so the fingers squeeze with their force limit, as the
+        teacher held what it carried.
+        """
+        value = float(state.gripper[0])
+        if bound.goal.gripper >= MAX_OPENING - CLOSING:
+            return MAX_OPENING
+        if bound.start.gripper < MAX_OPENING - CLOSING or \
+                value <= bound.goal.gripper + self.parameters.chain.held:
+            return 0.0
+        return grip_command(value, MAX_OPENING)
+
+    def phase_stop_gain(self, bound, state, measured) -> float:
+        """Phase stopping gain (1/m^2) this tick."""
+        return self.parameters.chain.phase_stop_gain
+
+    def summary(self) -> dict:
+        """What the step's behaviour adds to its ``step_end`` record."""
+        return {}
+
+
+class Move(Behaviour):
+    """A plain movement."""
+
+
+class Grasp(Behaviour):
+    """Close the fingers on the step's object (``gripper: width(?obj)``)."""
+
+    name = "grasp"
+    changes_gripper = True
+
+    @classmethod
+    def check(cls, movement) -> str | None:
+        gripper = movement.goal.get("gripper")
+        if gripper is None or gripper.kind != "width":
+            return "a grasp closes the fingers on its object: expected gripper: width(?obj)"
+        return None
+
+    def goal_anchor(self, demo) -> int:
+        # the demonstration goes on after the fingers close (the lift): its goal is the
+        # grasp point plus what it did after that instant (Pastor II)
+        return max(reach_end(demo.gripper) - 1, 0)
+
+    def carried(self, holding: str | None) -> str | None:
+        return None
+
+    @property
+    def influence(self) -> float:
+        return self.parameters.avoidance.grasp_influence
+
+    def phase_stop_gain(self, bound, state, measured) -> float:
+        # The demonstration is the *measured* hand path of the teacher, replayed as the
+        # desired path the arm lags it, and the fingers would close that far short of
+        # the object: while they close and have not reached it, the phase waits hard.
+        closing = (bound.goal.gripper < MAX_OPENING - CLOSING
+                   and float(state.gripper[0]) < bound.start.gripper - CLOSING
+                   and measured.opening > bound.goal.gripper + self.parameters.chain.held)
+        chain = self.parameters.chain
+        return chain.closing_gain if closing else chain.phase_stop_gain
+
+
+class Release(Behaviour):
+    """Open the fingers (``gripper: open``)."""
+
+    name = "release"
+    changes_gripper = True
+
+    @classmethod
+    def check(cls, movement) -> str | None:
+        gripper = movement.goal.get("gripper")
+        if gripper is None or not (gripper.kind == "keyword" and gripper.value == "open"):
+            return "a release opens the fingers: expected gripper: open"
+        return None
+
+
+class Place(Behaviour):
+    """Set the carried object down at a place (``position: pose(?place).top``)."""
+
+    name = "place"
+
+    @classmethod
+    def check(cls, movement) -> str | None:
+        position = movement.goal["position"]
+        if position.kind != "pose" or position.attribute != "top":
+            return "a place sets the held object on a place: expected position: pose(?to).top"
+        return super().check(movement)
+
+    def begin(self, executor, bound, start) -> None:
+        super().begin(executor, bound, start)
+        if bound.carried is not None:
+            set_down_upright(executor.world, bound)
+
+    def goal_quaternion(self, bound):
+        # moved at the switch by set_down_upright
+        return bound.goal.quaternion if bound.carried is not None else None
+
+
+class Pour(Behaviour):
+    """Pour from the carried pourer into a receptacle (``position: pose(?cup).pour_point``)."""
+
+    name = "pour"
+    comes_to_rest = True        # upright at its end: its water settles, the next tilt starts level
+
+    def __init__(self, parameters: ExecutionParameters):
+        super().__init__(parameters)
+        self.feedback: PourFeedback | None = None
+
+    @classmethod
+    def check(cls, movement) -> str | None:
+        position = movement.goal["position"]
+        if position.kind != "pose" or position.attribute != "pour_point":
+            return "a pour holds the pourer over its receptacle: expected position: " \
+                   "pose(?cup).pour_point"
+        return super().check(movement)
+
+    def may_touch(self, args, values: dict[str, str], movement) -> set[str]:
+        # Its receptacle is an obstacle: chained from the previous pour (5 cm below the
+        # taught start), eq. 6's start term dips and bends the carry into the cup.
+        return set(args) - {values[movement.goal["position"].variable]}
+
+    def goal_correction(self, dmp, demo, start_position, goal_position):
+        return pour_goal_offset(dmp, full_tilt_time(demo.t, demo.orientation),
+                                start_position, goal_position)
+
+    def begin(self, executor, bound, start) -> None:
+        if start is not None:
+            # a pour does not close the hand: its offset is the correction alone, from
+            # where it really starts
+            point = executor.binder.goal_position(bound) - bound.offset
+            hold = full_tilt_time(bound.demo.t, bound.demo.orientation)
+            bound.offset = pour_goal_offset(bound.dmp, hold, start.position, point)
+        super().begin(executor, bound, start)
+        if bound.carried is not None:
+            receptacle = executor.binder.argument(bound, bound.movement.goal["position"].variable)
+            self.feedback = PourFeedback(executor.world, bound.carried, receptacle, bound.demo,
+                                         bound.dmp.linear.alpha_x, executor.monitor.share,
+                                         self.parameters.pour)
+
+    def holds(self, phase: float, dt: float) -> bool:
+        return self.feedback is not None and self.feedback.holds(phase, dt)
+
+    def hand_shift(self):
+        return self.feedback.shift if self.feedback is not None else 0.0
+
+    def command(self, position, quaternion) -> tuple[np.ndarray, np.ndarray]:
+        if self.feedback is None:
+            return position, quaternion
+        return self.feedback.command(position, quaternion)
+
+    def summary(self) -> dict:
+        return {"pour": self.feedback.summary()} if self.feedback is not None else {}
+
+
+def set_down_upright(world, bound) -> None:
+    """Move a place's goal so that the carried object, as it sits in the hand now, ends
+    upright where the taught place sets it (:class:`~oacplan.execution.held.HeldPose`,
+    at full weight: the goal moves before the movement does)."""
+    position, quaternion = HeldPose(world, bound.carried, bound.demo.orientation[-1]).hand(
+        bound.goal.position, bound.goal.quaternion)
+    bound.offset = bound.offset + (position - bound.goal.position)
+    bound.goal = replace(bound.goal, position=position, quaternion=quaternion)
+
+
+#: behaviour name (a primitive's ``behaviour:``) -> class.
+BEHAVIOURS: dict[str, type[Behaviour]] = {
+    cls.name: cls for cls in (Move, Grasp, Release, Place, Pour)}

@@ -1,0 +1,117 @@
+"""The tuned parameters of execution, in one place (:class:`ExecutionParameters`).
+
+Each value says in one line why it holds for any layout; how it was measured, and on
+which seeds and tasks, is in ``docs/tuning.md``.  A run takes them from
+:class:`oacplan.execution.RunOptions` (``parameters``); the defaults are the tuned set.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class ChainParameters:
+    """How successive movements are chained and when a step counts as done."""
+
+    # share of tau after which a flowing step hands over: late enough that the movement
+    # has reached its goal region, early enough that the hand does not stop (Pastor III-C)
+    switch: float = 0.97
+    # phase at which a movement has ended: x(tau) = 0.01 for alpha_x = ln 100
+    end_phase: float = 0.0101
+    # a step taking longer than this many tau (+ 1 s) has failed: phase stopping waits
+    # for a pushed arm, but not for one that cannot get there
+    timeout: float = 3.0
+    grace: float = 1.5            # s an effect may take to show (water settling in a cup)
+    check_every: float = 0.1      # s between re-checks of a pending effect
+    settle: float = 0.5           # s the arm holds still after the last step
+    sample_every: int = 10        # ticks between logged path samples (24 Hz)
+    # 1/m^2: phase stopping on the hand's tracking error (Pastor eq. 2 with Ijspeert's
+    # error coupling): 1 cm of lag slows the phase 1.1x, a push of 5 cm 3.5x
+    phase_stop_gain: float = 1.0e3
+    # m above the object's width at which the closing fingers hold it: the pads' travel
+    # while they press
+    held: float = 0.005
+    # 1/m^2: phase stopping while the fingers close (1 cm of lag: 11x slower), so they
+    # close where they were taught to, not where the lagging hand is
+    closing_gain: float = 1.0e5
+    # m below its taught start from which a step begins a new chain from the start
+    # posture: replayed from there, the taught descent would go into the table
+    reposition: float = 0.10
+
+
+@dataclass(frozen=True)
+class AvoidanceParameters:
+    """Pastor eq. 10 on the Panda (:mod:`oacplan.execution.avoidance`)."""
+
+    influence: float = 0.10       # m: nearer obstacles couple into the movement
+    # m: a grasp's approach couples only what it is about to touch: it must arrive where
+    # and as it was bound (a hand turned aside closes off the object's axis)
+    grasp_influence: float = 0.02
+    gamma: float = 500.0          # half Pastor's 1000 (section II-C): the Panda follows less
+    falloff: float = 0.02         # m, distance falloff of the term
+    # 1/rad, angular falloff: steering peaks 57 degrees off the heading, so an obstacle
+    # beside the path (a wrist over a cup) is avoided too
+    beta: float = 1.0
+    # m/s^2, bound of the coupling's acceleration: what the arm can follow
+    limit: float = 10.0
+    # below this phase the term fades linearly to 0: the movement must arrive where it
+    # was bound (the collision check guards the last part)
+    fade_phase: float = 0.1
+
+
+@dataclass(frozen=True)
+class PourParameters:
+    """The closed-loop pour (:mod:`oacplan.execution.pouring`)."""
+
+    max_hold: float = 4.0         # s at full tilt without reaching the target: the pourer is empty
+    # rad below the largest taught tilt that still counts as it: the hold is at full tilt
+    full_tilt: float = float(np.radians(0.5))
+    stall: float = 0.3            # s without a particle leaving: the stream has stalled
+    tilt_rate: float = float(np.radians(5.0))    # rad/s of extra tilt on a stall, as a person
+    max_extra: float = float(np.radians(12.0))   # rad: at most this much extra tilt
+    # rad the hand tilts back quickly at the release, at quick_rate (the Panda wrist's
+    # 2.6 rad/s, less a margin): the water layer slides on after a slow start
+    quick_back: float = float(np.radians(15.0))
+    quick_rate: float = float(np.radians(150.0))
+    # rad/s: the extra tilt fades after the release, gone before the taught movement
+    # ends, so the next step starts from the movement's own orientation
+    fade_rate: float = float(np.radians(30.0))
+    margin: int = 1               # particles delivered above the share: one may land beside
+    airborne: float = 0.02        # m above the table: a particle outside every container is falling
+
+
+@dataclass(frozen=True)
+class SpeedLimits:
+    """The fastest a movement may ask the hand to move and turn
+    (:func:`oacplan.execution.binding.shortest_tau`)."""
+
+    # rad/s: the Panda's joints saturate at about 3.2 rad/s of hand rotation at the start
+    # posture; 15 % is left to the feedback
+    max_turn_rate: float = 2.7
+    max_speed: float = 1.5        # m/s: Franka's Cartesian limit, 1.7 m/s, less 15 %
+
+
+@dataclass(frozen=True)
+class FaultParameters:
+    """Injected faults (``--perturb``, :mod:`oacplan.execution.perturb`)."""
+
+    push_force: float = 30.0      # N on the hand: a firm shove a person gives
+    push_time: float = 0.15       # s
+    move_distance: float = 0.06   # m a drawn move shifts an object: beyond a place's 4 cm radius
+    # m between the arm and an object a drawn move or knock may take: a person does not
+    # take a cup from between opening fingers
+    hand_clearance: float = 0.03
+
+
+@dataclass(frozen=True)
+class ExecutionParameters:
+    """Every tuned parameter of a run."""
+
+    chain: ChainParameters = field(default_factory=ChainParameters)
+    avoidance: AvoidanceParameters = field(default_factory=AvoidanceParameters)
+    pour: PourParameters = field(default_factory=PourParameters)
+    speed: SpeedLimits = field(default_factory=SpeedLimits)
+    faults: FaultParameters = field(default_factory=FaultParameters)
