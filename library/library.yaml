@@ -34,6 +34,10 @@ predicates:
   reachable: {place: support}               # the arm can grasp at / place on place
   pour_reach: {from: support, to: support}  # a pourer lifted from `from` pours into `to`
 
+# Facts the plan keeps track of and the world is not asked about (how the hand got where
+# it is); after each step every other fact a primitive changes is checked in the world.
+bookkeeping: [lifted_from, pouring]
+
 # Thresholds of the rules that derive static facts from the scene (oacplan.oac.derive):
 geometry:
   # m, horizontal distance from the robot's base at which the hand grasps on and sets

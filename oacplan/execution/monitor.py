@@ -4,8 +4,9 @@ The planner's model of the world is the set of ground facts its plan predicts.  
 step the monitor reads the world (:func:`oacplan.world.facts.observe`: ground truth of
 the simulator, not the planner's belief) and checks the step's effects: every added
 fact must hold, every deleted one must not.  Only the facts the world can be asked about
-are checked (:data:`OBSERVABLE`); the others (``lifted_from``, ``pouring``: how the hand
-got where it is) are the plan's bookkeeping and are carried over.
+are checked (:data:`oacplan.world.facts.OBSERVERS`); the library's bookkeeping
+(``lifted_from``, ``pouring``: how the hand got where it is) is the plan's and is carried
+over.
 
 When a check fails -- the cup slipped, the water missed, someone moved a cup -- the
 world's state becomes the new initial state: the observable facts as observed, the
@@ -20,9 +21,7 @@ from dataclasses import dataclass
 
 from oacplan.planning.fact import Fact, fact_text
 from oacplan.planning.schema import Atom, Problem
-from oacplan.world.facts import observe
-
-OBSERVABLE = ("holding", "hand_empty", "at", "clear", "filled")
+from oacplan.world.facts import OBSERVERS, observe
 
 
 @dataclass(frozen=True)
@@ -57,13 +56,20 @@ class Monitor:
         The task's problem (initial facts, goal).
     share : float
         The share of all the water a container needs to be ``filled``.
+    supports : list of str
+        The objects things stand on (the library's places that are objects: coasters).
+    bookkeeping : set of str
+        The predicates the plan keeps track of and the world is not asked about.
     """
 
-    def __init__(self, world, domain, problem: Problem, share: float):
+    def __init__(self, world, domain, problem: Problem, share: float, supports=(),
+                 bookkeeping=frozenset()):
         self.world = world
         self.domain = domain
         self.problem = problem
         self.share = float(share)
+        self.supports = list(supports)
+        self.observable = frozenset(OBSERVERS) - frozenset(bookkeeping)
         fluent = {a.predicate for s in domain.actions for a in (*s.add, *s.delete)}
         self.static = {(a.predicate, *a.args) for a in problem.init
                        if a.predicate not in fluent}
@@ -71,7 +77,7 @@ class Monitor:
         self.objects: dict[str, str] = dict(problem.objects)
 
     def observe(self) -> set[Fact]:
-        return observe(self.world, self.share)
+        return observe(self.world, self.share, self.supports, self.observable)
 
     def apply(self, step) -> None:
         """Advance the expected state over a plan step (its adds and deletes)."""
@@ -83,10 +89,10 @@ class Monitor:
         observed = self.observe() if observed is None else observed
         facts = []
         for fact in sorted(step.adds):          # in the order of the facts, as logged
-            if fact[0] in OBSERVABLE:
+            if fact[0] in self.observable:
                 facts.append((fact, True, fact in observed))
         for fact in sorted(step.deletes):
-            if fact[0] in OBSERVABLE and fact not in step.adds:
+            if fact[0] in self.observable and fact not in step.adds:
                 facts.append((fact, False, fact in observed))
         return Check(index, facts)
 
@@ -103,7 +109,7 @@ class Monitor:
         return values
 
     def _holds(self, fact: Fact, observed: set[Fact]) -> bool:
-        if fact[0] in OBSERVABLE:
+        if fact[0] in self.observable:
             return fact in observed
         return fact in self.expected
 
@@ -112,7 +118,7 @@ class Monitor:
         observed = self.observe() if observed is None else observed
         held = {f[1] for f in observed if f[0] == "holding"}
         kept = {f for f in self.expected
-                if f[0] not in OBSERVABLE and f not in self.static and f[1:2]
+                if f[0] not in self.observable and f not in self.static and f[1:2]
                 and f[1] in held}
         return set(observed) | self.static | kept
 

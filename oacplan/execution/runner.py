@@ -142,6 +142,15 @@ def prepare(path_or_task, options: RunOptions) -> PreparedRun:
     return PreparedRun(task, options, simulation, objects, movements)
 
 
+def supports(task: Task) -> list[str]:
+    """The task's objects other things stand at (the library's place role: coasters)."""
+    vocabulary = task.library.vocabulary
+    if "at" not in vocabulary.signatures:
+        return []
+    role = vocabulary.signatures["at"][1]
+    return [name for name, obj in task.objects.items() if vocabulary.fits(obj.type, role)]
+
+
 class _Run:
     """One run's world, readers and log."""
 
@@ -155,7 +164,8 @@ class _Run:
         self.binder = Binder(task, self.world, self.perception, prepared.movements,
                              options.parameters)
         self.monitor = Monitor(self.world, task.domain, task.problem,
-                               prepared.simulation.fill_share)
+                               prepared.simulation.fill_share, supports(task),
+                               task.library.bookkeeping)
         self.motions = ScriptedMotions(self.world, prepared.simulation.motions)
         self.recorder = None
         if options.video:

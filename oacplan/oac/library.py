@@ -26,7 +26,8 @@ from oacplan.oac.vocabulary import Vocabulary, read_vocabulary
 from oacplan.planning.schema import ActionSchema, Domain
 
 LIBRARY_FILE = "library.yaml"
-KEYS = ("name", "description", "types", "roles", "predicates", "geometry", "primitives")
+KEYS = ("name", "description", "types", "roles", "predicates", "bookkeeping", "geometry",
+        "primitives")
 # Predicates whose initial facts follow from the scene (oacplan.oac.derive), with the
 # arity the rule needs.  A library that does not declare one simply gets no such facts.
 DERIVED = {"at": 2, "clear": 1, "hand_empty": 0, "filled": 1, "reachable": 1,
@@ -61,6 +62,7 @@ class Library:
     geometry: Geometry
     primitives: dict[str, Primitive] = field(default_factory=dict)
     variants: dict[str, Variant] = field(default_factory=dict)
+    bookkeeping: frozenset[str] = frozenset()
 
     @property
     def schemas(self) -> list[ActionSchema]:
@@ -99,7 +101,8 @@ def load_library(path: str | Path, named_by: YNode | None = None) -> Library:
             raise node.key.error(f"predicate '{predicate}' is derived from the scene and must "
                                  f"take {arity} parameter(s), got {declared.arity}")
     geometry = _geometry(entries.get("geometry"), vocabulary, root)
-    library = Library(name, path, vocabulary, geometry)
+    bookkeeping = _bookkeeping(entries.get("bookkeeping"), vocabulary)
+    library = Library(name, path, vocabulary, geometry, bookkeeping=bookkeeping)
 
     files_node = entries["primitives"]
     if files_node.is_null() or isinstance(files_node.scalar(), str):
@@ -130,7 +133,35 @@ def load_library(path: str | Path, named_by: YNode | None = None) -> Library:
                 f"schema name '{variant.schema_name}' is taken twice (primitives "
                 f"'{other.primitive}' and '{variant.primitive}'): rename a variant", "variants")
         library.variants[variant.schema_name] = variant
+    _check_observable(library)
     return library
+
+
+def _bookkeeping(node: YNode | None, vocabulary: Vocabulary) -> frozenset[str]:
+    """The predicates the plan keeps track of and the world is not asked about."""
+    if node is None or node.is_null():
+        return frozenset()
+    names = set()
+    for item in node.sequence():
+        name = item.name("a predicate name")
+        if name not in vocabulary.predicates:
+            raise item.error(f"'{name}' is not a declared predicate")
+        names.add(name)
+    return frozenset(names)
+
+
+def _check_observable(library: Library) -> None:
+    """Every predicate a primitive changes is observed in the world after the step
+    (:data:`oacplan.world.facts.OBSERVERS`) or declared bookkeeping: a fact the monitor
+    could neither check nor knowingly skip would go unchecked."""
+    from oacplan.world.facts import OBSERVERS
+
+    changed = {a.predicate for schema in library.schemas for a in (*schema.add, *schema.delete)}
+    for name in sorted(changed - set(OBSERVERS) - library.bookkeeping):
+        raise library.vocabulary.predicates[name].mark.error(
+            f"primitives change '{name}', but the world cannot observe it (observed: "
+            f"{', '.join(OBSERVERS)}): list it under bookkeeping: if the plan alone "
+            "keeps track of it", "predicates")
 
 
 def _geometry(node: YNode | None, vocabulary: Vocabulary, root: YNode) -> Geometry:

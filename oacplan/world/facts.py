@@ -87,8 +87,66 @@ def on(world, name: str, support: str) -> bool:
     return bool(near and level and upright(world, name) and world.touching(name, support))
 
 
-def observe(world, share: float = 0.5, supports=None) -> set[tuple[str, ...]]:
-    """Every fact above that holds now, as atoms ``(predicate, *arguments)``.
+class _Scene:
+    """What the observers of one observation share: its places, and who stands where
+    (computed once)."""
+
+    def __init__(self, world, share: float, supports):
+        self.world, self.share = world, share
+        names = list(world.bodies)
+        if supports is None:
+            supports = [n for n in names if world.bodies[n].shape == "cylinder"]
+        self.names = names
+        self.places = list(world.layout.locations) + list(supports)
+        self._standing: set[tuple[str, str]] | None = None
+        self._held: list[str] | None = None
+
+    @property
+    def held(self) -> list[str]:
+        if self._held is None:
+            self._held = [n for n in self.names if holding(self.world, n)]
+        return self._held
+
+    @property
+    def standing(self) -> set[tuple[str, str]]:
+        if self._standing is None:
+            self._standing = {(n, p) for n in self.names for p in self.places
+                              if n != p and at(self.world, n, p)}
+        return self._standing
+
+
+def _observe_holding(scene: _Scene) -> set:
+    return {("holding", n) for n in scene.held}
+
+
+def _observe_hand_empty(scene: _Scene) -> set:
+    return {("hand_empty",)} if hand_empty(scene.world) else set()
+
+
+def _observe_at(scene: _Scene) -> set:
+    return {("at", n, p) for n, p in scene.standing}
+
+
+def _observe_clear(scene: _Scene) -> set:
+    taken = {q for _, q in scene.standing}
+    return {("clear", p) for p in scene.places if p not in taken}
+
+
+def _observe_filled(scene: _Scene) -> set:
+    # a held container's water rolls with the hand: counted inside, resting or not
+    return {("filled", n) for n in scene.names if scene.world.bodies[n].shape == "container"
+            and filled(scene.world, n, scene.share, resting=n not in scene.held)}
+
+
+#: predicate -> its observer.  The library's predicates that primitives change must be
+#: among these, or listed as bookkeeping (:func:`oacplan.oac.library.load_library`).
+OBSERVERS = {"holding": _observe_holding, "hand_empty": _observe_hand_empty,
+             "at": _observe_at, "clear": _observe_clear, "filled": _observe_filled}
+
+
+def observe(world, share: float = 0.5, supports=None,
+            predicates=None) -> set[tuple[str, ...]]:
+    """Every fact of :data:`OBSERVERS` that holds now, as atoms ``(predicate, *arguments)``.
 
     Parameters
     ----------
@@ -97,21 +155,17 @@ def observe(world, share: float = 0.5, supports=None) -> set[tuple[str, ...]]:
     supports : iterable of str, optional
         Objects things can stand on (places besides the scene's locations); by default
         the objects that are not containers, balls or boxes (coasters).
+    predicates : iterable of str, optional
+        Only these (all by default).
 
     ``holding``, ``hand_empty``; ``at`` and ``clear`` for every place; ``filled`` for
     containers.  ``on`` is reported as ``at`` with the support as place, the library's
     word for it.
     """
-    names = list(world.bodies)
-    if supports is None:
-        supports = [n for n in names if world.bodies[n].shape == "cylinder"]
-    places = list(world.layout.locations) + list(supports)
-    facts: set[tuple[str, ...]] = {("holding", n) for n in names if holding(world, n)}
-    if hand_empty(world):
-        facts.add(("hand_empty",))
-    standing = {(n, p) for n in names for p in places if n != p and at(world, n, p)}
-    facts.update(("at", n, p) for n, p in standing)
-    facts.update(("clear", p) for p in places if not any(q == p for _, q in standing))
-    facts.update(("filled", n) for n in names if world.bodies[n].shape == "container"
-                 and filled(world, n, share, resting=("holding", n) not in facts))
+    scene = _Scene(world, share, supports)
+    wanted = set(OBSERVERS) if predicates is None else set(predicates)
+    facts: set[tuple[str, ...]] = set()
+    for name, observer in OBSERVERS.items():
+        if name in wanted:
+            facts |= observer(scene)
     return facts
