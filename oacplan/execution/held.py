@@ -3,10 +3,10 @@ puts it where the taught one would be.
 
 A movement is the hand's, taught with the object sitting in it as the teacher's grasp
 left it: upright, held at its grasp point.  A grasp turned aside (by the obstacle
-coupling, or closed on an object that was moved as the hand came in: 3-14 degrees and
-1 cm, measured) leaves it turned and shifted in the fingers; a pour from it gushes or
-stalls and lands beside the cup, a place sets it down on its edge and it falls.  So the
-hand is moved such that the *object* follows the taught movement.
+coupling, or closed on an object that was moved as the hand came in) leaves it turned
+and shifted in the fingers; a pour from it gushes or stalls and lands beside the cup, a
+place sets it down on its edge and it falls.  So the hand is moved such that the
+*object* follows the taught movement.
 
 With the object's axis ``a`` and bottom centre ``b`` in the hand frame as held and
 ``a₀``, ``b₀`` as taught, a hand pose ``(p, R)`` becomes ``(p', R')``: ``R`` turned by

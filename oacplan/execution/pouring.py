@@ -1,32 +1,26 @@
 """A partial pour, closed on the water delivered: the DMP's phase waits at full tilt.
 
 The taught pour (:data:`oacplan.world.teacher.POUR_TILT`) tilts the bottle just past
-level, holds it there briefly and tilts it back.  The water -- a layer of particles on
-the bottle's bottom, far below its rim -- never lies above the lip line at any tilt
-below level, and past level all of it does; so how much runs out is set by *how long*
-the bottle stays past level, not by how far it tilts (measured: none at 80-90
-degrees, all of it at 93 degrees and more, given time).  Timed open loop, with the
-duration from a first-order outflow model, water_serving succeeded at 9 of 20
-randomized seeds: the pours varied by about 2 particles and a cup's share had no
-margin.
+level, holds it there briefly and tilts it back.  The water never lies above the lip
+below level and all of it does past level, so how much runs out is set by *how long*
+the bottle stays past level, not by how far it tilts (``docs/tuning.md``).
 
 So the pour is closed on the water it has given, as a person pours while watching the
 stream: at the phase where the demonstration starts tilting back, the DMP's phase is
 held -- Pastor's phase stopping (eq. 2 with ``ẋ = -α_x x / (τ (1 + α_px e²))``) with
 the shortfall of water as the error, at its limit ``ẋ = 0`` -- until the particles in
-the cup or falling (:meth:`PourFeedback.delivered`) reach the share plus a margin; then the movement goes
-on and tilts back, quickly at first.  When the stream stalls the hand tilts the pourer
-further; a pour that has not delivered after ``max_hold`` seconds (an empty bottle) lets
-the movement go on, and its effect check fails (:class:`~oacplan.execution.parameters.PourParameters`).  Where the hand holds the pourer at the tilt is set by the goal
-(:func:`pour_goal_offset`).
+the cup or falling (:meth:`PourFeedback.delivered`) reach the share plus a margin; then
+the movement goes on and tilts back, quickly at first.  When the stream stalls the hand
+tilts the pourer further; a pour that has not delivered after ``max_hold`` seconds (an
+empty bottle) lets the movement go on, and its effect check fails
+(:class:`~oacplan.execution.parameters.PourParameters`).  Where the hand holds the
+pourer at the tilt is set by the goal (:func:`pour_goal_offset`).
 
 The movement is the hand's, taught with the pourer upright in it; a pourer that sits
-turned in the hand (a grasp turned by the obstacle coupling, or closed on a bottle that
-was moved while the hand came in: 3-9 degrees, measured) pours that much earlier or
-later, and the pour gushes or stalls; one that sits shifted in the hand (1 cm, measured)
-pours beside the cup.  So the hand's command is turned and shifted by the pourer's
-measured pose in the hand (:mod:`oacplan.execution.held`, :meth:`PourFeedback.command`):
-the pourer, not the hand, follows the taught pour.
+turned or shifted in the hand pours early, late or beside the cup.  So the hand's
+command is turned and shifted by the pourer's measured pose in the hand
+(:mod:`oacplan.execution.held`, :meth:`PourFeedback.command`): the pourer, not the hand,
+follows the taught pour.
 """
 
 from __future__ import annotations
@@ -66,9 +60,7 @@ def pour_goal_offset(dmp, hold_time: float, start, pour_point, dt: float = 0.01)
 
     with ``Y_h`` the reproduction at ``t_h``, ``Δ`` the shifts from the demonstration's
     start ``X_0`` and goal ``G`` and ``B(t_h)`` the response at ``t_h`` to a unit goal
-    shift (below 1: the ``K (g - x_0) s`` term has not faded yet).  A pour chained from
-    the previous cup starts 0.2-0.3 m from the taught start, so at the tilt the hand
-    was 1-2 cm off its place relative to the cup (measured; the stream then missed).
+    shift (below 1: the ``K (g - x_0) s`` term has not faded yet).
     Asking ``y(t_h) = P + (Y_h - G)`` -- the taught hold pose relative to the pour
     point ``P`` -- gives the goal
 
@@ -146,7 +138,7 @@ class PourFeedback:
         """Particles in the receptacle or falling (outside every container, above the
         table): counted on arrival, the stream would be stopped too late by the
         particles already on their way; counted on leaving the pourer, the ones that
-        land beside the cup would count (measured: a quarter of them at spot_g)."""
+        land beside the cup would count."""
         world = self.world
         points = world.particle_positions()
         contained = np.zeros(len(points), dtype=bool)

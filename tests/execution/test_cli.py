@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import pytest
+
 from oacplan.cli import main
 
 
+@pytest.mark.sim
 def test_run_then_show(grasp_task, tmp_path, capsys):
     log = tmp_path / "run.jsonl"
     assert main(["run", str(grasp_task), "--log", str(log), "--quiet"]) == 0
@@ -28,6 +31,7 @@ def test_bad_input_exits_2(tmp_path, capsys):
     assert "--perturb" in err and "push, move, knock" in err and len(err.splitlines()) == 1
 
 
+@pytest.mark.sim
 def test_video_is_an_animated_gif(grasp_task, tmp_path):
     from PIL import Image
 

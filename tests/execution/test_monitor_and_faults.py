@@ -14,6 +14,7 @@ from oacplan.oac import load_task
 from oacplan.execution.simulation import read_simulation
 
 
+@pytest.mark.sim
 def test_moved_cup_is_detected_and_the_replan_recovers(move_task):
     # After the cup is released at spot_b, someone moves it to spot_d (0.13 m along x).
     fault = Fault("move", step=2, at=0.9, target="cup", offset=(0.13, 0.02))
@@ -28,6 +29,7 @@ def test_moved_cup_is_detected_and_the_replan_recovers(move_task):
     assert result.success and result.goal == {"(at cup spot_b)": True, "(hand_empty)": True}
 
 
+@pytest.mark.sim
 def test_collision_is_logged_and_fails_the_step(tmp_path):
     # A fixed ball behind the cup on the side the hand comes from (+y), no avoidance.
     task = write_task(tmp_path, "blocked",
@@ -56,6 +58,7 @@ def test_simulation_section_errors_point_at_the_line(tmp_path):
     assert str(error.value).startswith(f"{task}:10:")
 
 
+@pytest.mark.sim
 def test_avoidance_keeps_a_carried_cup_clear_of_a_ball_in_its_way(tmp_path):
     # A fixed ball 0.14 m across halfway along the carry from spot_a to spot_g: without
     # Pastor eq. 10 coupled in, the carried cup hits it; with it, the FCL clearance of
@@ -75,6 +78,7 @@ def test_avoidance_keeps_a_carried_cup_clear_of_a_ball_in_its_way(tmp_path):
     assert all(c > 0.0 for _, c in place["clearance"])
 
 
+@pytest.mark.sim
 def test_a_grasp_couples_only_what_it_is_about_to_touch(tmp_path):
     # A ball 0.14 m across 2.8 mm from the arm on the cup grasp's way in: the grasp's
     # coupling (within the grasp's influence) keeps it 10 mm clear, and the cup is still

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import pytest
+
 from execution_tasks import write_task
 from oacplan.execution import RunOptions, run_task
+
+pytestmark = pytest.mark.sim
 
 
 def test_cup_lands_on_the_coaster_that_slid_away(tmp_path):

@@ -3,9 +3,13 @@ away after the movement started, past the ball, checked in the simulator."""
 
 from __future__ import annotations
 
+import pytest
+
 from pathlib import Path
 
 from oacplan.execution import RunOptions, run_task
+
+pytestmark = pytest.mark.sim
 
 TASK = Path(__file__).resolve().parents[2] / "domains" / "pick_and_place.yaml"
 

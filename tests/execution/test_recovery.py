@@ -13,6 +13,8 @@ from oacplan.execution.perturb import Fault
 
 from execution_tasks import ROOT
 
+pytestmark = pytest.mark.sim
+
 
 def test_cup_at_no_place_gets_a_place_and_the_replan_recovers(move_task):
     # After the release at spot_b someone moves the cup 7.5 cm towards spot_a: it

@@ -10,6 +10,8 @@ from oacplan.execution import RunOptions, run_task
 from oacplan.execution.logfile import read_log
 from oacplan.execution.runlog import without_wall_clock
 
+pytestmark = pytest.mark.sim
+
 
 def test_every_line_is_json_with_the_required_records(grasp_task, tmp_path):
     log = tmp_path / "run.jsonl"

@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import pytest
+
 import numpy as np
 
 from execution_tasks import ROOT, write_task
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.perturb import Fault
 from oacplan.world.teacher import POUR_TILT
+
+pytestmark = pytest.mark.sim
 
 ONE_CUP = ("  bottle: {type: bottle, at: home, contains: water}\n"
            "  cup1: {type: cup, at: spot_a}\n",
