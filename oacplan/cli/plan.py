@@ -42,17 +42,18 @@ def register(subparsers, help: str) -> None:
 
 
 def _load(args):
+    """The domain, the problem and the YAML task they came from (None for PDDL)."""
     if args.pddl and args.task:
         raise InputError("give either a TASK.yaml or --pddl DOMAIN PROBLEM, not both",
                          field="task")
     if args.pddl:
         from oacplan.planning.pddl import read
-        return read(*args.pddl)
+        return (*read(*args.pddl), None)
     if not args.task:
         raise InputError("expected a task file or --pddl DOMAIN PROBLEM", field="task")
     from oacplan.oac import load_task  # the YAML layer is only needed on this path
     task = load_task(args.task)
-    return task.domain, task.problem
+    return task.domain, task.problem, task
 
 
 def _table(plan) -> str:
@@ -76,12 +77,16 @@ def _table(plan) -> str:
 def run(args) -> int:
     from oacplan.planning.planner import NoPlan, plan
 
-    domain, problem = _load(args)
+    domain, problem, task = _load(args)
     try:
         result = plan(domain, problem, args.planner, args.max_expansions, args.max_time,
                       symmetry=not args.no_symmetry)
     except NoPlan as failure:
-        print(f"oacplan: no plan: {failure.message}", file=sys.stderr)
+        hints = ""
+        if task is not None:
+            from oacplan.oac.diagnosis import out_of_reach
+            hints = "".join(f"; {hint}" for hint in out_of_reach(task))
+        print(f"oacplan: no plan: {failure.message}{hints}", file=sys.stderr)
         return 1
     if args.causal_graph:
         from oacplan.planning.causal_links import causal_graph, write_graphml

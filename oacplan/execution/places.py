@@ -21,11 +21,11 @@ import math
 import numpy as np
 
 from oacplan.oac.library import LOCATION_TYPE
+from oacplan.oac.scene import STANDS
 from oacplan.world.facts import ON_TABLE, upright
 from oacplan.world.perception import Perception
 from oacplan.world.scene import Location
 
-SUFFIX = "_stands"
 
 
 def _movable(task) -> list[str]:
@@ -55,7 +55,7 @@ def stand_in_places(world, task, state: set) -> tuple[set, dict[str, str]]:
         if pose.position[2] > ON_TABLE or not upright(world, name):
             continue
         x, y = float(pose.position[0]), float(pose.position[1])
-        place = name + SUFFIX
+        place = name + STANDS
         world.layout.locations[place] = Location(place, np.array([x, y, 0.0]), radius)
         objects[place] = LOCATION_TYPE
         for role in sorted(vocabulary.roles):

@@ -36,6 +36,7 @@ from oacplan.execution.runlog import RunLog
 from oacplan.execution.simulation import ScriptedMotions, Simulation, read_simulation
 from oacplan.execution.video import check_video_path
 from oacplan.oac import Task, load_task
+from oacplan.oac.diagnosis import out_of_reach
 from oacplan.outputs import check_file
 from oacplan.planning.fact import fact_text
 from oacplan.planning.planner import DEFAULT_PLANNER, NoPlan, plan
@@ -260,7 +261,7 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
     prepared = prepare(path_or_task, options)
     world, log, run = None, None, None
     try:
-        world = run_world = World(prepared.objects, scene=prepared.task.scene.file,
+        world = run_world = World(prepared.objects, scene=prepared.task.scene,
                                   gui=options.gui)
         # The log and its first record come into being with interrupts deferred, inside
         # this try: a stopped run leaves no log, or one that ends with its done record.
@@ -302,6 +303,7 @@ def _plan_and_execute(run: _Run) -> RunResult:
         except NoPlan as failure:
             timing["planning"] += time.perf_counter() - clock
             reason = f"no plan: {failure.message}"
+            reason += "".join(f"; {hint}" for hint in out_of_reach(task))
             if run.replans:
                 reason += "".join(f"; {where}" for where in
                                   stranded(run.world, task, monitor.expected))

@@ -14,7 +14,8 @@ simulation asset ``sim/objects/KIND.yaml`` (default: the type).  Where it stands
 either ``at`` (a location of the scene or an object playing the place role, e.g. a
 coaster) or ``position`` ([x, y] of the centre of its bottom, m, base frame): an object
 whose position lies within a location's radius is at that location (the nearest, if
-radii overlap), otherwise it stands at no named place.  The rest (``yaw``, ``size``,
+radii overlap); otherwise an object a primitive can take from where it stands (a cup)
+is at a place of its own, ``NAME_stands``, and any other (a ball) at no named place.  The rest (``yaw``, ``size``,
 ``colour``, ``mass``, ``contains``, ``particles``) is kept for the simulation;
 ``contains`` also makes ``(filled OBJ)`` true.
 """
@@ -22,10 +23,11 @@ radii overlap), otherwise it stands at no named place.  The rest (``yaw``, ``siz
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from oacplan.errors import InputError
-from oacplan.oac.scene import Scene
+from oacplan.oac.scene import Location, Scene, own_place
 from oacplan.oac.source import YNode
 from oacplan.oac.vocabulary import Vocabulary
 from oacplan.planning.schema import Mark
@@ -60,13 +62,18 @@ class TaskObject:
     mark: Mark = Mark()
 
 
-def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary,
-                 place_role: str | None) -> tuple[dict[str, TaskObject], dict[str, YNode]]:
+def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary, place_role: str | None,
+                 movable: Callable[[str], bool] = lambda type_: False
+                 ) -> tuple[dict[str, TaskObject], dict[str, dict[str, YNode]],
+                            dict[str, Location]]:
     """Read the objects and where they stand.
 
     ``place_role`` is the type or role of the places things stand at (the second
-    parameter of ``at``), or None when the library has no ``at``.  Returns the objects
-    sorted by name, and each object's fields (for errors found later).
+    parameter of ``at``), or None when the library has no ``at``; ``movable(type)`` says
+    whether a primitive can take an object of that type from where it stands.  Returns
+    the objects sorted by name, each object's fields (for errors found later), and the
+    places made for movable objects written at a position no named place covers
+    (:func:`oacplan.oac.scene.own_place`).
     """
     specs = node.mapping()
     if not specs:
@@ -91,6 +98,7 @@ def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary,
 
     places = [*scene.locations, *(n for n in types if is_place(n))]
     standing: dict[str, tuple[str | None, tuple[float, float]]] = {}
+    created: dict[str, Location] = {}
 
     def stand(name: str, chain: tuple[str, ...]) -> tuple[str | None, tuple[float, float]]:
         if name in standing:
@@ -112,7 +120,16 @@ def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary,
             near = sorted((math.hypot(x - loc.position[0], y - loc.position[1]), loc.name)
                           for loc in scene.locations.values())
             near = [n for d, n in near if d <= scene.locations[n].radius]
-            result = (near[0] if near else None, (x, y))
+            if near or not movable(types[name]):
+                result = (near[0] if near else None, (x, y))
+            else:
+                own = own_place(name, x, y, scene, fields["position"].mark)
+                if own.name in scene.locations or own.name in specs:
+                    raise fields["position"].error(f"'{name}' stands at no named place, "
+                                                   f"and its own place's name "
+                                                   f"'{own.name}' is taken")
+                created[own.name] = own
+                result = (own.name, (x, y))
         standing[name] = result
         return result
 
@@ -136,7 +153,7 @@ def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary,
         yaw = fields["yaw"].number() if "yaw" in fields else 0.0
         objects[name] = TaskObject(name, types[name], kind, place, xy, yaw, properties,
                                    specs[name].key.mark)
-    return dict(sorted(objects.items())), fields_of
+    return dict(sorted(objects.items())), fields_of, created
 
 
 def _property(key: str, node: YNode):

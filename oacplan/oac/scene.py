@@ -100,3 +100,14 @@ def read_scene(path: Path, named_by: YNode | None = None) -> Scene:
     if not locations:
         raise entries["locations"].error("expected at least one location")
     return Scene(path, dict(sorted(locations.items())), table, objects_dir, base_radius)
+
+
+STANDS = "_stands"      # suffix of the place where an object stands at no named one
+
+
+def own_place(name: str, x: float, y: float, scene: Scene, mark: Mark = Mark()) -> Location:
+    """The place of object ``name`` standing at (x, y), where no named place is: a
+    location ``NAME_stands`` there, as large as the scene's smallest, so the planner can
+    take the object from where it stands (Pastor's cups stood wherever a person put them)."""
+    radius = min(loc.radius for loc in scene.locations.values())
+    return Location(name + STANDS, (float(x), float(y), 0.0), radius, mark)

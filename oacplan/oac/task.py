@@ -19,7 +19,7 @@ which belong to the typing).
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from oacplan.oac.derive import derive_facts, role_facts
@@ -88,7 +88,11 @@ def load_task(path: str | Path) -> Task:
     library = load_library(resolve(entries["library"], "library"), entries["library"])
     vocabulary = library.vocabulary
     place_role = vocabulary.signatures["at"][1] if "at" in vocabulary.signatures else None
-    objects, fields = read_objects(entries["objects"], scene, vocabulary, place_role)
+    objects, fields, own_places = read_objects(entries["objects"], scene, vocabulary,
+                                               place_role, _movable(library))
+    if own_places:
+        scene = replace(scene, locations=dict(sorted({**scene.locations,
+                                                      **own_places}.items())))
     check_placements(objects, fields, scene, entries["objects"])
     derive = entries["derive"].boolean() if "derive" in entries else True
 
@@ -133,6 +137,18 @@ def load_task(path: str | Path) -> Task:
         raise entries["simulation"].error(f"expected a mapping, got "
                                           f"{entries['simulation'].describe()}")
     return Task(name, path, scene, library, objects, domain, problem, description, simulation)
+
+
+def _movable(library: Library):
+    """Whether an object of a type can be taken from where it stands: some primitive
+    deletes ``(at ?x ?place)`` for a parameter ``?x`` of a type it fits."""
+    taken = set()
+    for variant in library.variants.values():
+        schema = variant.schema
+        types = {p.name: p.type for p in schema.parameters}
+        taken |= {types[a.args[0]] for a in schema.delete
+                  if a.predicate == "at" and a.args and a.args[0] in types}
+    return lambda type_: any(library.vocabulary.is_subtype(type_, t) for t in taken)
 
 
 def _check_ground(condition: Condition, vocabulary: Vocabulary, typed: dict[str, str]) -> None:

@@ -70,11 +70,12 @@ class Layout:
 
 def load_layout(path=DEFAULT_SCENE) -> Layout:
     """Read a scene file (:func:`oacplan.oac.scene.read_scene`, the one reader of the
-    format; see ``sim/scenes/table.yaml``).  The object kinds (``KIND.yaml``) are in the
+    format; see ``sim/scenes/table.yaml``), or take a scene read already (a task's, with
+    the places of its objects).  The object kinds (``KIND.yaml``) are in the
     scene's ``objects`` folder, relative to the scene file like every path in a file, so
     an installed oacplan finds the assets of the checkout or project that holds the task.
     """
-    scene = read_scene(Path(path))
+    scene = path if isinstance(path, Scene) else read_scene(Path(path))
     return Layout(scene, {name: Location(name, np.array(loc.position, dtype=float), loc.radius)
                           for name, loc in scene.locations.items()})
 
@@ -85,8 +86,8 @@ class World:
     Parameters
     ----------
     objects : list of ObjectSpec
-    scene : path
-        Scene layout YAML.
+    scene : path or Scene
+        Scene layout YAML, or a scene read already (:attr:`oacplan.oac.Task.scene`).
     gui : bool
         Open PyBullet's window instead of running headless.
     dt : float

@@ -32,10 +32,11 @@ objects:
   coaster: {type: coaster, at: far}
   cup3:    {type: cup, at: coaster}
   ball:    {type: ball, position: [0.70, 0.20]}     # 0.28 from a: at no place
+  cup4:    {type: cup, position: [0.70, 0.10]}      # 0.22 from a: at a place of its own
 goal: [(filled cup1)]
 """
 
-PLACES = ["a", "b", "c", "coaster", "far", "near"]
+PLACES = ["a", "b", "c", "coaster", "far", "near", "cup4_stands"]
 POSITIONS = {"near": (0.2, 0.0), "a": (0.5, 0.0), "b": (0.5, 0.3), "c": (0.5, 0.4),
              "far": (0.9, 0.0), "coaster": (0.9, 0.0)}
 
@@ -48,19 +49,24 @@ def test_geometry_rules(workspace):
     workspace.write("scene_geometry.yaml", SCENE)
     task = load_task(workspace.write("task.yaml", TASK))
     assert facts(task, "at") == {("bottle", "a"), ("cup1", "c"), ("cup2", "b"),
-                                 ("coaster", "far"), ("cup3", "coaster")}
+                                 ("coaster", "far"), ("cup3", "coaster"),
+                                 ("cup4", "cup4_stands")}
     assert facts(task, "clear") == {("near",)}
-    assert facts(task, "reachable") == {("a",), ("b",), ("c",)}
-    within = {("near", "a"), ("a", "b"), ("b", "c"), ("far", "coaster")}
+    # cup4's own place (0.70, 0.10): 0.707 m from the base (in reach); 0.224 from a and
+    # far and the coaster, 0.283 from b, 0.361 from c, 0.510 from near (in pour reach of
+    # the first four only); a ball is taken by no primitive: it gets no place
+    assert facts(task, "reachable") == {("a",), ("b",), ("c",), ("cup4_stands",)}
+    within = {("near", "a"), ("a", "b"), ("b", "c"), ("far", "coaster"),
+              *(("cup4_stands", p) for p in ("a", "b", "far", "coaster"))}
     expected = {(p, p) for p in PLACES} | within | {(q, p) for p, q in within}
     assert facts(task, "pour_reach") == expected
     assert facts(task, "filled") == {("bottle",)}
     assert facts(task, "hand_empty") == {()}
     assert facts(task, "support") == {(p,) for p in PLACES}
     assert facts(task, "pourer") == {("bottle",)}
-    assert facts(task, "receptacle") == {("cup1",), ("cup2",), ("cup3",)}
+    assert facts(task, "receptacle") == {("cup1",), ("cup2",), ("cup3",), ("cup4",)}
     assert task.objects["cup3"].position == POSITIONS["coaster"]
-    assert task.objects["ball"].at is None
+    assert task.objects["ball"].at is None and task.objects["cup4"].at == "cup4_stands"
     # every fact is derived by one of the rules: nothing else
     assert {a.predicate for a in task.problem.init} == {
         "at", "clear", "reachable", "pour_reach", "filled", "hand_empty", "support",
@@ -90,4 +96,4 @@ def test_without_derivation_the_initial_facts_are_the_written_ones(workspace):
     task = load_task(workspace.write("task.yaml", text))
     roles = {a for a in task.problem.init if a.predicate in ("support", "pourer", "receptacle")}
     assert {str(a) for a in task.problem.init - roles} == {"(at cup1 c)", "(hand_empty)"}
-    assert len(roles) == len(PLACES) + 1 + 3
+    assert len(roles) == len(PLACES) + 1 + 4
