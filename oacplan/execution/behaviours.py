@@ -132,6 +132,20 @@ class Behaviour:
         """Phase stopping gain (1/m^2) this tick."""
         return self.parameters.chain.phase_stop_gain
 
+    def observe(self, executor, bound, state, measured) -> None:
+        """After each tick of the step: what the behaviour keeps track of."""
+
+    def goal_error(self, executor, bound) -> tuple[float, float]:
+        """How far (m, rad) the hand is from the step's goal now, at the step's end."""
+        tcp, quaternion = executor.world.arm.tcp_pose()
+        return (float(np.linalg.norm(tcp - executor.binder.goal_position(bound))),
+                angle_between(quaternion, bound.goal.quaternion))
+
+    def outcome(self, error: tuple[float, float]) -> str:
+        """The step's outcome when it ended with ``error`` (``ok`` unless the behaviour
+        knows better)."""
+        return "ok"
+
     def summary(self) -> dict:
         """What the step's behaviour adds to its ``step_end`` record."""
         return {}
@@ -165,6 +179,25 @@ class Grasp(Behaviour):
     @property
     def influence(self) -> float:
         return self.parameters.avoidance.grasp_influence
+
+    def __init__(self, parameters: ExecutionParameters):
+        super().__init__(parameters)
+        self.closing_error: tuple[float, float] | None = None
+
+    def observe(self, executor, bound, state, measured) -> None:
+        # where the hand is when the fingers start to close, against the grasp point
+        if self.closing_error is None and \
+                float(state.gripper[0]) < bound.start.gripper - CLOSING:
+            point = executor.binder.goal_position(bound) - bound.offset
+            self.closing_error = (float(np.linalg.norm(measured.position - point)),
+                                  angle_between(measured.orientation, bound.goal.quaternion))
+
+    def goal_error(self, executor, bound) -> tuple[float, float]:
+        return self.closing_error if self.closing_error is not None \
+            else super().goal_error(executor, bound)
+
+    def outcome(self, error: tuple[float, float]) -> str:
+        return "off target" if error[0] > self.parameters.chain.grasp_tolerance else "ok"
 
     def phase_stop_gain(self, bound, state, measured) -> float:
         # The demonstration is the *measured* hand path of the teacher, replayed as the
@@ -267,6 +300,11 @@ class Pour(Behaviour):
 
     def summary(self) -> dict:
         return {"pour": self.feedback.summary()} if self.feedback is not None else {}
+
+
+def angle_between(a, b) -> float:
+    """The angle (rad) of the rotation between unit quaternions ``a`` and ``b``."""
+    return 2.0 * float(np.arccos(min(1.0, abs(float(np.dot(a, b))))))
 
 
 def set_down_upright(world, bound) -> None:

@@ -31,7 +31,7 @@ import numpy as np
 from oacplan.dmp import Sequencer
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.binding import BoundStep, Goal
-from oacplan.execution.parameters import ExecutionParameters
+from oacplan.execution.parameters import ChainParameters, ExecutionParameters
 from oacplan.world.gripper import CLOSING, MAX_OPENING
 from oacplan.world.scripted import Script, Waypoint
 
@@ -71,6 +71,25 @@ class ChainOutcome:
     failed: int | None = None
     reason: str = ""
     records: list[StepRecord] = field(default_factory=list)
+    infeasible: object = None       # the failed step's predicted geometry (not run)
+
+
+def sequence(steps: list[BoundStep], parameters: ChainParameters) -> Sequencer:
+    """The steps as one sequenced movement (Pastor III-C), each handing over to the next
+    in flight, or coming to rest first where the next changes the gripper or the step
+    itself ends at rest (``BoundStep.stop``)."""
+    sequencer = Sequencer()
+    for k, bound in enumerate(steps):
+        bound.stop = (k + 1 == len(steps) or steps[k + 1].behaviour.changes_gripper
+                      or bound.behaviour.comes_to_rest)
+        # By phase, not time: under phase stopping a lagging arm is waited for.
+        sequencer.append(bound.dmp, tau=bound.tau,
+                         switch_phase=parameters.end_phase if bound.stop else
+                         float(np.exp(-bound.dmp.linear.alpha_x * parameters.switch)),
+                         goal_position=bound.goal.position,
+                         goal_quaternion=bound.goal.quaternion,
+                         goal_gripper=[bound.goal.gripper])
+    return sequencer
 
 
 class _Chain:
@@ -150,18 +169,8 @@ class Executor:
     def _start(self, steps: list[BoundStep], plan_steps) -> _Chain:
         """The chain's sequencer, from the arm's state now, with its first step begun."""
         chain = _Chain(steps, plan_steps)
-        p = self.parameters.chain
         steps[0].behaviour.begin(self, steps[0], None)
-        for k, bound in enumerate(steps):
-            bound.stop = (k + 1 == len(steps) or steps[k + 1].behaviour.changes_gripper
-                          or bound.behaviour.comes_to_rest)
-            # By phase, not time: under phase stopping a lagging arm is waited for.
-            chain.sequencer.append(bound.dmp, tau=bound.tau,
-                                   switch_phase=p.end_phase if bound.stop else
-                                   float(np.exp(-bound.dmp.linear.alpha_x * p.switch)),
-                                   goal_position=bound.goal.position,
-                                   goal_quaternion=bound.goal.quaternion,
-                                   goal_gripper=[bound.goal.gripper])
+        chain.sequencer = sequence(steps, self.parameters.chain)
         arm = self.world.arm.state()
         chain.state = chain.sequencer.initial_state(
             start_position=arm.position, start_quaternion=arm.orientation,
@@ -193,6 +202,7 @@ class Executor:
                               state=measured)
         world.step()
         self.ticks += 1
+        bound.behaviour.observe(self, bound, cs, measured)
         self.motions.tick()
         if self.perturber is not None:
             self.perturber.tick(bound.index, world.time - chain.record.start_time)
@@ -337,7 +347,12 @@ class Executor:
                                        for n in bound.obstacles})
 
     def _end(self, bound: BoundStep, record: StepRecord) -> None:
-        record.extra = bound.behaviour.summary()
+        error = bound.behaviour.goal_error(self, bound)
+        if record.outcome == "ok":
+            record.outcome = bound.behaviour.outcome(error)
+        record.extra = {"goal_error": {"position_mm": round(1e3 * error[0], 2),
+                                       "angle_deg": round(float(np.degrees(error[1])), 2)},
+                        **bound.behaviour.summary()}
         self.log.write("step_end", primitive=bound.primitive, action=bound.action,
                        arguments=list(bound.args), tau=bound.tau, **record.summary())
 

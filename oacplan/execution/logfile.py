@@ -64,11 +64,17 @@ def _errors(value) -> bool:
     return isinstance(value, dict) and _number(value.get("rms")) and _number(value.get("max"))
 
 
+def _goal_error(value) -> bool:
+    return isinstance(value, dict) and _number(value.get("position_mm")) and \
+        _number(value.get("angle_deg"))
+
+
 def _start(value) -> bool:
     return isinstance(value, dict) and _point(value.get("position"))
 
 
-# record kind -> field -> (check, what is expected); the fields ``show`` reads.
+# record kind -> field -> (check, what is expected); the fields ``show`` reads (``?``:
+# checked where present).
 FIELDS = {
     "plan": {"steps": (_texts, "a list of steps"), "planner": (_text, "a planner name"),
              "cost": (_number, "a number"), "expanded": (_whole, "a whole number")},
@@ -81,13 +87,19 @@ FIELDS = {
                  "min_clearance": (_optional(_number), "a number or null"),
                  "tau": (_number, "a number (s)"), "duration": (_number, "a number (s)"),
                  "path": (_rows(4), "a list of [t, x, y, z]"),
-                 "clearance": (_rows(2), "a list of [t, distance]")},
+                 "clearance": (_rows(2), "a list of [t, distance]"),
+                 "goal_error?": (_goal_error, "{position_mm, angle_deg}")},
     "check": {"ok": (lambda v: isinstance(v, bool), "true or false"),
               "facts": (_facts, "a list of {fact, expected, observed}")},
     "collision": {"part": (_text, "an arm part"), "obstacle": (_text, "an object name"),
                   "point": (_point, "[x, y, z]")},
     "replan": {"count": (_whole, "a whole number"), "reason": (_text, "a text")},
     "perturb": {"fault": (_text, "a fault kind")},
+    "feasibility": {"margin": (_number, "a distance (m)"),
+                    "steps": (lambda v: isinstance(v, list) and all(
+                        isinstance(g, dict) and _whole(g.get("step"))
+                        and (g.get("clearance") is None or _number(g.get("clearance")))
+                        for g in v), "a list of {step, clearance, obstacle, part}")},
     "done": {"success": (lambda v: isinstance(v, bool), "true or false"),
              "reason": (_text, "a text"), "goal": (_goal, "a mapping fact -> true/false"),
              "replans": (_whole, "a whole number")},
@@ -159,5 +171,8 @@ def _check(record, file: str, line: int) -> None:
     if not _number(record.get("time")):
         raise fail(f"{kind}.time", "the simulated time (s)")
     for name, (check, expected) in FIELDS.get(kind, {}).items():
-        if name not in record or not check(record[name]):
+        optional = name.endswith("?")       # a field older logs do not have
+        name = name.rstrip("?")
+        if (name not in record and not optional) or \
+                (name in record and not check(record[name])):
             raise fail(f"{kind}.{name}", expected)

@@ -37,6 +37,9 @@ class ChainParameters:
     # 1/m^2: phase stopping while the fingers close (1 cm of lag: 11x slower), so they
     # close where they were taught to, not where the lagging hand is
     closing_gain: float = 1.0e5
+    # m from its grasp point at which a hand closing the fingers is off target: an open
+    # Panda hand is 8 cm wide and a cup 5.5 cm, 5 mm off either way still centres it
+    grasp_tolerance: float = 0.005
     # m below its taught start from which a step begins a new chain from the start
     # posture: replayed from there, the taught descent would go into the table
     reposition: float = 0.10
@@ -107,6 +110,23 @@ class FaultParameters:
 
 
 @dataclass(frozen=True)
+class FeasibilityParameters:
+    """The geometric check of a bound chain before it runs (:mod:`oacplan.execution.feasibility`)."""
+
+    # m: predicted clearance under which a step is infeasible: the arm lags its
+    # reference by up to 5 mm and the obstacle coupling steers a hand that passes
+    # closer than its influence off the target it was bound to
+    margin: float = 0.012
+    # physics ticks per step of the kinematic rollout: 30 Hz, at which the IK's
+    # feedback (40/s, 1.3 per step) still converges and the hand moves at most 5 cm per
+    # step, 1-2 cm near its goals, where obstacles are passed closely
+    ticks: int = 8
+    # replans for steps the check ruled out, before the run gives up: each costs a plan
+    # and a rollout, no execution; a blocker moved out of the way takes one or two
+    max_replans: int = 8
+
+
+@dataclass(frozen=True)
 class ExecutionParameters:
     """Every tuned parameter of a run."""
 
@@ -115,3 +135,4 @@ class ExecutionParameters:
     pour: PourParameters = field(default_factory=PourParameters)
     speed: SpeedLimits = field(default_factory=SpeedLimits)
     faults: FaultParameters = field(default_factory=FaultParameters)
+    feasibility: FeasibilityParameters = field(default_factory=FeasibilityParameters)

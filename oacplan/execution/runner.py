@@ -26,8 +26,11 @@ from pathlib import Path
 
 from oacplan.world.arm_geometry import ArmGeometry
 from oacplan.execution.behaviours import BEHAVIOURS
-from oacplan.execution.binding import Binder, Goal, learned_movements
-from oacplan.execution.executor import ChainOutcome, Executor
+from oacplan.execution.binding import Binder, learned_movements
+from oacplan.execution.chains import run_plan
+from oacplan.execution.exclusions import Exclusion, excluding, original_step
+from oacplan.execution.executor import Executor
+from oacplan.execution.feasibility import FeasibilityCheck
 from oacplan.execution.interrupts import deferred, signal_number
 from oacplan.execution.monitor import Monitor
 from oacplan.execution.parameters import ExecutionParameters
@@ -64,6 +67,7 @@ class RunOptions:
     progress: object = None          # callable(step, action, simulated time)
     faults: list = field(default_factory=list)   # explicit faults (see perturb.Fault)
     parameters: ExecutionParameters = field(default_factory=ExecutionParameters)
+    feasibility: bool = True         # check each chain's geometry before it runs
 
 
 @dataclass
@@ -159,9 +163,10 @@ class _Run:
         task, options = prepared.task, prepared.options
         self.task, self.options, self.world, self.log = task, options, world, log
         self.replans = 0
+        self.replans_geometric = 0      # of them, for steps the geometry ruled out
         self.perception = Perception(self.world)
         self.mirror = GeometryMirror(self.perception)
-        self.arm = ArmGeometry(self.world)
+        self.arm = ArmGeometry(self.world.arm)
         self.binder = Binder(task, self.world, self.perception, prepared.movements,
                              options.parameters)
         self.monitor = Monitor(self.world, task.domain, task.problem,
@@ -183,65 +188,16 @@ class _Run:
                                  self.arm, self.monitor, self.log, self.motions,
                                  self.perturber, options.progress, self.recorder,
                                  options.avoid, options.parameters)
+        self.feasibility = FeasibilityCheck(world, options.parameters, options.avoid) \
+            if options.feasibility else None
+        self.exclusions: list[Exclusion] = []
+        # ground action -> the world state it failed in (a step is not run again as it
+        # failed: not in the same state)
+        self.failures: dict[tuple[str, tuple[str, ...]], frozenset] = {}
 
-
-def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0) -> list:
-    """Bind every plan step: the first from the robot now, the rest from their
-    predecessor's goal; ``expected`` is the planner's state before the first step,
-    ``first`` the first step's index in the plan."""
-    arm = world.arm.state()
-    start = Goal(arm.position, arm.orientation, arm.opening)
-    holding = next((f[1] for f in expected if f[0] == "holding"), None)
-    bound = []
-    for index, step in enumerate(steps, first):
-        b = binder.bind(index, step.action, step.args, start, holding)
-        bound.append(b)
-        start = b.goal
-        if any(d[0] == "holding" for d in step.deletes):
-            holding = None
-        holding = next((a[1] for a in step.adds if a[0] == "holding"), holding)
-    return bound
-
-
-def far_below_taught_start(bound, reposition: float) -> bool:
-    """Whether a step starts ``reposition`` (m) or more below where its movement was
-    taught to start (a grasp chained after a release near the table): replayed from
-    there, the taught descent would go into the table."""
-    return bound.start.position[2] < bound.demo.position[0][2] - reposition
-
-
-def run_plan(run: _Run, steps, home, timing: dict) -> ChainOutcome:
-    """Execute a plan as sequenced movements, applying each completed step to the
-    monitor's expected state.
-
-    The plan runs as one chain, except before a step that would start far below its
-    taught start (:func:`far_below_taught_start`): the chain ends before it, the hand
-    goes to the start posture the movements were taught from, and the rest is bound
-    from there.
-    """
-    done = ChainOutcome([])
-    first = 0
-    while first < len(steps):
-        clock = time.perf_counter()
-        bound = bind_plan(run.binder, run.world, steps[first:], run.monitor.expected, first)
-        timing["binding"] += time.perf_counter() - clock
-        reposition = run.options.parameters.chain.reposition
-        end = next((k for k in range(1, len(bound))
-                    if far_below_taught_start(bound[k], reposition)), len(bound))
-        clock = time.perf_counter()
-        outcome = run.executor.run(bound[:end], steps[first:first + end])
-        timing["execution"] += time.perf_counter() - clock
-        for k in outcome.completed:
-            if outcome.failed is None or first + k != outcome.failed:
-                run.monitor.apply(steps[first + k])
-        done.records += outcome.records
-        if outcome.failed is not None:
-            done.failed, done.reason = outcome.failed, outcome.reason
-            return done
-        first += end
-        if first < len(steps):
-            run.executor.go_to(*home)
-    return done
+    def close(self) -> None:
+        if self.feasibility is not None:
+            self.feasibility.close()
 
 
 def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
@@ -282,10 +238,34 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
                       signal=signal.Signals(signal_number(interrupt)).name)
         raise
     finally:
+        if run is not None:
+            run.close()
         if log is not None:
             log.close()
         if world is not None:
             world.close()
+
+
+def _exclusions(run: _Run, steps, outcome, failed_in: frozenset, state: set,
+                why: str) -> list[Exclusion]:
+    """What the next plan may not do: the step predicted to be blocked, while its
+    obstacle stands where it does; any step that failed before in the state replanned
+    from now."""
+    if outcome.failed is not None and outcome.infeasible is None:
+        step = steps[outcome.failed]
+        run.failures[(step.action, tuple(step.args))] = failed_in
+    now = frozenset(state)
+    # an obstacle's exclusion holds until it stands somewhere else (not while in the hand)
+    kept = [e for e in run.exclusions if e.place is None
+            or not any(f[0] == "at" and f[1] == e.obstacle and f[2] != e.place for f in state)]
+    if outcome.infeasible is not None:
+        step, blocked = steps[outcome.failed], outcome.infeasible
+        place = next((f[2] for f in state if f[0] == "at" and f[1] == blocked.obstacle), None)
+        kept.append(Exclusion(step.action, tuple(step.args), why, blocked.obstacle, place))
+    for (action, args), before in run.failures.items():
+        if before == now and not any(e.action == action and e.args == args for e in kept):
+            kept.append(Exclusion(action, args, "it failed in this state before"))
+    return kept
 
 
 def _plan_and_execute(run: _Run) -> RunResult:
@@ -299,7 +279,7 @@ def _plan_and_execute(run: _Run) -> RunResult:
     while True:
         clock = time.perf_counter()
         try:
-            result = plan(task.domain, problem, options.planner)
+            result = plan(*excluding(task.domain, problem, run.exclusions), options.planner)
         except NoPlan as failure:
             timing["planning"] += time.perf_counter() - clock
             reason = f"no plan: {failure.message}"
@@ -309,6 +289,7 @@ def _plan_and_execute(run: _Run) -> RunResult:
                                   stranded(run.world, task, monitor.expected))
             break
         timing["planning"] += time.perf_counter() - clock
+        result.steps = [original_step(s) for s in result.steps]
         log.write("plan", steps=[str(s) for s in result.steps], cost=result.cost,
                   planner=result.planner, optimal=result.optimal,
                   expanded=result.expanded, generated=result.generated,
@@ -326,10 +307,17 @@ def _plan_and_execute(run: _Run) -> RunResult:
             break
         why = outcome.reason or ("the goal does not hold: " + ", ".join(
             f for f, v in values.items() if not v))
-        if run.replans >= options.max_replans:
+        # a step the geometry ruled out cost no execution: those replans have their own
+        # (larger) budget, the others the user's --max-replans
+        geometric = outcome.infeasible is not None
+        spent, budget = (run.replans_geometric, options.parameters.feasibility.max_replans) \
+            if geometric else (run.replans - run.replans_geometric, options.max_replans)
+        if spent >= budget:
             reason = f"gave up after {run.replans} replans: {why}"
             break
         run.replans += 1
+        run.replans_geometric += geometric
+        failed_in = frozenset(monitor.expected)
         # Back off to the start posture: the movements were taught from there, and
         # a hand stuck at an obstacle must leave it before anything else.
         run.executor.back_off(*home)
@@ -339,8 +327,10 @@ def _plan_and_execute(run: _Run) -> RunResult:
             state = monitor.world_state()
         problem = monitor.replan_problem(state, places, static)
         state = monitor.expected
+        run.exclusions = _exclusions(run, result.steps, outcome, failed_in, state, why)
         log.write("replan", count=run.replans, reason=why,
-                  init=sorted(fact_text(f) for f in state))
+                  init=sorted(fact_text(f) for f in state),
+                  excluded=[e.to_json() for e in run.exclusions])
     values = monitor.goal_values()
     log.write("done", success=success, reason=reason, goal=values, replans=run.replans,
               interrupted=False, timing=timing)

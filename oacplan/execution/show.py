@@ -16,8 +16,8 @@ from oacplan.outputs import OutputError, write_whole
 def table(records: list[dict]) -> str:
     """The plans, the steps with their outcome, checks, replans and the result."""
     lines = []
-    rows = [("#", "t (s)", "step", "outcome", "track rms/max (mm)", "clearance (mm)",
-             "tau", "dur (s)")]
+    rows = [("#", "t (s)", "step", "outcome", "goal err (mm/deg)", "track rms/max (mm)",
+             "clearance (mm)", "tau", "dur (s)")]
     for r in records:
         kind = r["record"]
         if kind == "plan":
@@ -26,25 +26,30 @@ def table(records: list[dict]) -> str:
         elif kind == "step_end":
             e = r["tracking_error"]
             c = r["min_clearance"]
+            goal = r.get("goal_error")
             rows.append((str(r["step"] + 1), f"{r['time']:.2f}",
                          "(" + " ".join((r["action"], *r["arguments"])) + ")", r["outcome"],
+                         "-" if goal is None else
+                         f"{goal['position_mm']:.1f}/{goal['angle_deg']:.1f}",
                          f"{1e3 * e['rms']:.1f}/{1e3 * e['max']:.1f}",
                          "-" if c is None else f"{1e3 * c:.1f} {r.get('nearest_obstacle')}",
                          f"{r['tau']:.2f}", f"{r['duration']:.2f}"))
         elif kind == "check" and not r["ok"]:
             bad = [("" if f["expected"] else "not ") + f["fact"] for f in r["facts"]
                    if f["expected"] != f["observed"]]
-            rows.append(("", f"{r['time']:.2f}", "check failed: " + ", ".join(bad), "", "",
-                         "", "", ""))
+            rows.append(_note(r, "check failed: " + ", ".join(bad), len(rows[0])))
         elif kind == "collision":
-            rows.append(("", f"{r['time']:.2f}", f"collision: {r['part']} with "
-                         f"{r['obstacle']}", "", "", "", "", ""))
+            rows.append(_note(r, f"collision: {r['part']} with {r['obstacle']}", len(rows[0])))
         elif kind == "replan":
-            rows.append(("", f"{r['time']:.2f}", f"replan {r['count']}: {r['reason']}", "",
-                         "", "", "", ""))
+            rows.append(_note(r, f"replan {r['count']}: {r['reason']}", len(rows[0])))
         elif kind == "perturb":
-            rows.append(("", f"{r['time']:.2f}", f"perturb: {r['fault']}", "", "", "", "",
-                         ""))
+            rows.append(_note(r, f"perturb: {r['fault']}", len(rows[0])))
+        elif kind == "feasibility":
+            for g in r["steps"]:
+                if g["clearance"] is not None and g["clearance"] < r["margin"]:
+                    rows.append(_note(r, f"predicted: step {g['step'] + 1} passes "
+                                         f"{1e3 * g['clearance']:.0f} mm from "
+                                         f"{g['obstacle']} ({g['part']})", len(rows[0])))
     widths = [max(len(row[k]) for row in rows) for k in range(len(rows[0]))]
     lines += ["  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip()
               for row in rows]
@@ -60,6 +65,11 @@ def table(records: list[dict]) -> str:
     else:
         lines.append("no done record: the run did not finish")
     return "\n".join(lines)
+
+
+def _note(record: dict, text: str, width: int) -> tuple[str, ...]:
+    """A table row for an event between steps: its time and what happened."""
+    return ("", f"{record['time']:.2f}", text, *([""] * (width - 3)))
 
 
 def plot(records: list[dict], directory) -> list[Path]:

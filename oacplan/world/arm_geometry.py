@@ -71,16 +71,16 @@ class ArmGeometry:
 
     Parameters
     ----------
-    world : World
-        The simulated world (its arm and client).
+    arm : Panda
+        The arm (of the world, or of a kinematic twin: :mod:`oacplan.world.kinematics`).
     links : tuple of int
         PyBullet link indices to mirror.
     """
 
-    def __init__(self, world, links: tuple[int, ...] = LINKS):
-        self.world = world
+    def __init__(self, arm, links: tuple[int, ...] = LINKS):
+        self.arm = arm
         self.links = tuple(links)
-        body, client = world.arm.body, world.client
+        body, client = arm.body, arm.client
         self.names: dict[int, str] = {}
         self.objects: dict[int, fcl.CollisionObject] = {}
         self.local: dict[int, tuple[np.ndarray, np.ndarray]] = {}
@@ -104,9 +104,9 @@ class ArmGeometry:
 
     def update(self) -> None:
         """Move every mirrored link to its pose in the simulator now."""
-        states = pybullet.getLinkStates(self.world.arm.body, self.links,
+        states = pybullet.getLinkStates(self.arm.body, self.links,
                                         computeForwardKinematics=True,
-                                        physicsClientId=self.world.client)
+                                        physicsClientId=self.arm.client)
         for link, state in zip(self.links, states):
             rotation = to_matrix(from_pybullet(state[1]))
             offset, local = self.local[link]
@@ -122,19 +122,20 @@ class ArmGeometry:
         ``within``; the exact FCL distance is computed for the rest.  ``held`` names
         objects in the hand: they count as parts of the arm.
         """
+        parts = [(self.names[k], self.objects[k]) for k in self.links]
+        parts += [(h, mirror.objects[h]) for h in held]
+        where = np.array([self.centres[k] for k in self.links]
+                         + [mirror.objects[h].getTranslation() for h in held])
+        size = np.array([self.radius[k] for k in self.links]
+                        + [mirror.bodies[h].radius + mirror.bodies[h].height for h in held])
         result = []
         for name in obstacles:
             target = mirror.objects[name]
-            centre = target.getTranslation()
             reach = mirror.bodies[name].radius + mirror.bodies[name].height
+            gap = np.sqrt(np.sum((where - target.getTranslation()) ** 2, axis=1)) - size - reach
             best = None
-            parts = [(self.names[k], self.objects[k], self.centres[k], self.radius[k])
-                     for k in self.links]
-            parts += [(h, mirror.objects[h], mirror.objects[h].getTranslation(),
-                       mirror.bodies[h].radius + mirror.bodies[h].height) for h in held]
-            for part, obj, where, size in parts:
-                if np.linalg.norm(where - centre) - size - reach > within:
-                    continue
+            for i in np.flatnonzero(gap <= within):
+                part, obj = parts[i]
                 out = fcl.DistanceResult()
                 d = float(fcl.distance(obj, target, _REQUEST, out))
                 if best is None or d < best.distance:

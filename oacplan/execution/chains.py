@@ -1,0 +1,94 @@
+"""A plan run as chains: each bound, its geometry checked, then executed.
+
+A plan runs as one sequenced movement (:mod:`.executor`), except before a step that
+would start far below its taught start (:func:`far_below_taught_start`, a grasp after a
+release near the table): the chain ends before it, the hand goes to the start posture
+the movements were taught from, and the rest is bound from there.  Before a chain runs,
+its geometry is predicted (:mod:`.feasibility`): a step predicted to pass an obstacle
+closer than the margin is not run -- the steps before it are, and the chain outcome
+names it, so the runner can exclude it and replan.
+"""
+
+from __future__ import annotations
+
+import time
+
+from oacplan.execution.binding import Binder, Goal
+from oacplan.execution.executor import ChainOutcome
+
+
+def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0) -> list:
+    """Bind every plan step: the first from the robot now, the rest from their
+    predecessor's goal; ``expected`` is the planner's state before the first step,
+    ``first`` the first step's index in the plan."""
+    arm = world.arm.state()
+    start = Goal(arm.position, arm.orientation, arm.opening)
+    holding = next((f[1] for f in expected if f[0] == "holding"), None)
+    bound = []
+    for index, step in enumerate(steps, first):
+        b = binder.bind(index, step.action, step.args, start, holding)
+        bound.append(b)
+        start = b.goal
+        if any(d[0] == "holding" for d in step.deletes):
+            holding = None
+        holding = next((a[1] for a in step.adds if a[0] == "holding"), holding)
+    return bound
+
+
+def far_below_taught_start(bound, reposition: float) -> bool:
+    """Whether a step starts ``reposition`` (m) or more below where its movement was
+    taught to start (a grasp chained after a release near the table): replayed from
+    there, the taught descent would go into the table."""
+    return bound.start.position[2] < bound.demo.position[0][2] - reposition
+
+
+def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
+    """Execute a plan as checked chains, applying each completed step to the monitor's
+    expected state (``run``: the runner's :class:`~oacplan.execution.runner._Run`)."""
+    done = ChainOutcome([])
+    first = 0
+    reposition = run.options.parameters.chain.reposition
+    while first < len(steps):
+        clock = time.perf_counter()
+        bound = bind_plan(run.binder, run.world, steps[first:], run.monitor.expected, first)
+        end = next((k for k in range(1, len(bound))
+                    if far_below_taught_start(bound[k], reposition)), len(bound))
+        chain = bound[:end]
+        timing["binding"] += time.perf_counter() - clock
+        blocked = _predicted_block(run, chain, timing)
+        if blocked is not None:
+            chain = chain[:blocked.step - first]
+        if chain:
+            clock = time.perf_counter()
+            outcome = run.executor.run(chain, steps[first:first + len(chain)])
+            timing["execution"] += time.perf_counter() - clock
+            for k in outcome.completed:
+                if outcome.failed is None or first + k != outcome.failed:
+                    run.monitor.apply(steps[first + k])
+            done.records += outcome.records
+            if outcome.failed is not None:
+                done.failed, done.reason = outcome.failed, outcome.reason
+                return done
+        if blocked is not None:
+            step = bound[blocked.step - first]
+            done.failed, done.infeasible = blocked.step, blocked
+            done.reason = (f"step {blocked.step + 1} {step.describe()}: predicted to pass "
+                           f"{1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} (its "
+                           f"{blocked.part}): not run")
+            return done
+        first += end
+        if first < len(steps):
+            run.executor.go_to(*home)
+    return done
+
+
+def _predicted_block(run, chain: list, timing: dict):
+    """The first step of ``chain`` predicted to be infeasible (logged), or None."""
+    if run.feasibility is None:
+        return None
+    clock = time.perf_counter()
+    prediction = run.feasibility.predict(chain)
+    timing["feasibility"] = timing.get("feasibility", 0.0) + time.perf_counter() - clock
+    run.log.write("feasibility", margin=prediction.margin,
+                  steps=[g.to_json() for g in prediction.steps])
+    return prediction.infeasible

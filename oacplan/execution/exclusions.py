@@ -1,0 +1,84 @@
+"""Ground actions the world has ruled out, told to the planner as pre-conditions.
+
+When the geometry of a bound step is infeasible (:mod:`.feasibility`) or a step failed
+with the same binding in the same state before, the runner does not try it again as it
+is: the replanned task excludes that ground action -- and where an obstacle blocked it,
+only while the obstacle stands at its place.  The planner can then choose another way,
+or move the obstacle first.
+
+Both stay plain STRIPS with negation.  For a schema ``S(x)`` with excluded groundings,
+``S`` gains the pre-condition ``(not (excluded_S x))``, and a copy ``S__clear(x, b, p)``
+applies to an excluded grounding once its obstacle ``b`` is no longer at ``p``:
+``(excluded_while_S x b p)`` and ``(not (at b p))``.  The initial state lists the
+exclusions; a plan's copies are named back to their schema (:func:`original_step`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from oacplan.planning.schema import ROOT_TYPE, Atom, Domain, Parameter, Predicate, Problem
+
+CLEAR_SUFFIX = "__clear"
+
+
+@dataclass(frozen=True)
+class Exclusion:
+    """Ground action ``action(args)`` is not to be done (while ``obstacle`` stands at
+    ``place``, when both are known); ``reason`` says why, for the run log."""
+
+    action: str
+    args: tuple[str, ...]
+    reason: str
+    obstacle: str | None = None
+    place: str | None = None
+
+    def to_json(self) -> dict:
+        return {"action": self.action, "arguments": list(self.args), "reason": self.reason,
+                "while": None if self.place is None else f"(at {self.obstacle} {self.place})"}
+
+
+def excluding(domain: Domain, problem: Problem,
+              exclusions: list[Exclusion]) -> tuple[Domain, Problem]:
+    """Copies of ``domain`` and ``problem`` in which the exclusions hold."""
+    if not exclusions:
+        return domain, problem
+    schemas = {s.name: s for s in domain.actions}
+    actions, predicates = [], dict(domain.predicates)
+    init = set(problem.init)
+    for schema in domain.actions:
+        mine = [e for e in exclusions if e.action == schema.name]
+        if not mine:
+            actions.append(schema)
+            continue
+        names = tuple(p.name for p in schema.parameters)
+        excluded, excluded_while = f"excluded_{schema.name}", f"excluded_while_{schema.name}"
+        obstacle = Parameter("?oacplan_obstacle", ROOT_TYPE)
+        place = Parameter("?oacplan_place", ROOT_TYPE)
+        predicates[excluded] = Predicate(excluded, schema.parameters)
+        predicates[excluded_while] = Predicate(excluded_while,
+                                               (*schema.parameters, obstacle, place))
+        actions.append(replace(schema, negative_precondition=(
+            *schema.negative_precondition, Atom(excluded, names))))
+        actions.append(replace(
+            schema, name=schema.name + CLEAR_SUFFIX,
+            parameters=(*schema.parameters, obstacle, place),
+            precondition=(*schema.precondition,
+                          Atom(excluded_while, (*names, obstacle.name, place.name))),
+            negative_precondition=(*schema.negative_precondition,
+                                   Atom("at", (obstacle.name, place.name)))))
+        for e in mine:
+            init.add(Atom(excluded, e.args))
+            if e.place is not None:
+                init.add(Atom(excluded_while, (*e.args, e.obstacle, e.place)))
+    assert all(e.action in schemas for e in exclusions), "an exclusion names no schema"
+    return (replace(domain, predicates=predicates, actions=actions),
+            replace(problem, init=init))
+
+
+def original_step(step):
+    """A plan step of an excluding domain as a step of the task's own (a copy's name
+    and extra arguments dropped)."""
+    if not step.action.endswith(CLEAR_SUFFIX):
+        return step
+    return replace(step, action=step.action[:-len(CLEAR_SUFFIX)], args=step.args[:-2])

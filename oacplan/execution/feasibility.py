@@ -1,0 +1,149 @@
+"""The geometry of a bound chain, checked before it runs (task-and-motion feedback).
+
+A plan is symbolic: a grasp at a place is possible, for the planner, whatever stands
+beside it.  Before a chain of bound steps runs, its movements are rolled out
+kinematically -- the sequenced DMPs as bound, with the obstacle coupling they will run
+with (Pastor eq. 10), the arm following them by the controller's inverse kinematics on a
+twin (:class:`~oacplan.world.kinematics.KinematicTwin`) -- and the arm's links, the hand
+and the object it carries are swept through FCL against every object the step may not
+touch, at their perceived poses.  An object the
+hand grasps is carried from the end of its grasp; one it releases stays where it is.
+
+A step whose predicted clearance falls under a margin is infeasible (:class:`Prediction`):
+the runner then tries the step's alternatives, or tells the planner that this ground
+action cannot be done while its obstacle stands where it does, and replans (the failure
+feedback of task-and-motion planning: PDDLStream, Garrett et al. 2020; Srivastava et al.
+2014 -- the symbolic planner kept, the geometry fed to it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from oacplan.execution.avoidance import coupling_terms
+from oacplan.execution.behaviours import Release
+from oacplan.execution.binding import BoundStep
+from oacplan.execution.executor import sequence
+from oacplan.execution.parameters import ExecutionParameters
+from oacplan.world.frames import from_matrix, to_matrix
+from oacplan.world.geometry import GeometryMirror
+from oacplan.world.kinematics import KinematicTwin
+from oacplan.world.perception import Perception, Pose
+
+
+@dataclass
+class StepGeometry:
+    """The predicted nearest approach of one step's sweep: clearance (m), to which
+    obstacle, by which part of the arm (``link5``, ``hand``, a carried object)."""
+
+    step: int
+    clearance: float = float("inf")
+    obstacle: str | None = None
+    part: str | None = None
+
+    def to_json(self) -> dict:
+        return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
+                "clearance": None if not np.isfinite(self.clearance) else self.clearance}
+
+
+@dataclass
+class Prediction:
+    """The predicted geometry of a chain, step by step, against a margin."""
+
+    steps: list[StepGeometry] = field(default_factory=list)
+    margin: float = 0.0
+
+    @property
+    def infeasible(self) -> StepGeometry | None:
+        """The first step whose clearance is under the margin, or None."""
+        return next((s for s in self.steps if s.clearance < self.margin), None)
+
+
+class FeasibilityCheck:
+    """Predicts the sweep of bound chains in a world (one twin for a run).
+
+    Parameters
+    ----------
+    world : World
+    parameters : ExecutionParameters
+    avoid : bool
+        Whether the movements run with the obstacle coupling (as the executor's).
+    """
+
+    def __init__(self, world, parameters: ExecutionParameters, avoid: bool = True):
+        self.world, self.parameters, self.avoid = world, parameters, avoid
+        self.dt = world.dt * parameters.feasibility.ticks
+        self.twin = KinematicTwin(self.dt, world.controller.gains)
+        self.mirror = GeometryMirror(Perception(world))
+
+    def close(self) -> None:
+        self.twin.close()
+
+    def predict(self, steps: list[BoundStep]) -> Prediction:
+        """Roll ``steps`` out from the arm's state now and sweep them."""
+        p = self.parameters
+        world, twin = self.world, self.twin
+        self.mirror.update()
+        arm = world.arm.state()
+        twin.start(arm.q, arm.opening)
+        sequencer = sequence(steps, p.chain)
+        state = sequencer.initial_state(start_position=arm.position,
+                                        start_quaternion=arm.orientation,
+                                        start_gripper=[arm.opening])
+        held = self._attached(steps[0].carried) if steps[0].carried else {}
+        prediction = Prediction([StepGeometry(b.index) for b in steps], p.feasibility.margin)
+        limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
+        clearances = self._sweep(steps[0], held, prediction.steps[0])
+        for _ in range(limit):
+            k, cs = state.index, state.state
+            bound = steps[k]
+            # the obstacle coupling acts as it will when the step runs (Pastor eq. 10)
+            terms = coupling_terms(clearances, cs.position, bound.tau, cs.linear.phase,
+                                   bound.behaviour.influence, p.avoidance) \
+                if self.avoid else []
+            state = sequencer.step(state, self.dt, coupling=terms or None)
+            if state.index != k:
+                held = self._hand_over(steps[state.index], held)
+            cs = state.state
+            twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
+                        float(cs.gripper[0]))
+            clearances = self._sweep(steps[state.index], held, prediction.steps[state.index])
+            if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
+                break
+        return prediction
+
+    def _attached(self, name: str) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """Object ``name`` attached to the twin's hand where it is now: its pose in the
+        hand frame (position, rotation)."""
+        tcp, hand = self.twin.tcp_pose()
+        pose = Perception(self.world).pose(name)
+        to_hand = to_matrix(hand).T
+        return {name: (to_hand @ (pose.position - tcp), to_hand @ to_matrix(pose.orientation))}
+
+    def _hand_over(self, start: BoundStep,
+                   held: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """What the hand carries when ``start`` begins: an object it took (a grasp just
+        ended) from where it sits in the hand then; nothing once it lets go."""
+        if isinstance(start.behaviour, Release):
+            return {}
+        if start.carried is not None and start.carried not in held:
+            return self._attached(start.carried)
+        return held
+
+    def _sweep(self, bound: BoundStep, held: dict, record: StepGeometry) -> list:
+        """The twin's clearances to ``bound``'s obstacles now; the nearest is kept."""
+        if not bound.obstacles:
+            return []
+        tcp, hand = self.twin.tcp_pose()
+        rotation = to_matrix(hand)
+        for name, (offset, turn) in held.items():
+            self.mirror.set_pose(name, Pose(tcp + rotation @ offset, from_matrix(rotation @ turn)))
+        geometry = self.twin.geometry
+        geometry.update()
+        clearances = geometry.clearances(self.mirror, bound.obstacles, tuple(held))
+        for c in clearances:
+            if c.distance < record.clearance:
+                record.clearance, record.obstacle, record.part = c.distance, c.obstacle, c.part
+        return clearances

@@ -1,0 +1,65 @@
+"""The geometry of a step, predicted before it runs: a grasp whose path runs through a
+standing cup is predicted to collide (and does, in the simulator), and a task whose
+direct step is blocked is solved by moving the blocker first."""
+
+from __future__ import annotations
+
+import pytest
+
+from execution_tasks import write_task
+from oacplan.execution import RunOptions, run_task
+from oacplan.execution.chains import bind_plan
+from oacplan.execution.feasibility import FeasibilityCheck
+from oacplan.execution.runlog import RunLog
+from oacplan.execution.runner import _Run, prepare
+from oacplan.planning.planner import plan
+from oacplan.world import World
+
+pytestmark = pytest.mark.sim
+
+# cup2 stands 9 cm behind cup1 on the grasp's approach (the hand comes in along -y):
+# the two cups are 3.5 cm apart, less than the open hand is wide
+BLOCKED = ("  coaster: {type: coaster, at: spot_b}\n  cup1: {type: cup, at: spot_f}\n"
+           "  cup2: {type: cup, position: [0.65, 0.04]}\n")
+GOAL = "  - (at cup1 coaster)\n  - hand_empty\n"
+
+
+def test_a_grasp_through_a_standing_cup_is_predicted_and_collides(tmp_path):
+    task = write_task(tmp_path, "blocked", BLOCKED, GOAL)
+    options = RunOptions(seed=0)
+    prepared = prepare(task, options)
+    with World(prepared.objects, scene=prepared.task.scene) as world:
+        run = _Run(prepared, world, RunLog(None))
+        steps = plan(prepared.task.domain, prepared.task.problem).steps
+        bound = bind_plan(run.binder, world, steps, run.monitor.expected)
+        check = FeasibilityCheck(world, options.parameters)
+        try:
+            first = check.predict(bound).steps[0]
+        finally:
+            check.close()
+            run.close()
+    assert str(steps[0]) == "(grasp_cup cup1 spot_f)"
+    assert first.obstacle == "cup2" and first.clearance < 0.0
+    # the simulator agrees: run blind (no check, no avoidance), the hand hits cup2
+    result = run_task(task, RunOptions(seed=0, feasibility=False, avoid=False,
+                                       max_replans=0))
+    collisions = [r for r in result.records if r["record"] == "collision"]
+    assert not result.success and collisions and collisions[0]["obstacle"] == "cup2"
+    assert collisions[0]["step"] == 0
+
+
+def test_a_blocked_step_is_solved_by_moving_the_blocker_first(tmp_path):
+    task = write_task(tmp_path, "blocked", BLOCKED, GOAL)
+    result = run_task(task, RunOptions(seed=0))
+    assert result.success, result.reason
+    replans = [r for r in result.records if r["record"] == "replan"]
+    assert replans[0]["excluded"][0] == {
+        "action": "grasp_cup", "arguments": ["cup1", "spot_f"],
+        "reason": replans[0]["reason"], "while": "(at cup2 cup2_stands)"}
+    # the step predicted to collide never ran while cup2 stood there: the cup1 grasp that
+    # ran came after cup2 had been taken away
+    starts = [(r["action"], r["arguments"]) for r in result.records
+              if r["record"] == "step_start"]
+    first_cup1 = starts.index(("grasp_cup", ["cup1", "spot_f"]))
+    assert ("grasp_cup", ["cup2", "cup2_stands"]) in starts[:first_cup1]
+    assert not any(r["record"] == "collision" for r in result.records)
