@@ -14,6 +14,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from oacplan.planning.schema import Atom
@@ -22,8 +23,10 @@ from oacplan.planning.task import Operator, Task, bits
 # configuration -> (driver options, search options)
 FD_SEARCHES = {
     "fd greedy FF": ([], ["--search", "lazy_greedy([ff()], preferred=[ff()])"]),
+    "fd eager greedy FF": ([], ["--search", "eager_greedy([ff()])"]),
     "fd lama-first": (["--alias", "lama-first"], []),
     "fd A*+LM-cut": ([], ["--search", "astar(lmcut())"]),
+    "fd A*+blind": ([], ["--search", "astar(blind())"]),
 }
 
 
@@ -37,27 +40,53 @@ def fast_downward_driver() -> Path | None:
 
 def fast_downward(domain: str, problem: str, config: str, timeout: float):
     """(plan length or None, expanded or None, wall seconds, status)."""
+    run = fast_downward_run(domain, problem, config, timeout)
+    return (None if run.plan is None else len(run.plan)), run.expanded, run.wall, run.status
+
+
+@dataclass
+class FastDownwardRun:
+    """What Fast Downward did: its plan (step texts as it prints them, lower case),
+    the plan's cost, expansions, h(init) (as the search reports it) and wall time."""
+
+    status: str
+    plan: list[str] | None = None
+    cost: int | None = None
+    expanded: int | None = None
+    initial_h: int | None = None
+    wall: float | None = None
+
+
+def fast_downward_run(domain: str, problem: str, config: str,
+                      timeout: float) -> FastDownwardRun:
     driver = fast_downward_driver()
     if driver is None:
-        return None, None, None, "not installed"
+        return FastDownwardRun("not installed")
     with tempfile.TemporaryDirectory() as work:
         plan_file = Path(work) / "plan"
         driver_options, search_options = FD_SEARCHES[config]
         command = [sys.executable, str(driver), "--plan-file", str(plan_file),
-                   *driver_options, domain, problem, *search_options]
+                   *driver_options, str(Path(domain).resolve()),
+                   str(Path(problem).resolve()), *search_options]
         start = time.perf_counter()
         try:
             run = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
                                  cwd=work)
         except subprocess.TimeoutExpired:
-            return None, None, timeout, "timeout"
+            return FastDownwardRun("timeout", wall=timeout)
         wall = time.perf_counter() - start
         expanded = re.findall(r"Expanded (\d+) state", run.stdout)
-        if not plan_file.exists():
-            return None, int(expanded[-1]) if expanded else None, wall, "no plan"
-        steps = [line for line in plan_file.read_text().splitlines()
-                 if line.startswith("(")]
-        return len(steps), int(expanded[-1]) if expanded else None, wall, "solved"
+        initial = re.findall(r"Initial heuristic value for \S+: (\d+)", run.stdout) or \
+            re.findall(r"New best heuristic value for \S+: (\d+)", run.stdout)[:1]
+        out = FastDownwardRun("no plan", expanded=int(expanded[-1]) if expanded else None,
+                              initial_h=int(initial[0]) if initial else None, wall=wall)
+        if plan_file.exists():
+            text = plan_file.read_text()
+            out.plan = [line.strip() for line in text.splitlines() if line.startswith("(")]
+            cost = re.findall(r"; cost = (\d+)", text)
+            out.cost = int(cost[0]) if cost else None
+            out.status = "solved"
+        return out
 
 
 def pyperplan_task(domain: str, problem: str):
@@ -119,3 +148,18 @@ def from_pyperplan(task) -> Task:
            for op in task.operators]
     return Task(task.name, [_atom(f) for f in facts], bits(number[f] for f in task.initial_state),
                 tuple(sorted(number[f] for f in task.goals)), (), ops)
+
+
+def validate_with_unified_planning(domain: str, problem: str, steps: list[str]) -> bool:
+    """Whether the plan (step texts such as ``(move a b)``) is valid for the PDDL task,
+    by unified-planning's sequential plan validator: an independent reader and
+    semantics (ADL and action costs included)."""
+    import unified_planning.shortcuts as up
+    from unified_planning.io import PDDLReader
+
+    up.get_environment().credits_stream = None
+    reader = PDDLReader()
+    task = reader.parse_problem(str(domain), str(problem))
+    plan = reader.parse_plan_string(task, "\n".join(steps))
+    with up.PlanValidator(problem_kind=task.kind) as validator:
+        return validator.validate(task, plan).status.name == "VALID"

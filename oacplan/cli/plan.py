@@ -46,8 +46,12 @@ def _load(args):
         raise InputError("give either a TASK.yaml or --pddl DOMAIN PROBLEM, not both",
                          field="task")
     if args.pddl:
-        from oacplan.planning.pddl import read
-        return read(*args.pddl)
+        from oacplan.planning.pddl import read, requirement_warning
+        domain, problem = read(*args.pddl)
+        warning = requirement_warning(domain)
+        if warning:
+            print(f"oacplan: warning: {warning}", file=sys.stderr)
+        return domain, problem
     if not args.task:
         raise InputError("expected a task file or --pddl DOMAIN PROBLEM", field="task")
     from oacplan.oac import load_task  # the YAML layer is only needed on this path

@@ -1,37 +1,47 @@
 """Grounding: the lifted :class:`~oacplan.planning.schema.Domain` and
-:class:`~oacplan.planning.schema.Problem` -> a compact STRIPS :class:`Task`.
+:class:`~oacplan.planning.schema.Problem` -> a compact STRIPS :class:`Task` (with
+conditional effects where the task has them).
 
-Instantiation is driven by the pre-conditions and by relaxed reachability at once.
-Starting from the initial facts ``R``, every action schema is joined against ``R``: its
-positive pre-condition atoms are matched one after the other (static atoms and atoms
-with bound arguments first), each match binding parameters, each binding checked
-against the parameter types and the (in)equalities as soon as its variables are bound.
-Only parameters that no positive pre-condition mentions are enumerated over all objects
-of their type.  The add effects of every binding found join ``R``; this repeats until
-``R`` no longer grows.  Negative pre-conditions are ignored while doing so, which can
-only make more facts reachable, so the fixpoint over-approximates every state
-reachable in the real task (the delete relaxation): a goal fact outside ``R`` can never
-be reached, and an operator not found can never be applied.
+ADL is compiled away first (:mod:`.normalize`); relaxed reachability
+(:mod:`.reachability`) then finds the facts that can hold and the bindings of each
+schema that can be applied, and only those are instantiated.
 
 What is left is compiled: facts true initially and deleted by no operator (among them
-every fact of a static predicate) are dropped from pre-conditions; an operator whose
-negative pre-condition is such a fact is dropped; a negative pre-condition on a fact
-outside ``R`` always holds and is dropped.  The remaining negative pre-conditions and
-negative goals become positive ones on complement facts ``(not p)`` that the operators
-keep equal to the negation of ``p`` (as Fast Downward's translator does), so that the
-delete-relaxation heuristics take them into account instead of ignoring them.
+every fact of a static predicate) are dropped from pre-conditions and effect
+conditions; an operator whose negative pre-condition is such a fact is dropped, and so
+is a conditional effect whose condition can never hold; a negative condition on a fact
+outside the reachable set always holds and is dropped.  The remaining negative
+conditions and negative goals become positive ones on complement facts ``(not p)``
+that the operators keep equal to the negation of ``p`` (as Fast Downward's translator
+does), so that the delete-relaxation heuristics take them into account.
 """
 
 from __future__ import annotations
 
-from collections import defaultdict
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from operator import itemgetter
 
 from oacplan.planning.fact import Fact, fact_text
-from oacplan.planning.schema import ActionSchema, Atom, Domain, Problem, is_variable
-from oacplan.planning.task import Operator, Task, bits
+from oacplan.planning.normalize import GOAL_ACTION, compile_adl
+from oacplan.planning.formula import conjunction_literals
+from oacplan.planning.reachability import objects_by_type, relaxed_reachability
+from oacplan.planning.schema import Atom, Domain, Problem, is_variable
+from oacplan.planning.task import Effect, Operator, Task, bits
+
+__all__ = ["GroundAction", "GroundEffect", "ground", "is_complement", "objects_by_type",
+           "relaxed_reachability"]
+
+
+@dataclass(frozen=True)
+class GroundEffect:
+    """A conditional effect of a ground action: when every ``condition`` fact holds and
+    no ``negative_condition`` fact does, ``delete`` and ``add`` take effect."""
+
+    condition: tuple[Fact, ...]
+    negative_condition: tuple[Fact, ...]
+    add: tuple[Fact, ...]
+    delete: tuple[Fact, ...]
 
 
 @dataclass(frozen=True)
@@ -41,6 +51,7 @@ class GroundAction:
 
     ``precondition`` keeps every positive ground pre-condition, static ones included
     (what a plan step relies on); ``delete`` only facts that can hold at all.
+    ``args`` are all the schema's parameters; ``shown`` those a plan prints.
     """
 
     schema: str
@@ -50,112 +61,28 @@ class GroundAction:
     add: tuple[Fact, ...]
     delete: tuple[Fact, ...]
     cost: int = 1
+    effects: tuple[GroundEffect, ...] = ()
+    shown: tuple[str, ...] | None = None
 
     @property
     def name(self) -> str:
         """``(schema arg ...)``, as a plan prints the step."""
-        return fact_text((self.schema, *self.args))
+        return fact_text((self.schema, *self.printed_args))
 
+    @property
+    def printed_args(self) -> tuple[str, ...]:
+        return self.args if self.shown is None else self.shown
 
-class _Index:
-    """Facts by predicate and by (predicate, position, object), for the joins."""
-
-    def __init__(self) -> None:
-        self.by_pred: dict[str, list[Fact]] = defaultdict(list)
-        self.by_arg: dict[tuple[str, int, str], list[Fact]] = defaultdict(list)
-
-    def add(self, fact: Fact) -> None:
-        pred = fact[0]
-        self.by_pred[pred].append(fact)
-        for pos, arg in enumerate(fact[1:]):
-            self.by_arg[pred, pos, arg].append(fact)
-
-
-def objects_by_type(domain: Domain, problem: Problem) -> dict[str, list[str]]:
-    """Every declared type -> the sorted objects and constants of it or a subtype."""
-    every = {**domain.constants, **problem.objects}
-    return {t: sorted(o for o, ot in every.items() if domain.is_subtype(ot, t))
-            for t in domain.types}
-
-
-def _bindings(schema: ActionSchema, index: _Index, fits: dict[str, set[str]],
-              objects_of: dict[str, list[str]]):
-    """Yield every parameter tuple whose positive pre-conditions are in the index."""
-    params = [p.name for p in schema.parameters]
-    ptype = {p.name: p.type for p in schema.parameters}
-    unequal, equal = schema.inequalities, schema.equalities
-
-    # Join order: greedily take the atom with the most arguments already bound, ties
-    # broken by the fewer candidate facts, so each match filters the next.
-    remaining = list(schema.precondition)
-    order: list[Atom] = []
-    bound: set[str] = set()
-    while remaining:
-        best = min(remaining, key=lambda a: (-sum(1 for x in a.args
-                                                    if not is_variable(x) or x in bound),
-                                              len(index.by_pred.get(a.predicate, ()))))
-        remaining.remove(best)
-        order.append(best)
-        bound.update(x for x in best.args if is_variable(x))
-    free = [p for p in params if p not in bound]
-
-    def value(binding: dict[str, str], term: str) -> str | None:
-        return binding.get(term) if is_variable(term) else term
-
-    def consistent(binding: dict[str, str]) -> bool:
-        for a, b in unequal:
-            va = value(binding, a)
-            if va is not None and va == value(binding, b):
-                return False
-        for a, b in equal:
-            va, vb = value(binding, a), value(binding, b)
-            if va is not None and vb is not None and va != vb:
-                return False
-        return True
-
-    def match(k: int, binding: dict[str, str]):
-        if k == len(order):
-            yield from enumerate_free(0, binding)
-            return
-        atom = order[k]
-        candidates = index.by_pred.get(atom.predicate, ())
-        for pos, arg in enumerate(atom.args):
-            known = value(binding, arg)
-            if known is not None:
-                bucket = index.by_arg.get((atom.predicate, pos, known), ())
-                if len(bucket) < len(candidates):
-                    candidates = bucket
-        for fact in candidates:
-            new = dict(binding)
-            ok = True
-            for arg, obj in zip(atom.args, fact[1:]):
-                if is_variable(arg):
-                    have = new.get(arg)
-                    if have is None:
-                        if obj not in fits[ptype[arg]]:
-                            ok = False
-                            break
-                        new[arg] = obj
-                    elif have != obj:
-                        ok = False
-                        break
-                elif arg != obj:
-                    ok = False
-                    break
-            if ok and consistent(new):
-                yield from match(k + 1, new)
-
-    def enumerate_free(k: int, binding: dict[str, str]):
-        if k == len(free):
-            yield tuple(binding[p] for p in params)
-            return
-        for obj in objects_of[ptype[free[k]]]:
-            new = dict(binding)
-            new[free[k]] = obj
-            if consistent(new):
-                yield from enumerate_free(k + 1, new)
-
-    yield from match(0, {})
+    def fired(self, state: set[Fact]) -> tuple[set[Fact], set[Fact]]:
+        """(added, deleted) facts when applied in ``state``, conditional effects
+        included (delete first, then add: a fact in both holds afterwards)."""
+        add, delete = set(self.add), set(self.delete)
+        for e in self.effects:
+            if all(f in state for f in e.condition) and \
+                    not any(f in state for f in e.negative_condition):
+                add.update(e.add)
+                delete.update(e.delete)
+        return add, delete - add
 
 
 Maker = Callable[[tuple[str, ...]], Fact]
@@ -184,13 +111,11 @@ def _maker(atom: Atom, position: dict[str, int]) -> Maker:
     return general
 
 
-def _template(atoms, names: list[str]) -> list[Maker]:
-    """Atoms as functions from the parameter tuple to the ground fact."""
-    position = {name: i for i, name in enumerate(names)}
+def _template(atoms, position: dict[str, int]) -> list[Maker]:
     return [_maker(atom, position) for atom in atoms]
 
 
-def _instantiate(template, args: tuple[str, ...]) -> tuple[Fact, ...]:
+def _instantiate(template: list[Maker], args: tuple[str, ...]) -> tuple[Fact, ...]:
     return tuple([make(args) for make in template])
 
 
@@ -206,34 +131,62 @@ def is_complement(atom: Atom) -> bool:
     return atom.predicate.startswith(COMPLEMENT)
 
 
-def relaxed_reachability(domain: Domain, problem: Problem):
-    """The delete-relaxed fixpoint: (reachable facts, {schema index: parameter tuples}).
+def _instantiate_actions(domain: Domain, problem: Problem,
+                         found: dict[int, list[tuple[str, ...]]]) -> list[GroundAction]:
+    actions = []
+    for k, schema in enumerate(domain.actions):
+        position = {p.name: i for i, p in enumerate(schema.parameters)}
+        parts = [_template(part, position) for part in
+                 (schema.precondition, schema.negative_precondition, schema.add,
+                  schema.delete)]
+        effects = []
+        for e in schema.effects:
+            atoms, negative, equal, unequal = conjunction_literals(e.condition)
+            effects.append((_template(atoms, position), _template(negative, position),
+                            _template(e.add, position), _template(e.delete, position),
+                            equal, unequal))
+        names = [p.name for p in schema.parameters]
+        for args in found[k]:
+            pre, neg, add, delete = [_instantiate(part, args) for part in parts]
+            value = dict(zip(names, args))
+            ground_effects = tuple(
+                GroundEffect(_instantiate(c, args), _instantiate(n, args),
+                             _instantiate(a, args), _instantiate(d, args))
+                for c, n, a, d, equal, unequal in effects
+                if all(value.get(x, x) == value.get(y, y) for x, y in equal)
+                and all(value.get(x, x) != value.get(y, y) for x, y in unequal))
+            cost = 0 if schema.name == GOAL_ACTION else problem.cost_of(schema, value)
+            actions.append(GroundAction(schema.name, args, pre, neg, add, delete, cost,
+                                        ground_effects,
+                                        None if schema.shown is None
+                                        else schema.display_args(args)))
+    return actions
 
-    Each schema's new facts join the index at once (so later schemas of the same pass
-    see them); a pass that adds nothing proves the fixpoint, and its bindings are all.
-    """
-    objects_of = objects_by_type(domain, problem)
-    fits = {t: set(objs) for t, objs in objects_of.items()}
-    reached: set[Fact] = set()
-    index = _Index()
-    for fact in sorted((a.predicate, *a.args) for a in problem.init):
-        if fact not in reached:
-            reached.add(fact)
-            index.add(fact)
-    adds = [_template(a.add, [p.name for p in a.parameters]) for a in domain.actions]
-    while True:
-        found: dict[int, list[tuple[str, ...]]] = {}
-        size = len(reached)
-        for k, schema in enumerate(domain.actions):
-            found[k] = list(_bindings(schema, index, fits, objects_of))
-            for args in found[k]:
-                for fact in _instantiate(adds[k], args):
-                    if fact not in reached:
-                        reached.add(fact)
-                        index.add(fact)
-        if len(reached) == size:
-            # Operators in (schema, arguments) order, whatever order the join found them.
-            return reached, {k: sorted(bindings) for k, bindings in found.items()}
+
+def _simplify(action: GroundAction, reached: set[Fact],
+              constant: set[Fact]) -> GroundAction | None:
+    """The action with what always holds dropped; None if it can never apply."""
+    if any(a in constant for a in action.negative_precondition):
+        return None
+    add, delete = list(action.add), [a for a in action.delete if a in reached]
+    effects = []
+    for e in action.effects:
+        if any(f not in reached for f in e.condition) or \
+                any(f in constant for f in e.negative_condition):
+            continue  # can never fire
+        condition = tuple(f for f in e.condition if f not in constant)
+        negative = tuple(f for f in e.negative_condition if f in reached)
+        e_delete = tuple(f for f in e.delete if f in reached)
+        if not condition and not negative:
+            add += e.add
+            delete += e_delete
+        elif e.add or e_delete:
+            effects.append(GroundEffect(condition, negative, e.add, e_delete))
+    return replace(action,
+                   negative_precondition=tuple(a for a in action.negative_precondition
+                                               if a in reached),
+                   add=tuple(dict.fromkeys(add)), delete=tuple(dict.fromkeys(delete)),
+                   effects=tuple(effects))
 
 
 def ground(domain: Domain, problem: Problem) -> Task:
@@ -243,35 +196,15 @@ def ground(domain: Domain, problem: Problem) -> Task:
     adds (so the task stays exact: unsolvable) and listed in ``task.unreachable``, with
     negative goal facts that are true initially and never deleted.
     """
+    domain, problem = compile_adl(domain, problem)
     reached, found = relaxed_reachability(domain, problem)
     init = {(a.predicate, *a.args) for a in problem.init}
-
-    candidates: list[GroundAction] = []
-    deleted: set[Fact] = set()
-    for k, schema in enumerate(domain.actions):
-        names = [p.name for p in schema.parameters]
-        parts = [_template(part, names) for part in
-                 (schema.precondition, schema.negative_precondition, schema.add,
-                  schema.delete)]
-        for args in found[k]:
-            pre, neg, add, delete = [_instantiate(part, args) for part in parts]
-            candidates.append(GroundAction(schema.name, args, pre, neg, add, delete,
-                                           schema.cost))
-            deleted.update(delete)
+    candidates = _instantiate_actions(domain, problem, found)
+    deleted = {f for a in candidates for f in a.delete}
+    deleted.update(f for a in candidates for e in a.effects for f in e.delete)
     constant = init - deleted
-
-    facts_needed: set[Fact] = set()
-    kept: list[GroundAction] = []
-    for action in candidates:
-        if any(a in constant for a in action.negative_precondition):
-            continue
-        action = GroundAction(action.schema, action.args, action.precondition,
-                              tuple(a for a in action.negative_precondition if a in reached),
-                              action.add, tuple(a for a in action.delete if a in reached),
-                              action.cost)
-        kept.append(action)
-        facts_needed.update(a for a in action.precondition if a not in constant)
-        facts_needed.update(action.negative_precondition, action.add, action.delete)
+    kept = [s for s in (_simplify(a, reached, constant) for a in candidates)
+            if s is not None]
 
     goal = [(a.predicate, *a.args) for a in problem.goal]
     negative_goal = [(a.predicate, *a.args) for a in problem.negative_goal]
@@ -279,36 +212,42 @@ def ground(domain: Domain, problem: Problem) -> Task:
     unreachable += [a for a in negative_goal if a in constant]
     goal_fluent = [a for a in goal if a not in constant]
     neg_goal_fluent = [a for a in negative_goal if a in reached]
-    facts_needed.update(goal_fluent, neg_goal_fluent)
-    facts_needed.update(init - constant)
 
-    # Negative conditions become positive ones on complement facts ("not p" holds
-    # exactly when p does not), so the heuristics see them too.  Under delete-then-add
-    # an operator makes "not p" true when it deletes p without adding it, false when
-    # it adds p.
-    negated = {a for action in kept for a in action.negative_precondition}
-    negated |= set(neg_goal_fluent)
-    goal_fluent += [_complement(a) for a in neg_goal_fluent]
-    init_true = init | {_complement(a) for a in negated if a not in init}
-    facts_needed.update(_complement(a) for a in negated)
+    negated = {f for a in kept for f in a.negative_precondition}
+    negated.update(f for a in kept for e in a.effects for f in e.negative_condition)
+    negated.update(neg_goal_fluent)
+    needed: set[Fact] = set(goal_fluent) | set(neg_goal_fluent) | (init - constant)
+    for a in kept:
+        needed.update(f for f in a.precondition if f not in constant)
+        needed.update(a.negative_precondition, a.add, a.delete)
+        for e in a.effects:
+            needed.update(e.condition, e.negative_condition, e.add, e.delete)
+    needed.update(_complement(f) for f in negated)
+    facts = sorted(needed)
+    number = {f: i for i, f in enumerate(facts)}
 
-    facts = sorted(facts_needed)
-    number = {a: i for i, a in enumerate(facts)}
+    def ids(fs) -> tuple[int, ...]:
+        return tuple(sorted({number[f] for f in fs}))
+
+    def compiled(pre, neg, add, delete) -> tuple[tuple[int, ...], ...]:
+        """(pre, add, delete, kill) ids with the complements kept up to date: deleting
+        p adds "not p"; adding p deletes it, after every add (``kill``)."""
+        return (ids([*(f for f in pre if f not in constant),
+                     *(_complement(f) for f in neg)]),
+                ids([*add, *(_complement(f) for f in delete if f in negated)]),
+                ids(delete), ids(_complement(f) for f in add if f in negated))
+
     operators = []
-    for action in kept:
-        added = set(action.add)
-        needs = [a for a in action.precondition if a not in constant]
-        needs += [_complement(a) for a in action.negative_precondition]
-        makes = [*action.add, *(_complement(a) for a in action.delete
-                                if a in negated and a not in added)]
-        removes = [*action.delete, *(_complement(a) for a in action.add if a in negated)]
-        operators.append(Operator(
-            name=action.name, schema=action.schema, args=action.args,
-            pre=tuple(sorted({number[a] for a in needs})), neg=(),
-            add=tuple(sorted({number[a] for a in makes})),
-            delete=tuple(sorted({number[a] for a in removes})),
-            cost=action.cost, action=action))
-    return Task(problem.name, [Atom(a[0], a[1:]) for a in facts],
-                bits(number[a] for a in init_true if a in number),
-                tuple(number[a] for a in goal_fluent), (), operators,
-                unreachable=tuple(Atom(a[0], a[1:]) for a in unreachable))
+    for a in kept:
+        pre, add, delete, kill = compiled(a.precondition, a.negative_precondition, a.add,
+                                          a.delete)
+        effects = tuple(Effect(*compiled(e.condition, e.negative_condition, e.add,
+                                         e.delete)) for e in a.effects)
+        operators.append(Operator(a.name, a.schema, a.printed_args, pre, (), add, delete,
+                                  a.cost, a, effects=effects, kill=kill))
+    init_true = init | {_complement(f) for f in negated if f not in init}
+    goal_ids = goal_fluent + [_complement(f) for f in neg_goal_fluent]
+    return Task(problem.name, [Atom(f[0], f[1:]) for f in facts],
+                bits(number[f] for f in init_true if f in number),
+                tuple(number[f] for f in goal_ids), (), operators,
+                unreachable=tuple(Atom(f[0], f[1:]) for f in unreachable))

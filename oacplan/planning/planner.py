@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 
 from oacplan.planning.fact import Fact
 from oacplan.planning.grounding import ground
+from oacplan.planning.normalize import GOAL_ACTION
 from oacplan.planning.heuristics import (
     BlindHeuristic,
     FFHeuristic,
@@ -90,6 +91,27 @@ class Plan:
                 "expanded": self.expanded, "time_s": round(self.time_s, 6)}
 
 
+def _steps(task: Task, plan: list[int], problem: Problem) -> list[Step]:
+    """The plan's steps with the facts each relies on and changes in the state it is
+    applied in (conditional effects as they fire); the compiled goal action dropped."""
+    state = {(a.predicate, *a.args) for a in problem.init}
+    steps = []
+    for i in plan:
+        action = task.operators[i].action
+        assert action is not None  # grounding records every operator's ground action
+        if action.schema == GOAL_ACTION:
+            continue
+        add, delete = action.fired(state)
+        state = (state - delete) | add
+        steps.append(Step(action.schema, action.printed_args, action.precondition,
+                          action.negative_precondition,
+                          tuple(f for f in action.add if f in add) +
+                          tuple(sorted(add - set(action.add))),
+                          tuple(f for f in action.delete if f in delete) +
+                          tuple(sorted(delete - set(action.delete)))))
+    return steps
+
+
 def search(task: Task, planner: str = DEFAULT_PLANNER, limits: Limits | None = None,
            symmetry: Symmetry | None = None):
     """Run ``planner`` on a ground task; the :class:`SearchResult` (plan lifted)."""
@@ -138,7 +160,10 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
                      f"are ignored (relaxed reachability): {facts}")
     classes: list[list[str]] = []
     sym = None
-    if symmetry and planner in _ASTAR:
+    # Objects are interchangeable only if no schema names them: not so once ADL is
+    # compiled (quantifiers expand over the objects).
+    strips = all(a.is_strips for a in domain.actions) and problem.goal_formula is None
+    if symmetry and planner in _ASTAR and strips:
         classes = interchangeable_objects(domain, problem)
         try:
             sym = Symmetry(task, classes) if classes else None
@@ -149,14 +174,9 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
     if result.status != SOLVED:
         reason = "limit" if result.status == LIMIT else "unsolvable"
         raise NoPlan(reason, f"{reason}: {result.message}", result.expanded)
-    steps = []
-    for i in result.plan:
-        action = task.operators[i].action
-        assert action is not None  # grounding records every operator's ground action
-        steps.append(Step(action.schema, action.args, action.precondition,
-                          action.negative_precondition, action.add, action.delete))
+    steps = _steps(task, result.plan, problem)
     cost = validate_plan(domain, problem, [(s.action, s.args) for s in steps])
-    unit = all(op.cost == 1 for op in task.operators)
+    unit = all(op.cost == 1 for op in task.operators if op.schema != GOAL_ACTION)
     return Plan(steps, cost, planner, planner in _ASTAR or (planner == "bfs" and unit),
                 result.expanded, result.generated, result.evaluated,
                 time.perf_counter() - start, classes)

@@ -13,8 +13,12 @@ constant.  Every element may carry a :class:`Mark` (where it was written) so tha
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from oacplan.errors import InputError
+
+if TYPE_CHECKING:
+    from oacplan.planning.formula import Formula
 
 ROOT_TYPE = "object"
 
@@ -75,14 +79,33 @@ class Predicate:
 
 
 @dataclass(frozen=True)
+class ConditionalEffect:
+    """``(forall (parameters) (when condition effect))`` inside an action's effect: for
+    every binding of ``parameters`` whose ``condition`` holds in the state the action is
+    applied in, ``delete`` and ``add`` take effect.  ``condition`` None is true."""
+
+    parameters: tuple[Parameter, ...] = ()
+    condition: Formula | None = None
+    add: tuple[Atom, ...] = ()
+    delete: tuple[Atom, ...] = ()
+
+
+@dataclass(frozen=True)
 class ActionSchema:
-    """A STRIPS operator schema with negative pre-conditions and (in)equality.
+    """An operator schema: STRIPS with negative pre-conditions and (in)equality, and the
+    ADL parts (a general pre-condition, conditional effects) and action costs.
 
     Semantics of one ground action (stated once, used everywhere): it is applicable in a
     state ``s`` when every ``precondition`` atom is in ``s``, no ``negative_precondition``
-    atom is, each ``equalities`` pair names the same object and each ``inequalities``
-    pair names different ones.  The successor is ``(s - delete) | add``: delete first,
-    then add, so an atom both deleted and added holds afterwards.
+    atom is, each ``equalities`` pair names the same object, each ``inequalities``
+    pair names different ones and ``formula`` (if any) holds.  The successor is
+    ``(s - D) | A``: delete first, then add, so an atom both deleted and added holds
+    afterwards; ``A`` is ``add`` and the ``add`` of every conditional effect whose
+    condition holds in ``s`` (likewise ``D``).  Its cost is ``cost`` plus the value of
+    ``cost_term`` (a function of the problem, ``(increase (total-cost) (f ?x))``) when
+    the problem minimizes cost, 1 otherwise (:meth:`Problem.cost_of`).
+    ``shown`` parameters are printed in a plan; those after them were compiled from
+    an existential pre-condition (as Fast Downward's translator does).
     """
 
     name: str
@@ -95,32 +118,71 @@ class ActionSchema:
     delete: tuple[Atom, ...] = ()
     cost: int = 1
     mark: Mark = field(default=NOWHERE, compare=False, hash=False, repr=False)
+    formula: Formula | None = None
+    effects: tuple[ConditionalEffect, ...] = ()
+    cost_term: Atom | None = None
+    shown: int | None = None
+
+    @property
+    def is_strips(self) -> bool:
+        """Whether the schema is a plain conjunction of literals with plain effects."""
+        return self.formula is None and not self.effects
+
+    def display_args(self, args: tuple[str, ...]) -> tuple[str, ...]:
+        """The arguments a plan prints: the first :attr:`shown` of them."""
+        return args if self.shown is None else args[:self.shown]
+
+
+def either_type(members: tuple[str, ...]) -> str:
+    """The name of the type ``(either a b ...)``, the union of its member types."""
+    return "(either " + " ".join(members) + ")"
 
 
 @dataclass
 class Domain:
-    """Types (child -> parent, the root ``object`` has parent ``None``), predicates,
-    constants (name -> type) and action schemas."""
+    """Types (child -> parent, the root ``object`` has parent ``None``), union types
+    (``(either a b)`` -> its members), predicates, functions (``(:functions ...)``,
+    numeric: only action costs read them), constants (name -> type) and action
+    schemas.  ``requirements`` are those declared (None: no ``:requirements`` section);
+    ``mark`` is where the domain is written."""
 
     name: str
     types: dict[str, str | None] = field(default_factory=lambda: {ROOT_TYPE: None})
     predicates: dict[str, Predicate] = field(default_factory=dict)
     constants: dict[str, str] = field(default_factory=dict)
     actions: list[ActionSchema] = field(default_factory=list)
+    either: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    functions: dict[str, Predicate] = field(default_factory=dict)
+    requirements: frozenset[str] | None = field(default=None, compare=False)
+    mark: Mark = field(default=NOWHERE, compare=False, repr=False)
+
+    def is_type(self, name: str) -> bool:
+        return name in self.types or name in self.either
 
     def is_subtype(self, child: str, ancestor: str) -> bool:
+        if child in self.either:
+            return all(self.is_subtype(c, ancestor) for c in self.either[child])
+        if ancestor in self.either:
+            return any(self.is_subtype(child, a) for a in self.either[ancestor])
         seen = set()
-        while child is not None and child not in seen:
-            if child == ancestor:
+        node: str | None = child
+        while node is not None and node not in seen:
+            if node == ancestor:
                 return True
-            seen.add(child)
-            child = self.types.get(child)
+            seen.add(node)
+            node = self.types.get(node)
         return False
 
 
 @dataclass
 class Problem:
-    """Objects (name -> type), ground initial atoms and goal (positive and negative)."""
+    """Objects (name -> type), ground initial atoms and goal (positive and negative).
+
+    ``goal_formula`` is an ADL goal conjoined with the literal goals; ``functions`` the
+    initial values of numeric functions (``(= (road-length a b) 7)``), and
+    ``minimize_cost`` whether action costs count (PDDL: a ``(:metric minimize
+    (total-cost))``; without one every action costs 1, as in Fast Downward).
+    """
 
     name: str
     domain_name: str
@@ -128,6 +190,28 @@ class Problem:
     init: set[Atom] = field(default_factory=set)
     goal: list[Atom] = field(default_factory=list)
     negative_goal: list[Atom] = field(default_factory=list)
+    goal_formula: Formula | None = None
+    functions: dict[tuple[str, ...], int] = field(default_factory=dict)
+    minimize_cost: bool = True
+
+    def cost_of(self, schema: ActionSchema, binding: dict[str, str]) -> int:
+        """The cost of ``schema`` with its parameters bound (see :class:`ActionSchema`).
+
+        Raises
+        ------
+        InputError
+            The cost function has no value for these arguments.
+        """
+        if not self.minimize_cost:
+            return 1
+        if schema.cost_term is None:
+            return schema.cost
+        term = schema.cost_term.substitute(binding)
+        key = (term.predicate, *term.args)
+        if key not in self.functions:
+            raise term.mark.error(f"the cost {term} of ({schema.name} ...) has no value in "
+                                  ":init", f"action {schema.name}")
+        return schema.cost + self.functions[key]
 
 
 def validate(domain: Domain, problem: Problem | None = None) -> None:
@@ -146,8 +230,13 @@ def validate(domain: Domain, problem: Problem | None = None) -> None:
         if not domain.is_subtype(child, ROOT_TYPE) and child != ROOT_TYPE:
             raise NOWHERE.error(f"type '{child}' is in a cycle of parent types", "types")
 
+    for union, members in domain.either.items():
+        for member in members:
+            if member not in domain.types:
+                raise NOWHERE.error(f"type '{member}' of {union} is not declared", "types")
+
     def check_type(type_name: str, mark: Mark, what: str) -> None:
-        if type_name not in domain.types:
+        if not domain.is_type(type_name):
             raise mark.error(f"type '{type_name}' is not declared "
                              f"(declared: {', '.join(sorted(domain.types))})", what)
 
@@ -202,6 +291,19 @@ def validate(domain: Domain, problem: Problem | None = None) -> None:
                 if term not in variables and term not in domain.constants:
                     raise action.mark.error(f"(= {a} {b}) names '{term}', which is neither a "
                                             "parameter nor a constant", action.name)
+        if action.formula is not None:
+            _check_formula(action.formula, f"{action.name}.precondition", variables,
+                           domain.constants, check_atom, check_type)
+        for effect in action.effects:
+            inner = dict(variables)
+            for p in effect.parameters:
+                check_type(p.type, p.mark or action.mark, f"{action.name}.effect")
+                inner[p.name] = p.type
+            if effect.condition is not None:
+                _check_formula(effect.condition, f"{action.name}.effect", inner,
+                               domain.constants, check_atom, check_type)
+            for atom in (*effect.add, *effect.delete):
+                check_atom(atom, f"{action.name}.effect", inner, domain.constants)
 
     if problem is None:
         return
@@ -213,5 +315,35 @@ def validate(domain: Domain, problem: Problem | None = None) -> None:
         check_atom(atom, "init", None, objects)
     for atom in (*problem.goal, *problem.negative_goal):
         check_atom(atom, "goal", None, objects)
-    if not problem.goal and not problem.negative_goal:
+    if problem.goal_formula is not None:
+        _check_formula(problem.goal_formula, "goal", {}, objects, check_atom, check_type)
+    if not problem.goal and not problem.negative_goal and problem.goal_formula is None:
         raise NOWHERE.error("the goal is empty: expected at least one goal fact", "goal")
+
+
+def _check_formula(formula: Formula, what: str, variables: dict[str, str],
+                   objects: dict[str, str], check_atom, check_type) -> None:
+    """Check every atom of an ADL formula, with its quantified variables in scope."""
+    from oacplan.planning import formula as f
+
+    if isinstance(formula, Atom):
+        check_atom(formula, what, variables, objects)
+    elif isinstance(formula, f.Equals):
+        for term in (formula.left, formula.right):
+            if term not in variables and term not in objects:
+                raise NOWHERE.error(f"(= {formula.left} {formula.right}) names '{term}', "
+                                    "which is neither a variable nor an object", what)
+    elif isinstance(formula, f.Not):
+        _check_formula(formula.part, what, variables, objects, check_atom, check_type)
+    elif isinstance(formula, (f.And, f.Or)):
+        for part in formula.parts:
+            _check_formula(part, what, variables, objects, check_atom, check_type)
+    elif isinstance(formula, f.Imply):
+        for part in (formula.condition, formula.consequence):
+            _check_formula(part, what, variables, objects, check_atom, check_type)
+    else:
+        inner = dict(variables)
+        for p in formula.parameters:
+            check_type(p.type, p.mark, what)
+            inner[p.name] = p.type
+        _check_formula(formula.body, what, inner, objects, check_atom, check_type)

@@ -12,9 +12,13 @@ Semantics of one operator ``o`` in state ``s`` (that of
 :class:`oacplan.planning.schema.ActionSchema`, delete first, then add)::
 
     applicable(o, s)  <=>  pre(o) <= s  and  neg(o) & s == {}
-    succ(o, s)        =    (s - del(o)) | add(o)
+    succ(o, s)        =    ((s - D) | A) - K
 
-so a fact that an operator both deletes and adds holds afterwards.
+with ``A``, ``D``, ``K`` the ``add``, ``delete`` and ``kill`` sets of ``o`` and of each
+conditional effect of ``o`` whose condition holds in ``s``.  A fact that an operator
+both deletes and adds holds afterwards; ``kill`` holds the complement facts ``(not p)``
+of the facts ``p`` it adds (:mod:`.grounding`), removed after the adds so that a
+complement stays false when one effect deletes ``p`` and another adds it.
 """
 
 from __future__ import annotations
@@ -47,6 +51,27 @@ def members(state: int) -> list[int]:
 
 
 @dataclass
+class Effect:
+    """A conditional effect: when every ``condition`` fact holds, the effect's
+    ``add``/``delete``/``kill`` facts join the operator's."""
+
+    condition: tuple[int, ...]
+    add: tuple[int, ...]
+    delete: tuple[int, ...]
+    kill: tuple[int, ...] = ()
+    condition_mask: int = field(init=False, repr=False)
+    add_mask: int = field(init=False, repr=False)
+    del_mask: int = field(init=False, repr=False)
+    kill_mask: int = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self.condition_mask = bits(self.condition)
+        self.add_mask = bits(self.add)
+        self.del_mask = bits(self.delete)
+        self.kill_mask = bits(self.kill)
+
+
+@dataclass
 class Operator:
     """A ground action.
 
@@ -64,22 +89,37 @@ class Operator:
     delete: tuple[int, ...]
     cost: int = 1
     action: GroundAction | None = field(default=None, repr=False, compare=False)
+    effects: tuple[Effect, ...] = ()
+    kill: tuple[int, ...] = ()
     pre_mask: int = field(init=False, repr=False)
     neg_mask: int = field(init=False, repr=False)
     add_mask: int = field(init=False, repr=False)
     del_mask: int = field(init=False, repr=False)
+    kill_mask: int = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         self.pre_mask = bits(self.pre)
         self.neg_mask = bits(self.neg)
         self.add_mask = bits(self.add)
         self.del_mask = bits(self.delete)
+        self.kill_mask = bits(self.kill)
+        if self.effects:  # conditional: the general successor
+            self.apply = self._apply_conditional  # type: ignore[method-assign]
 
     def applicable(self, state: int) -> bool:
         return state & self.pre_mask == self.pre_mask and not state & self.neg_mask
 
     def apply(self, state: int) -> int:
-        return (state & ~self.del_mask) | self.add_mask
+        return ((state & ~self.del_mask) | self.add_mask) & ~self.kill_mask
+
+    def _apply_conditional(self, state: int) -> int:
+        add, delete, kill = self.add_mask, self.del_mask, self.kill_mask
+        for e in self.effects:
+            if state & e.condition_mask == e.condition_mask:
+                add |= e.add_mask
+                delete |= e.del_mask
+                kill |= e.kill_mask
+        return ((state & ~delete) | add) & ~kill
 
 
 class Task:

@@ -27,19 +27,30 @@ from __future__ import annotations
 import heapq
 import math
 
+from oacplan.planning.heuristics.relaxation import RelaxedTask
 from oacplan.planning.task import Task, members
 
 INF = math.inf
 
 
 class LmCutHeuristic:
+    """LM-cut over the relaxed operators of :class:`.RelaxedTask`.  With conditional
+    effects the relaxed operators of one operator share its cost: a cut lowers the
+    operator's cost once, so the landmarks stay cost-disjoint over the real operators
+    (each cut is a disjunctive landmark of operators) and the sum stays admissible;
+    hmax is then recomputed after each cut."""
+
     def __init__(self, task: Task) -> None:
+        relaxed = RelaxedTask(task)
         n = len(task.facts)
         self.init_fact, self.goal_fact = n, n + 1
         self.n_facts = n + 2
-        self.pre = [op.pre or (self.init_fact,) for op in task.operators]
-        self.add = [op.add for op in task.operators]
-        self.cost = [op.cost for op in task.operators]
+        self.pre = [p or (self.init_fact,) for p in relaxed.pre]
+        self.add = list(relaxed.add)
+        self.cost = list(relaxed.cost)
+        self.owner = relaxed.owner + [len(task.operators)]
+        self.owner_cost = relaxed.op_cost + [0]
+        self.conditional = relaxed.conditional
         self.goal_op = len(self.pre)
         self.pre.append(task.goal or (self.init_fact,))
         self.add.append((self.goal_fact,))
@@ -96,6 +107,7 @@ class LmCutHeuristic:
             return INF
         add, pre, users, achievers = self.add, self.pre, self.users, self.achievers
         total = 0
+        owner_cost = self.owner_cost[:]
         while fact_val[goal]:
             # Goal zone: backwards from G over zero-cost justification edges.
             zone = {goal}
@@ -123,6 +135,12 @@ class LmCutHeuristic:
                             stack.append(e)
             m = min(cost[o] for o in cut)
             total += m
+            if self.conditional:
+                for k in {self.owner[o] for o in cut}:
+                    owner_cost[k] -= m
+                cost = [owner_cost[k] for k in self.owner]
+                fact_val, op_val, pcf, by_pcf = self._hmax(sources, cost)
+                continue
             # Incremental hmax: costs only fell, so values only fall; propagate the
             # decreases from the cut in cost order, re-choosing the pcf of an operator
             # whose maximal pre-condition fell.

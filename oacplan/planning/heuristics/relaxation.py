@@ -27,21 +27,35 @@ from oacplan.planning.task import Task, members
 INF = math.inf
 
 
-class _Relaxed:
-    """The task's operators as flat lists, shared by the three heuristics."""
+class RelaxedTask:
+    """The delete relaxation of a task as flat lists: one relaxed operator per
+    operator (its pre-conditions and adds) and one per conditional effect (the
+    operator's pre-conditions and the effect's condition, and the effect's adds), each
+    knowing the operator it comes from (``owner``) and costing what that operator costs.
+    """
 
     def __init__(self, task: Task) -> None:
-        ops = task.operators
         self.n_facts = len(task.facts)
-        self.pre = [op.pre for op in ops]
-        self.add = [op.add for op in ops]
-        self.cost = [op.cost for op in ops]
-        self.n_pre = [len(op.pre) for op in ops]
+        self.pre: list[tuple[int, ...]] = []
+        self.add: list[tuple[int, ...]] = []
+        self.owner: list[int] = []
+        for i, op in enumerate(task.operators):
+            self.pre.append(op.pre)
+            self.add.append(op.add)
+            self.owner.append(i)
+            for e in op.effects:
+                self.pre.append(tuple(sorted(set(op.pre) | set(e.condition))))
+                self.add.append(e.add)
+                self.owner.append(i)
+        self.conditional = len(self.owner) > len(task.operators)
+        self.op_cost = [op.cost for op in task.operators]
+        self.cost = [self.op_cost[o] for o in self.owner]
+        self.n_pre = [len(p) for p in self.pre]
         self.users: list[list[int]] = [[] for _ in task.facts]
-        for i, op in enumerate(ops):
-            for f in op.pre:
-                self.users[f].append(i)
-        self.no_pre = [i for i, op in enumerate(ops) if not op.pre]
+        for r, pre in enumerate(self.pre):
+            for f in pre:
+                self.users[f].append(r)
+        self.no_pre = [r for r, pre in enumerate(self.pre) if not pre]
         self.goal = task.goal
         self.goal_mask = task.goal_mask
 
@@ -98,7 +112,7 @@ class _Relaxed:
 
 class HMaxHeuristic:
     def __init__(self, task: Task) -> None:
-        self.relaxed = _Relaxed(task)
+        self.relaxed = RelaxedTask(task)
 
     def __call__(self, state: int) -> float:
         cost, _ = self.relaxed.explore(state, True)
@@ -107,7 +121,7 @@ class HMaxHeuristic:
 
 class HAddHeuristic:
     def __init__(self, task: Task) -> None:
-        self.relaxed = _Relaxed(task)
+        self.relaxed = RelaxedTask(task)
 
     def __call__(self, state: int) -> float:
         cost, _ = self.relaxed.explore(state, False)
@@ -118,13 +132,14 @@ class FFHeuristic:
     """hFF with preferred operators (see the module docstring)."""
 
     def __init__(self, task: Task) -> None:
-        self.relaxed = _Relaxed(task)
+        self.relaxed = RelaxedTask(task)
 
     def __call__(self, state: int) -> float:
         return self.evaluate(state)[0]
 
     def evaluate(self, state: int) -> tuple[float, list[int]]:
-        """``(h, relaxed plan)``: the relaxed plan's operators, in discovery order."""
+        """``(h, relaxed plan)``: the operators of the relaxed plan, in discovery order;
+        ``h`` is the sum of their costs, each counted once."""
         relaxed = self.relaxed
         cost, supporter = relaxed.explore(state, False)
         plan: list[int] = []
@@ -144,10 +159,11 @@ class FFHeuristic:
                 if p not in seen and not state >> p & 1:
                     seen.add(p)
                     stack.append(p)
-        return sum(relaxed.cost[o] for o in plan), plan
+        owners = list(dict.fromkeys(relaxed.owner[r] for r in plan))
+        return sum(relaxed.op_cost[o] for o in owners), owners
 
 
 def unreachable_goals(task: Task) -> list[int]:
     """Goal facts that no relaxed plan from the initial state reaches."""
-    cost, _ = _Relaxed(task).explore(task.init, True)
+    cost, _ = RelaxedTask(task).explore(task.init, True)
     return [g for g in task.goal if cost[g] == INF]

@@ -1,11 +1,14 @@
 """Read PDDL domains and problems into :class:`Domain` and :class:`Problem`.
 
-The fragment: STRIPS with ``:typing``, ``:negative-preconditions`` and ``:equality``.
-Pre-conditions and goals are conjunctions of atoms, negated atoms and (in)equalities;
-effects are conjunctions of atoms and negated atoms.  Anything else (``or``,
-``forall``, conditional effects, ``either`` types, numeric fluents, an unsupported
-requirement, a parent type that is never declared) is an :class:`InputError` at the
-line and column where it is written.
+The fragment Fast Downward reads, without numeric planning and derived predicates:
+STRIPS with ``:typing`` (``either`` types too), ``:negative-preconditions``,
+``:equality``, ``:adl`` (``:disjunctive-preconditions``, ``:quantified-preconditions``,
+``:conditional-effects``) and ``:action-costs`` (``(:functions (total-cost) ...)``,
+``(increase (total-cost) ...)``, ``(:metric minimize (total-cost))``).  A requirement
+that is used but not declared is accepted, as Fast Downward does;
+:func:`undeclared_requirements` says which, for the caller to warn about.  Anything
+else (an unsupported requirement, a parent type that is never declared, a numeric
+condition) is an :class:`InputError` at the line and column where it is written.
 """
 
 from __future__ import annotations
@@ -13,25 +16,12 @@ from __future__ import annotations
 from pathlib import Path
 
 from oacplan.errors import InputError
+from oacplan.planning.pddl.conditions import (ConditionReader, atom, expect_list,
+                                              expect_symbol, literal_fields, read_effects)
 from oacplan.planning.pddl.lexer import SList, Symbol, parse
+from oacplan.planning.pddl.requirements import SUPPORTED_REQUIREMENTS
 from oacplan.planning.schema import (ROOT_TYPE, ActionSchema, Atom, Domain, Parameter,
-                                     Predicate, Problem, validate)
-
-SUPPORTED_REQUIREMENTS = (":strips", ":typing", ":negative-preconditions", ":equality")
-
-
-def _expect_list(node, what: str, parent: SList) -> SList:
-    if not isinstance(node, SList):
-        mark = node.mark if isinstance(node, Symbol) else parent.mark
-        raise mark.error(f"expected a parenthesised {what}, found '{node}'", what)
-    return node
-
-
-def _expect_symbol(node, what: str, parent: SList) -> Symbol:
-    if not isinstance(node, Symbol):
-        mark = node.mark if isinstance(node, SList) else parent.mark
-        raise mark.error(f"expected {what}, found a list", what)
-    return node
+                                     Predicate, Problem, either_type, validate)
 
 
 def _header(node: SList, keyword: str) -> Symbol:
@@ -40,7 +30,7 @@ def _header(node: SList, keyword: str) -> Symbol:
         raise node.mark.error("expected (define ...)", "define")
     if len(node) < 2:
         raise node.mark.error(f"expected ({keyword} NAME) after define", "define")
-    head = _expect_list(node[1], f"({keyword} NAME)", node)
+    head = expect_list(node[1], f"({keyword} NAME)", node)
     if len(head) != 2 or head[0] != keyword or not isinstance(head[1], Symbol):
         raise head.mark.error(f"expected ({keyword} NAME)", "define")
     return head[1]
@@ -48,7 +38,7 @@ def _header(node: SList, keyword: str) -> Symbol:
 
 def _sections(node: SList):
     for section in node[2:]:
-        section = _expect_list(section, "section such as (:predicates ...)", node)
+        section = expect_list(section, "section such as (:predicates ...)", node)
         if not section or not isinstance(section[0], Symbol) or \
                 not section[0].startswith(":"):
             raise section.mark.error("expected a section keyword such as :predicates",
@@ -56,27 +46,44 @@ def _sections(node: SList):
         yield section[0], section
 
 
+def _type_name(node, what: str, domain: Domain | None) -> str:
+    """A type after '-': a name, or ``(either t ...)`` (registered in ``domain``)."""
+    if isinstance(node, SList):
+        if not node or node[0] != "either" or len(node) < 2 or domain is None:
+            raise node.mark.error("expected a type name or (either TYPE ...) after '-'",
+                                  what)
+        members = tuple(sorted({str(expect_symbol(t, "a type name", node))
+                                for t in node[1:]}))
+        for member in members:
+            if member not in domain.types:
+                raise node.mark.error(f"type '{member}' is not declared (declared: "
+                                      f"{', '.join(sorted(domain.types))})", what)
+        if len(members) == 1:
+            return members[0]
+        name = either_type(members)
+        domain.either[name] = members
+        return name
+    if domain is not None and node not in domain.types:
+        raise node.mark.error(f"type '{node}' is not declared "
+                              f"(declared: {', '.join(sorted(domain.types))})", what)
+    return node  # the Symbol, whose mark the :types section reports errors at
+
+
 def _typed_list(items, what: str, parent: SList, variables: bool,
-                types: dict[str, str | None] | None) -> list[tuple[Symbol, Symbol | None]]:
-    """``a b - t c`` -> [(a, t), (b, t), (c, None)]; None means untyped."""
-    out: list[tuple[Symbol, Symbol | None]] = []
+                domain: Domain | None) -> list[tuple[Symbol, str | None]]:
+    """``a b - t c`` -> [(a, t), (b, t), (c, None)]; None means untyped.  With
+    ``domain`` None (the :types section) types are not checked."""
+    out: list[tuple[Symbol, str | None]] = []
     pending: list[Symbol] = []
     i = 0
     while i < len(items):
-        item = _expect_symbol(items[i], f"a name in the {what}", parent)
+        item = expect_symbol(items[i], f"a name in the {what}", parent)
         if item == "-":
             if i + 1 >= len(items):
                 raise item.mark.error(f"expected a type after '-' in the {what}", what)
-            type_name = items[i + 1]
-            if isinstance(type_name, SList):
-                if type_name and type_name[0] == "either":
-                    raise type_name.mark.error("'either' types are not supported", what)
-                raise type_name.mark.error("expected a type name after '-'", what)
             if not pending:
                 raise item.mark.error(f"'-' with no names before it in the {what}", what)
-            if types is not None and type_name not in types:
-                raise type_name.mark.error(f"type '{type_name}' is not declared "
-                                           f"(declared: {', '.join(sorted(types))})", what)
+            type_name = _type_name(items[i + 1], what, domain)
             out.extend((name, type_name) for name in pending)
             pending = []
             i += 2
@@ -90,73 +97,29 @@ def _typed_list(items, what: str, parent: SList, variables: bool,
     return out
 
 
-def _parameters(node, what: str, parent: SList,
-                types: dict[str, str | None]) -> tuple[Parameter, ...]:
-    node = _expect_list(node, f"parameter list of {what}", parent)
-    params = []
-    seen = set()
-    for name, type_name in _typed_list(node, f"parameters of {what}", node, True, types):
-        if name in seen:
-            raise name.mark.error(f"parameter {name} is declared twice", what)
-        seen.add(name)
-        params.append(Parameter(str(name), str(type_name or ROOT_TYPE), name.mark))
-    return tuple(params)
+def _parameter_reader(domain: Domain):
+    def parameters(node, what: str, parent: SList) -> tuple[Parameter, ...]:
+        node = expect_list(node, f"parameter list of {what}", parent)
+        params = []
+        seen = set()
+        for name, type_name in _typed_list(node, f"parameters of {what}", node, True,
+                                           domain):
+            if name in seen:
+                raise name.mark.error(f"parameter {name} is declared twice", what)
+            seen.add(name)
+            params.append(Parameter(str(name), str(type_name or ROOT_TYPE), name.mark))
+        return tuple(params)
+    return parameters
 
 
-def _atom(node, what: str, parent: SList) -> Atom:
-    node = _expect_list(node, f"atom in {what}", parent)
-    if not node:
-        raise node.mark.error("expected an atom (predicate args...), found ()", what)
-    head = _expect_symbol(node[0], f"a predicate name in {what}", node)
-    if head in ("and", "or", "not", "=", "forall", "exists", "when", "imply"):
-        raise node.mark.error(f"'{head}' is not allowed here, expected an atom", what)
-    args = tuple(str(_expect_symbol(a, f"an argument of ({head} ...)", node))
-                 for a in node[1:])
-    return Atom(str(head), args, node.mark)
-
-
-def _conjunction(node, what: str, parent: SList, allow_equality: bool):
-    """Yield (positive, item) for each conjunct; item is an Atom or ('=', a, b)."""
-    node = _expect_list(node, what, parent)
-    if not node:
-        return
-    head = node[0]
-    if head == "and":
-        for part in node[1:]:
-            yield from _conjunction(part, what, node, allow_equality)
-        return
-    if head == "not":
-        if len(node) != 2:
-            raise node.mark.error("expected (not ATOM)", what)
-        inner = _expect_list(node[1], f"negated atom in {what}", node)
-        for positive, item in _conjunction(inner, what, node, allow_equality):
-            if not positive or (inner and inner[0] == "and"):
-                raise inner.mark.error("only an atom or (= a b) may be negated", what)
-            yield False, item
-        return
-    if head == "=":
-        if not allow_equality:
-            raise node.mark.error(f"(= ...) is not allowed in {what}", what)
-        if len(node) != 3:
-            raise node.mark.error("expected (= a b) with two terms", what)
-        a = _expect_symbol(node[1], "a term", node)
-        b = _expect_symbol(node[2], "a term", node)
-        yield True, ("=", str(a), str(b), node.mark)
-        return
-    if head in ("or", "forall", "exists", "imply", "when", "increase"):
-        raise node.mark.error(f"'{head}' is not supported: only STRIPS conjunctions of "
-                              "(negated) atoms", what)
-    yield True, _atom(node, what, parent)
-
-
-def _action(node: SList, types: dict[str, str | None]) -> ActionSchema:
+def _action(node: SList, domain: Domain) -> ActionSchema:
     if len(node) < 2 or not isinstance(node[1], Symbol):
         raise node.mark.error("expected (:action NAME :parameters (...) ...)", ":action")
     name = node[1]
     fields = {}
     i = 2
     while i < len(node):
-        key = _expect_symbol(node[i], "a keyword such as :parameters", node)
+        key = expect_symbol(node[i], "a keyword such as :parameters", node)
         if key not in (":parameters", ":precondition", ":effect"):
             raise key.mark.error(f"unknown action field '{key}' (expected :parameters, "
                                  ":precondition or :effect)", f"action {name}")
@@ -166,29 +129,32 @@ def _action(node: SList, types: dict[str, str | None]) -> ActionSchema:
             raise key.mark.error(f"{key} has no value", f"action {name}")
         fields[key] = node[i + 1]
         i += 2
-    params = _parameters(fields.get(":parameters", SList(node.mark)), f"action {name}",
-                         node, types)
-    pre, neg, eq, neq = [], [], [], []
+    parameters = _parameter_reader(domain)
+    reader = ConditionReader(parameters)
+    params = parameters(fields.get(":parameters", SList(node.mark)), f"action {name}", node)
+    pre: list[Atom] = []
+    neg: list[Atom] = []
+    eq: list[tuple[str, str]] = []
+    neq: list[tuple[str, str]] = []
+    formula = None
     if ":precondition" in fields:
-        for positive, item in _conjunction(fields[":precondition"],
-                                           f"precondition of {name}", node, True):
-            if isinstance(item, tuple):
-                (eq if positive else neq).append((item[1], item[2]))
-            else:
-                (pre if positive else neg).append(item)
-    add, delete = [], []
-    if ":effect" in fields:
-        for positive, item in _conjunction(fields[":effect"], f"effect of {name}", node,
-                                           False):
-            (add if positive else delete).append(item)
+        condition = reader.formula(fields[":precondition"], f"precondition of {name}", node)
+        literals = literal_fields(condition)
+        if literals is None:
+            formula = condition
+        else:
+            pre, neg, eq, neq = literals
+    effects = read_effects(fields.get(":effect", SList(node.mark)), f"effect of {name}",
+                           node, reader)
     return ActionSchema(str(name), params, tuple(pre), tuple(neg), tuple(eq), tuple(neq),
-                        tuple(add), tuple(delete), mark=name.mark)
+                        tuple(effects.add), tuple(effects.delete), effects.cost,
+                        name.mark, formula, tuple(effects.conditional), effects.cost_term)
 
 
 def _requirements(section: SList) -> set[str]:
     found = set()
     for item in section[1:]:
-        item = _expect_symbol(item, "a requirement such as :strips", section)
+        item = expect_symbol(item, "a requirement such as :strips", section)
         if item not in SUPPORTED_REQUIREMENTS:
             raise item.mark.error(f"requirement {item} is not supported (supported: "
                                   f"{' '.join(SUPPORTED_REQUIREMENTS)})", ":requirements")
@@ -209,15 +175,15 @@ def _types(section: SList) -> dict[str, str | None]:
             continue
         if parent not in types:
             # Fast Downward silently invents such a type; a typo should not pass.
-            raise parent.mark.error(f"parent type '{parent}' of '{name}' is not declared "
-                                    f"in :types", ":types")
+            raise getattr(parent, "mark", name.mark).error(f"parent type '{parent}' of '{name}' is not declared "
+                                  f"in :types", ":types")
         if name == ROOT_TYPE:
             raise name.mark.error("type 'object' cannot have a parent", ":types")
         types[str(name)] = str(parent)
     for name, _ in entries:
         if name != ROOT_TYPE:
             seen = set()
-            child = str(name)
+            child: str | None = str(name)
             while child is not None:
                 if child in seen:
                     raise name.mark.error(f"type '{name}' is in a cycle of parent types",
@@ -227,12 +193,38 @@ def _types(section: SList) -> dict[str, str | None]:
     return types
 
 
-def _objects(section: SList, what: str, types, into: dict[str, str], marks: dict) -> None:
-    for name, type_name in _typed_list(section[1:], what, section, False, types):
+def _objects(section: SList, what: str, domain: Domain, into: dict[str, str],
+             marks: dict) -> None:
+    for name, type_name in _typed_list(section[1:], what, section, False, domain):
         if name in into:
             raise name.mark.error(f"'{name}' is declared twice", what)
         into[str(name)] = str(type_name or ROOT_TYPE)
         marks[str(name)] = name.mark
+
+
+def _signatures(section: SList, domain: Domain, what: str) -> dict[str, Predicate]:
+    """``(:predicates (p ?x - t) ...)`` or ``(:functions (f ?x) - number ...)``."""
+    out: dict[str, Predicate] = {}
+    parameters = _parameter_reader(domain)
+    items = list(section[1:])
+    i = 0
+    while i < len(items):
+        item = expect_list(items[i], f"{what} entry (name ?x - type ...)", section)
+        i += 1
+        if what == ":functions" and i < len(items) and items[i] == "-":
+            if i + 1 >= len(items) or items[i + 1] != "number":
+                raise items[i].mark.error("expected '- number': only numeric functions "
+                                          "are supported", what)
+            i += 2
+        if not item or not isinstance(item[0], Symbol):
+            raise item.mark.error("expected (name ?x - type ...)", what)
+        if item[0] in out:
+            raise item.mark.error(f"'{item[0]}' is declared twice", what)
+        rest = SList(item.mark)
+        rest.extend(item[1:])
+        out[str(item[0])] = Predicate(str(item[0]), parameters(rest, f"{item[0]}", item),
+                                      item.mark)
+    return out
 
 
 def _read_text(path) -> tuple[str, str]:
@@ -246,8 +238,7 @@ def parse_domain(text: str, file: str | None = None) -> Domain:
     """The :class:`Domain` written in PDDL ``text``; validated."""
     node = parse(text, file)
     name = _header(node, "domain")
-    domain = Domain(str(name))
-    requirements: set[str] = set()
+    domain = Domain(str(name), mark=node.mark)
     constant_marks: dict = {}
     seen = set()
     for key, section in _sections(node):
@@ -255,62 +246,79 @@ def parse_domain(text: str, file: str | None = None) -> Domain:
             raise section.mark.error(f"section {key} is given twice", key)
         seen.add(key)
         if key == ":requirements":
-            requirements = _requirements(section)
+            domain.requirements = frozenset(_requirements(section))
         elif key == ":types":
             domain.types = _types(section)
         elif key == ":constants":
-            _objects(section, ":constants", domain.types, domain.constants, constant_marks)
+            _objects(section, ":constants", domain, domain.constants, constant_marks)
         elif key == ":predicates":
-            for item in section[1:]:
-                item = _expect_list(item, "predicate (name ?x - type ...)", section)
-                if not item or not isinstance(item[0], Symbol):
-                    raise item.mark.error("expected (name ?x - type ...)", ":predicates")
-                if item[0] in domain.predicates:
-                    raise item.mark.error(f"predicate '{item[0]}' is declared twice",
-                                          ":predicates")
-                params = _parameters(_rest(item), f"predicate {item[0]}", item,
-                                     domain.types)
-                domain.predicates[str(item[0])] = Predicate(str(item[0]), params,
-                                                            item.mark)
+            domain.predicates = _signatures(section, domain, ":predicates")
+        elif key == ":functions":
+            domain.functions = _signatures(section, domain, ":functions")
         elif key == ":action":
-            action = _action(section, domain.types)
+            action = _action(section, domain)
             if any(a.name == action.name for a in domain.actions):
                 raise action.mark.error(f"action '{action.name}' is declared twice",
                                         ":action")
             domain.actions.append(action)
         else:
             raise key.mark.error(f"section {key} is not supported (expected :requirements,"
-                                 " :types, :constants, :predicates or :action)", key)
-    _check_requirements(domain, requirements, node)
+                                 " :types, :constants, :predicates, :functions or :action)",
+                                 key)
+    _check_costs(domain)
     validate(domain)
     return domain
 
 
-def _rest(item: SList) -> SList:
-    rest = SList(item.mark)
-    rest.extend(item[1:])
-    return rest
+def _check_costs(domain: Domain) -> None:
+    for action in domain.actions:
+        term = action.cost_term
+        if term is None:
+            continue
+        declared = domain.functions.get(term.predicate)
+        if declared is None or declared.arity != len(term.args):
+            raise term.mark.error(f"{term} is not a declared function of {len(term.args)} "
+                                  "arguments", f"action {action.name}")
+        names = {p.name for p in action.parameters}
+        for arg in term.args:
+            if arg.startswith("?") and arg not in names:
+                raise term.mark.error(f"{term} uses {arg}, which is not a parameter",
+                                      f"action {action.name}")
 
 
-def _check_requirements(domain: Domain, requirements: set[str], node: SList) -> None:
-    """A domain that declares requirements must declare what it uses."""
-    if not requirements:
-        return
-    uses = {":typing": len(domain.types) > 1,
-            ":negative-preconditions": any(a.negative_precondition
-                                           for a in domain.actions),
-            ":equality": any(a.equalities or a.inequalities for a in domain.actions)}
-    for requirement, used in uses.items():
-        if used and requirement not in requirements:
-            raise node.mark.error(f"the domain uses {requirement} but does not declare it "
-                                  "in :requirements", ":requirements")
+def _init(section: SList, problem: Problem) -> None:
+    for item in section[1:]:
+        item = expect_list(item, "fact in :init", section)
+        if item and item[0] == "=":
+            if len(item) != 3 or not isinstance(item[1], SList) or \
+                    not isinstance(item[2], Symbol):
+                raise item.mark.error("expected (= (function args ...) NUMBER)", ":init")
+            term = atom(item[1], ":init", item)
+            try:
+                value = int(float(item[2]))
+            except ValueError:
+                raise item[2].mark.error(f"expected a number, found '{item[2]}'",
+                                         ":init") from None
+            if value != float(item[2]) or value < 0:
+                raise item[2].mark.error("expected a non-negative whole number as a cost, "
+                                         f"found {item[2]}", ":init")
+            problem.functions[(term.predicate, *term.args)] = value
+        else:
+            problem.init.add(atom(item, ":init", section))
+
+
+def _metric(section: SList) -> bool:
+    if len(section) != 3 or section[1] != "minimize" or not isinstance(section[2], SList) \
+            or list(section[2]) != ["total-cost"]:
+        raise section.mark.error("expected (:metric minimize (total-cost))", ":metric")
+    return True
 
 
 def parse_problem(text: str, domain: Domain, file: str | None = None) -> Problem:
     """The :class:`Problem` written in PDDL ``text`` for ``domain``; validated."""
     node = parse(text, file)
     name = _header(node, "problem")
-    problem = Problem(str(name), domain.name)
+    problem = Problem(str(name), domain.name, minimize_cost=False)
     marks: dict = {}
     seen = set()
     has_goal = False
@@ -324,24 +332,29 @@ def parse_problem(text: str, domain: Domain, file: str | None = None) -> Problem
         elif key == ":requirements":
             _requirements(section)
         elif key == ":objects":
-            _objects(section, ":objects", domain.types, problem.objects, marks)
+            _objects(section, ":objects", domain, problem.objects, marks)
             for obj in problem.objects:
                 if obj in domain.constants:
                     raise marks[obj].error(f"'{obj}' is already a constant of the domain",
                                            ":objects")
         elif key == ":init":
-            for item in section[1:]:
-                atom = _atom(item, ":init", section)
-                problem.init.add(atom)
+            _init(section, problem)
         elif key == ":goal":
             if len(section) != 2:
                 raise section.mark.error("expected (:goal CONDITION)", ":goal")
             has_goal = True
-            for positive, item in _conjunction(section[1], "goal", section, False):
-                (problem.goal if positive else problem.negative_goal).append(item)
+            goal = ConditionReader(_parameter_reader(domain)).formula(section[1], "goal",
+                                                                       section)
+            literals = literal_fields(goal)
+            if literals is None or literals[2] or literals[3]:
+                problem.goal_formula = goal
+            else:
+                problem.goal, problem.negative_goal = literals[0], literals[1]
+        elif key == ":metric":
+            problem.minimize_cost = _metric(section)
         else:
             raise key.mark.error(f"section {key} is not supported (expected :domain, "
-                                 ":objects, :init or :goal)", key)
+                                 ":objects, :init, :goal or :metric)", key)
     if not has_goal:
         raise node.mark.error("the problem has no (:goal ...)", ":goal")
     validate(domain, problem)

@@ -1,0 +1,6 @@
+(define (problem tidy-3)
+  (:domain tidy)
+  (:objects cup plate anvil - item b1 b2 - box)
+  (:init (loose cup) (loose plate) (loose anvil) (heavy anvil))
+  (:goal (and (forall (?i - item) (not (loose ?i)))
+              (forall (?b - box) (imply (exists (?i - item) (in ?i ?b)) (closed ?b))))))

@@ -1,0 +1,6 @@
+(define (problem briefcase-3)
+  (:domain briefcase)
+  (:objects home office shop - location dict paycheck book - portable)
+  (:init (at-bc home) (at dict home) (at paycheck home) (at book office))
+  (:goal (and (at dict office) (at paycheck shop) (at book home) (at-bc home)
+              (not (in dict)))))

@@ -1,0 +1,5 @@
+(define (problem fleet-2)
+  (:domain fleet)
+  (:objects t1 - truck p1 - plane x y z - city)
+  (:init (at t1 x) (at p1 z) (link x y) (link y z))
+  (:goal (and (at t1 z) (at p1 x))))

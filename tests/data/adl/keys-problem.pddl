@@ -1,0 +1,5 @@
+(define (problem keys-3)
+  (:domain keys)
+  (:objects k1 k2 k3 - key d1 d2 - door)
+  (:init (lying k1) (lying k2) (lying k3) (fits k2 d1) (fits k3 d1) (fits k3 d2))
+  (:goal (and (open d1) (open d2))))

@@ -1,0 +1,6 @@
+(define (problem lights-3)
+  (:domain lights)
+  (:objects l1 l2 l3 - light hall kitchen - room)
+  (:init (on l1) (on l2) (on l3) (in l1 hall) (in l2 kitchen) (in l3 kitchen)
+         (robot-in hall))
+  (:goal (locked hall)))

@@ -1,0 +1,13 @@
+; Every length is defined (99 where there is no road), as some validators require.
+(define (problem roads-5)
+  (:domain roads)
+  (:objects a b c d e - city)
+  (:init (at a) (road a b) (road b c) (road c e) (road a d) (road d e) (road b e)
+         (= (length a a) 99) (= (length a b) 4) (= (length a c) 99) (= (length a d) 9) (= (length a e) 99)
+         (= (length b a) 99) (= (length b b) 99) (= (length b c) 3) (= (length b d) 99) (= (length b e) 10)
+         (= (length c a) 99) (= (length c b) 99) (= (length c c) 99) (= (length c d) 99) (= (length c e) 2)
+         (= (length d a) 99) (= (length d b) 99) (= (length d c) 99) (= (length d d) 99) (= (length d e) 9)
+         (= (length e a) 99) (= (length e b) 99) (= (length e c) 99) (= (length e d) 99) (= (length e e) 99)
+         (= (total-cost) 0))
+  (:goal (at e))
+  (:metric minimize (total-cost)))

@@ -1,0 +1,11 @@
+; Disjunctive pre-conditions: go out with an umbrella or when it is dry; imply.
+(define (domain weather)
+  (:requirements :strips :disjunctive-preconditions :negative-preconditions)
+  (:predicates (raining) (umbrella) (out) (coat) (warm) (shop-open))
+  (:action take-umbrella :parameters () :precondition (not (umbrella))
+    :effect (umbrella))
+  (:action put-on-coat :parameters () :precondition (not (coat)) :effect (coat))
+  (:action go-out :parameters ()
+    :precondition (and (or (not (raining)) (umbrella)) (imply (not (warm)) (coat)))
+    :effect (out))
+  (:action wait :parameters () :precondition (raining) :effect (not (raining))))

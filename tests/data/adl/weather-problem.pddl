@@ -1,0 +1,4 @@
+(define (problem weather-1)
+  (:domain weather)
+  (:init (raining))
+  (:goal (out)))
