@@ -163,3 +163,33 @@ def validate_with_unified_planning(domain: str, problem: str, steps: list[str]) 
     plan = reader.parse_plan_string(task, "\n".join(steps))
     with up.PlanValidator(problem_kind=task.kind) as validator:
         return validator.validate(task, plan).status.name == "VALID"
+
+
+def pyperplan_plan(domain: str, problem: str, config: str) -> dict:
+    """pyperplan's plan (step texts) or None and its h(init), for a child process."""
+    from pyperplan.heuristics.lm_cut import LmCutHeuristic
+    from pyperplan.heuristics.relaxation import hFFHeuristic
+    from pyperplan.search import astar_search, greedy_best_first_search
+    from pyperplan.search.searchspace import make_root_node
+
+    task = pyperplan_task(domain, problem)
+    heuristic_class = hFFHeuristic if config == "pyperplan GBFS+hFF" else LmCutHeuristic
+    search = greedy_best_first_search if config == "pyperplan GBFS+hFF" else astar_search
+    heuristic = heuristic_class(task)
+    h_init = heuristic(make_root_node(task.initial_state))
+    plan = search(task, heuristic)
+    return {"plan": None if plan is None else [op.name for op in plan],
+            "h_init": None if h_init == float("inf") else int(h_init)}
+
+
+def valid_in_pyperplan(domain: str, problem: str, steps: list[str]) -> bool:
+    """Whether the plan executes on pyperplan's ground task and reaches its goal."""
+    task = pyperplan_task(domain, problem)
+    by_name = {op.name: op for op in task.operators}
+    state = task.initial_state
+    for step in steps:
+        op = by_name.get(step.lower())
+        if op is None or not op.applicable(state):
+            return False
+        state = op.apply(state)
+    return task.goal_reached(state)

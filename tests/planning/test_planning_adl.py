@@ -42,16 +42,8 @@ def independently_valid(task: str, steps: list[str]) -> bool:
     if task != "fleet":
         return validate_with_unified_planning(*files(task), steps)
     pytest.importorskip("pyperplan")
-    from benchmarks.planning_peers import pyperplan_task
-    peer = pyperplan_task(*files(task))
-    by_name = {op.name: op for op in peer.operators}
-    state = peer.initial_state
-    for step in steps:
-        op = by_name.get(step)
-        if op is None or not op.applicable(state):
-            return False
-        state = op.apply(state)
-    return peer.goal_reached(state)
+    from benchmarks.planning_peers import valid_in_pyperplan
+    return valid_in_pyperplan(*files(task), steps)
 
 
 @pytest.fixture(scope="module")
