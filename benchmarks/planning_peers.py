@@ -27,6 +27,8 @@ FD_SEARCHES = {
     "fd lama-first": (["--alias", "lama-first"], []),
     "fd A*+LM-cut": ([], ["--search", "astar(lmcut())"]),
     "fd A*+blind": ([], ["--search", "astar(blind())"]),
+    # evaluates the initial state only (no plan has cost below 1): its h(init)
+    "fd LM-cut h(init)": ([], ["--search", "astar(lmcut(), bound=1)"]),
 }
 
 
@@ -193,3 +195,70 @@ def valid_in_pyperplan(domain: str, problem: str, steps: list[str]) -> bool:
             return False
         state = op.apply(state)
     return task.goal_reached(state)
+
+
+@dataclass
+class SasTask:
+    """Fast Downward's translation of a task (its ``output.sas``) as STRIPS over the
+    finite-domain facts ``var = value`` (numbered variable by variable): what its
+    heuristics see, in its order."""
+
+    n_facts: int
+    pre: list[tuple[int, ...]]
+    add: list[tuple[int, ...]]
+    cost: list[int]
+    goal: list[int]
+    init: list[int]
+
+
+def fast_downward_translation(domain: str, problem: str) -> SasTask:
+    """Run Fast Downward's translator and read its output (unconditional effects only)."""
+    driver = fast_downward_driver()
+    if driver is None:
+        raise RuntimeError("Fast Downward (up-fast-downward) is not installed")
+    with tempfile.TemporaryDirectory() as work:
+        subprocess.run([sys.executable, str(driver), "--translate",
+                        str(Path(domain).resolve()), str(Path(problem).resolve())],
+                       capture_output=True, cwd=work, check=True)
+        lines = iter((Path(work) / "output.sas").read_text().splitlines())
+    while next(lines) != "end_metric":
+        pass
+    offsets = [0]
+    for _ in range(int(next(lines))):
+        next(lines), next(lines), next(lines)  # begin_variable, name, axiom layer
+        size = int(next(lines))
+        for _ in range(size + 1):  # the values' names, end_variable
+            next(lines)
+        offsets.append(offsets[-1] + size)
+    for _ in range(int(next(lines))):  # mutex groups
+        next(lines)
+        for _ in range(int(next(lines)) + 1):
+            next(lines)
+    next(lines)  # begin_state
+    init = [offsets[v] + int(next(lines)) for v in range(len(offsets) - 1)]
+    next(lines), next(lines)  # end_state, begin_goal
+    goal = []
+    for _ in range(int(next(lines))):
+        var, value = map(int, next(lines).split())
+        goal.append(offsets[var] + value)
+    next(lines)  # end_goal
+    task = SasTask(offsets[-1], [], [], [], goal, init)
+    for _ in range(int(next(lines))):
+        next(lines), next(lines)  # begin_operator, name
+        pre = []
+        for _ in range(int(next(lines))):
+            var, value = map(int, next(lines).split())
+            pre.append(offsets[var] + value)
+        add = []
+        for _ in range(int(next(lines))):
+            n_conditions, var, before, after = map(int, next(lines).split())
+            if n_conditions:
+                raise ValueError("conditional effects are not read")
+            if before >= 0:
+                pre.append(offsets[var] + before)
+            add.append(offsets[var] + after)
+        task.cost.append(int(next(lines)))
+        next(lines)  # end_operator
+        task.pre.append(tuple(pre))
+        task.add.append(tuple(add))
+    return task

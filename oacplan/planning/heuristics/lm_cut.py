@@ -27,7 +27,7 @@ from __future__ import annotations
 import heapq
 import math
 
-from oacplan.planning.heuristics.relaxation import RelaxedTask
+from oacplan.planning.heuristics.relaxation import RelaxedTask, native, state_bytes
 from oacplan.planning.task import Task, members
 
 INF = math.inf
@@ -42,6 +42,7 @@ class LmCutHeuristic:
 
     def __init__(self, task: Task) -> None:
         relaxed = RelaxedTask(task)
+        self.native = native(relaxed)
         n = len(task.facts)
         self.init_fact, self.goal_fact = n, n + 1
         self.n_facts = n + 2
@@ -99,6 +100,9 @@ class LmCutHeuristic:
         return fact_val, op_val, pcf, by_pcf
 
     def __call__(self, state: int) -> float:
+        if self.native is not None:
+            h = self.native.lmcut(state_bytes(state, self.n_facts - 2))
+            return INF if h < 0 else h
         sources = members(state) + [self.init_fact]
         cost = self.cost[:]
         fact_val, op_val, pcf, by_pcf = self._hmax(sources, cost)

@@ -24,6 +24,11 @@ import math
 
 from oacplan.planning.task import Task, members
 
+try:
+    from oacplan.planning.heuristics._relaxation import Relaxation as _Relaxation
+except ImportError:  # not compiled: the Python code below runs instead
+    _Relaxation = None
+
 INF = math.inf
 
 
@@ -110,11 +115,29 @@ class RelaxedTask:
         return cost, supporter
 
 
+def native(relaxed: RelaxedTask):
+    """The C implementation over ``relaxed`` (:mod:`._relaxation`), or None where it
+    is not built: the heuristics then run the Python code of this module."""
+    if _Relaxation is None:
+        return None
+    return _Relaxation(relaxed.n_facts, relaxed.pre, relaxed.add, relaxed.owner,
+                       relaxed.op_cost, relaxed.goal)
+
+
+def state_bytes(state: int, n_facts: int) -> bytes:
+    """The bitset as the C code reads it."""
+    return state.to_bytes((n_facts + 8) // 8, "little")
+
+
 class HMaxHeuristic:
     def __init__(self, task: Task) -> None:
         self.relaxed = RelaxedTask(task)
+        self.native = native(self.relaxed)
 
     def __call__(self, state: int) -> float:
+        if self.native is not None:
+            h = self.native.hmax(state_bytes(state, self.relaxed.n_facts))
+            return INF if h < 0 else h
         cost, _ = self.relaxed.explore(state, True)
         return max((cost[g] for g in self.relaxed.goal), default=0)
 
@@ -133,15 +156,20 @@ class FFHeuristic:
 
     def __init__(self, task: Task) -> None:
         self.relaxed = RelaxedTask(task)
+        self.native = native(self.relaxed)
 
     def __call__(self, state: int) -> float:
         return self.evaluate(state)[0]
 
     def evaluate(self, state: int) -> tuple[float, list[int]]:
-        """``(h, relaxed plan)``: the operators of the relaxed plan, in discovery order;
-        ``h`` is the sum of their costs, each counted once."""
+        """``(h, preferred operators)``: ``h`` is the cost of the relaxed plan, each of
+        its operators counted once; the preferred operators are those of its
+        operators whose relaxed pre-conditions hold in ``state``."""
+        if self.native is not None:
+            h, preferred = self.native.ff(state_bytes(state, self.relaxed.n_facts))
+            return (INF, []) if h < 0 else (h, preferred)
         relaxed = self.relaxed
-        cost, supporter = relaxed.explore(state, False)
+        _, supporter = relaxed.explore(state, False)
         plan: list[int] = []
         in_plan = set()
         stack = [g for g in relaxed.goal if not state >> g & 1]
@@ -160,7 +188,10 @@ class FFHeuristic:
                     seen.add(p)
                     stack.append(p)
         owners = list(dict.fromkeys(relaxed.owner[r] for r in plan))
-        return sum(relaxed.op_cost[o] for o in owners), owners
+        preferred = list(dict.fromkeys(
+            relaxed.owner[r] for r in plan
+            if all(state >> p & 1 for p in relaxed.pre[r])))
+        return sum(relaxed.op_cost[o] for o in owners), preferred
 
 
 def unreachable_goals(task: Task) -> list[int]:

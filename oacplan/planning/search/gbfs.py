@@ -76,7 +76,7 @@ def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
         state = task.init if o is None else ops[o].apply(parent_state)
         if state not in parent:
             parent[state] = None if o is None else (parent_state, o)
-            h, relaxed_plan = heuristic.evaluate(state)
+            h, preferred_ops = heuristic.evaluate(state)
             evaluated += 1
             if h < math.inf:
                 expanded += 1
@@ -87,7 +87,7 @@ def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
                 if h < best_h:
                     best_h = h
                     turns[1] -= BOOST
-                preferred = set(relaxed_plan)
+                preferred = set(preferred_ops)
                 open_goals = goal_mask & ~state
                 for succ_op in task.applicable(state):
                     generated += 1

@@ -1,0 +1,87 @@
+"""The heuristics in C (when built) against independent truth: hmax equal to the
+Python implementation's (unique values), LM-cut between hmax and h* (breadth-first
+search) and, run on Fast Downward's own translation of a task, equal to Fast Downward's
+LM-cut (same facts, same order, same tie-breaking); hFF at least hmax, 0 exactly in
+goal states, and its preferred operators applicable."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+from planning_paths import IPC
+
+from oacplan.planning.grounding import ground
+from oacplan.planning.heuristics import FFHeuristic, HMaxHeuristic, LmCutHeuristic
+from oacplan.planning.heuristics import relaxation
+from oacplan.planning.pddl import read
+from oacplan.planning.search import breadth_first
+
+native = pytest.importorskip("oacplan.planning.heuristics._relaxation",
+                             reason="the C extension is not built")
+
+TASKS = [("gripper", "task01"), ("blocks", "task04"), ("logistics", "task01"),
+         ("depot", "task01"), ("rovers", "task01"), ("elevators", "task01")]
+
+
+def files(domain: str, task: str) -> tuple[str, str]:
+    return str(IPC / domain / "domain.pddl"), str(IPC / domain / f"{task}.pddl")
+
+
+def walk(task, steps: int, seed: int) -> list[int]:
+    rnd, state, out = random.Random(seed), task.init, [task.init]
+    for _ in range(steps):
+        ops = task.applicable(state)
+        if not ops:
+            break
+        state = task.operators[rnd.choice(ops)].apply(state)
+        out.append(state)
+    return out
+
+
+def python_only(heuristic):
+    heuristic.native = None
+    return heuristic
+
+
+@pytest.mark.parametrize("domain, name", TASKS)
+def test_c_heuristics_against_python_hmax_and_each_other(domain, name):
+    task = ground(*read(*files(domain, name)))
+    hmax, hmax_py = HMaxHeuristic(task), python_only(HMaxHeuristic(task))
+    lmcut, ff = LmCutHeuristic(task), FFHeuristic(task)
+    assert hmax.native is not None
+    for state in walk(task, 40, 1):
+        h = hmax(state)
+        assert h == hmax_py(state)
+        assert h <= lmcut(state)
+        value, preferred = ff.evaluate(state)
+        assert h <= value and (value == 0) == task.is_goal(state)
+        assert set(preferred) <= set(task.applicable(state))
+
+
+@pytest.mark.parametrize("domain, name", [("gripper", "task01"), ("blocks", "task04")])
+def test_lmcut_is_admissible(domain, name):
+    task = ground(*read(*files(domain, name)))
+    lmcut = LmCutHeuristic(task)
+    for state in walk(task, 12, 2)[::3]:
+        saved = task.init
+        task.init = state
+        try:
+            exact = len(breadth_first(task).plan)
+        finally:
+            task.init = saved
+        assert lmcut(state) <= exact
+
+
+@pytest.mark.parametrize("domain, name", [("scanalyzer", "task03"), ("freecell", "task02"),
+                                          ("rovers", "task01")])
+def test_lmcut_on_fast_downwards_translation_equals_fast_downward(domain, name):
+    peers = pytest.importorskip("benchmarks.planning_peers")
+    if peers.fast_downward_driver() is None:
+        pytest.skip("Fast Downward is not installed")
+    sas = peers.fast_downward_translation(*files(domain, name))
+    reference = peers.fast_downward_run(*files(domain, name), "fd LM-cut h(init)", 60)
+    ours = native.Relaxation(sas.n_facts, sas.pre, sas.add, list(range(len(sas.pre))),
+                             sas.cost, sas.goal)
+    state = relaxation.state_bytes(sum(1 << f for f in sas.init), sas.n_facts)
+    assert ours.lmcut(state) == reference.initial_h
