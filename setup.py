@@ -1,10 +1,11 @@
-"""The optional C extension of the planner's heuristics (the rest is in pyproject.toml).
+"""The optional C extension of the planner: heuristics and successor generation (the
+rest of the build is in pyproject.toml).
 
 ``optional=True``: where it cannot be compiled, ``pip install .`` still succeeds and the
-planner runs its pure-Python heuristics (slower)."""
+planner runs the same algorithms in Python (slower)."""
 
 from setuptools import Extension, setup
 
-setup(ext_modules=[Extension("oacplan.planning.heuristics._relaxation",
-                             ["oacplan/planning/heuristics/_relaxation.c"],
+setup(ext_modules=[Extension("oacplan.planning._native",
+                             ["oacplan/planning/_native.c"],
                              extra_compile_args=["-O2"], optional=True)])

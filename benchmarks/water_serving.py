@@ -15,6 +15,12 @@ so the optimal plan has 4N + 3 steps, and there are about 4 N^2 ground operators
 Layout ``occupied``: the first ``ceil(N/2)`` spots hold used cups that must first be
 cleared to the ``tray`` (2 more steps each: 4N + 3 + 2 ceil(N/2)).
 
+Layout ``buffered``: the N cups already stand on the N serving spots, each on the
+wrong one (cup i on spot i, to be served on spot i + 1, cup N on spot 1), and one spare
+spot is free: the cups must move round through the spare spot, one of them twice.  A
+plan fills every cup where it stands (grasp the bottle, N + 1 carries, N pours, place
+it: 2N + 3) and then moves the cups (2N + 2), 4N + 5 steps.
+
 ``DOMAIN`` states "not filled" and "from != to" as a negative pre-condition and an
 inequality; ``STRIPS_DOMAIN`` is the same task in plain STRIPS, which pyperplan reads:
 an ``(empty ?c)`` fact that pouring deletes, and static ``(distinct ?a ?b)`` facts.
@@ -77,21 +83,27 @@ def problem(n: int, layout: str = "free", strips: bool = False) -> str:
     ``strips`` for :data:`STRIPS_DOMAIN`."""
     if n < 1:
         raise ValueError(f"n: expected at least 1 cup, got {n}")
-    if layout not in ("free", "occupied"):
-        raise ValueError(f"layout: expected 'free' or 'occupied', got {layout!r}")
+    if layout not in ("free", "occupied", "buffered"):
+        raise ValueError(f"layout: expected 'free', 'occupied' or 'buffered', got {layout!r}")
     cups = [f"cup{i}" for i in range(1, n + 1)]
-    spots = [f"spot{i}" for i in range(1, n + 1)]
+    spots = [f"spot{i}" for i in range(1, n + 1 + (layout == "buffered"))]
     used = [f"used{i}" for i in range(1, (n + 1) // 2 + 1)] if layout == "occupied" else []
     init = ["(handempty)", "(at bottle home)"]
-    init += [f"(at {c} shelf)" for c in cups]
-    init += [f"(at {u} {s})" for u, s in zip(used, spots)]
-    init += [f"(clear {s})" for s in spots[len(used):]]
+    if layout == "buffered":
+        init += [f"(at {c} {s})" for c, s in zip(cups, spots)]
+        init.append(f"(clear {spots[-1]})")
+    else:
+        init += [f"(at {c} shelf)" for c in cups]
+        init += [f"(at {u} {s})" for u, s in zip(used, spots)]
+        init += [f"(clear {s})" for s in spots[len(used):]]
     if strips:
         places = ["home", "shelf", "tray", *spots]
         init += [f"(empty {c})" for c in cups + used]
         init += [f"(distinct {a} {b})" for a in places for b in places if a != b]
     goal = [f"(filled {c})" for c in cups] + [f"(served {c})" for c in cups]
     goal += [f"(at {u} tray)" for u in used] + ["(at bottle home)"]
+    if layout == "buffered":
+        goal += [f"(at {c} {spots[i % n]})" for i, c in enumerate(cups, 1)]
     return (f"(define (problem water-{layout}-{n})\n  (:domain water-serving)\n"
             f"  (:objects bottle - bottle {' '.join(cups + used)} - cup home - location\n"
             f"            shelf tray - region {' '.join(spots)} - spot)\n"
@@ -100,5 +112,8 @@ def problem(n: int, layout: str = "free", strips: bool = False) -> str:
 
 
 def optimal_length(n: int, layout: str = "free") -> int:
-    """4N + 3, plus 2 per used cup in the occupied layout (see the module docstring)."""
+    """4N + 3, plus 2 per used cup in the occupied layout; 4N + 5 buffered (see the
+    module docstring: for ``buffered`` the length of the plan described there)."""
+    if layout == "buffered":
+        return 4 * n + 5
     return 4 * n + 3 + (2 * ((n + 1) // 2) if layout == "occupied" else 0)

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from oacplan.planning.fact import Fact
 from oacplan.planning.grounding import ground
 from oacplan.planning.normalize import GOAL_ACTION
+from oacplan.planning.planners import DEFAULT_PLANNER, OPTIMAL_PLANNERS, PLANNERS
 from oacplan.planning.heuristics import (
     BlindHeuristic,
     FFHeuristic,
@@ -45,8 +46,7 @@ from oacplan.planning.validation import validate_plan
 
 _ASTAR = {"astar-lmcut": LmCutHeuristic, "astar-hmax": HMaxHeuristic,
           "astar-blind": BlindHeuristic}
-PLANNERS = ("gbfs-ff", "gbfs-ff-eager", *_ASTAR, "bfs")
-DEFAULT_PLANNER = "gbfs-ff"
+assert tuple(_ASTAR) == OPTIMAL_PLANNERS
 
 
 class NoPlan(Exception):

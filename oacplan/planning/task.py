@@ -31,6 +31,11 @@ from oacplan.planning.schema import Atom
 if TYPE_CHECKING:
     from oacplan.planning.grounding import GroundAction
 
+try:
+    from oacplan.planning._native import Successors as _Successors
+except ImportError:  # not compiled: Task.applicable runs in Python
+    _Successors = None
+
 
 def bits(facts) -> int:
     """The bitset of an iterable of fact indices."""
@@ -166,17 +171,27 @@ class Task:
                 uses[f] += 1
         self._always: list[int] = []
         self._by_trigger: list[list[int]] = [[] for _ in self.facts]
+        trigger = []
         for i, op in enumerate(self.operators):
             if op.pre:
-                self._by_trigger[min(op.pre, key=uses.__getitem__)].append(i)
+                trigger.append(min(op.pre, key=uses.__getitem__))
+                self._by_trigger[trigger[-1]].append(i)
             else:
+                trigger.append(-1)
                 self._always.append(i)
+        self._native = None
+        if _Successors is not None and not any(op.neg for op in self.operators):
+            self._native = _Successors(len(self.facts), [op.pre for op in self.operators],
+                                       trigger)
+            self._n_bytes = (len(self.facts) + 8) // 8
 
     def is_goal(self, state: int) -> bool:
         return state & self.goal_mask == self.goal_mask and not state & self.neg_goal_mask
 
     def applicable(self, state: int) -> list[int]:
         """Indices of the operators applicable in ``state``, ascending."""
+        if self._native is not None:
+            return self._native.applicable(state.to_bytes(self._n_bytes, "little"))
         ops = self.operators
         out = [i for i in self._always if ops[i].applicable(state)]
         by_trigger = self._by_trigger

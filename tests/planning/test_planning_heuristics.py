@@ -17,7 +17,7 @@ from oacplan.planning.heuristics import relaxation
 from oacplan.planning.pddl import read
 from oacplan.planning.search import breadth_first
 
-native = pytest.importorskip("oacplan.planning.heuristics._relaxation",
+native = pytest.importorskip("oacplan.planning._native",
                              reason="the C extension is not built")
 
 TASKS = [("gripper", "task01"), ("blocks", "task04"), ("logistics", "task01"),

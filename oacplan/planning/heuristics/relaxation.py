@@ -25,7 +25,7 @@ import math
 from oacplan.planning.task import Task, members
 
 try:
-    from oacplan.planning.heuristics._relaxation import Relaxation as _Relaxation
+    from oacplan.planning._native import Relaxation as _Relaxation
 except ImportError:  # not compiled: the Python code below runs instead
     _Relaxation = None
 

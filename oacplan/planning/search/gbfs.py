@@ -62,11 +62,16 @@ def _eager(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
 
 
 def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
+    """Lazy GBFS.  A queue entry is a group: the successors of one state that add the
+    same number of open goals, in operator order, under the key ``(h of the state,
+    -goals added, counter)``; taking a successor advances the group in place (its key
+    does not change, so the heap stays ordered), which is the order of one entry per
+    successor at a fraction of the heap operations."""
     ops = task.operators
     goal_mask = task.goal_mask
     parent: dict = {}
     queues: tuple[list, list] = ([], [])  # (all successors, preferred successors)
-    turns = [0, 0]  # the queue with fewer turns taken goes next
+    turns = [0, 0]  # the queue with fewer turns taken goes next (preferred on ties)
     best_h = math.inf
     counter = expanded = generated = evaluated = 0
     pending = (None, None)  # (parent state, operator) of the next state to evaluate
@@ -87,24 +92,41 @@ def _lazy(task: Task, heuristic: FFHeuristic, limits: Limits) -> SearchResult:
                 if h < best_h:
                     best_h = h
                     turns[1] -= BOOST
-                preferred = set(preferred_ops)
+                successors = task.applicable(state)
+                generated += len(successors)
                 open_goals = goal_mask & ~state
-                for succ_op in task.applicable(state):
-                    generated += 1
-                    counter += 1
-                    # Ties in the parent's h go first to operators that achieve goals.
-                    achieved = bin(ops[succ_op].add_mask & open_goals).count("1")
-                    entry = (h, -achieved, counter, state, succ_op)
-                    push(queues[0], entry)
+                preferred = set(preferred_ops)
+                # Ties in the parent's h go first to operators that achieve goals.
+                groups: dict[int, tuple[list[int], list[int]]] = {}
+                for succ_op in successors:
+                    achieved = (ops[succ_op].add_mask & open_goals).bit_count()
+                    group = groups.get(achieved)
+                    if group is None:
+                        group = groups[achieved] = ([], [])
+                    group[0].append(succ_op)
                     if succ_op in preferred:
-                        push(queues[1], entry)
+                        group[1].append(succ_op)
+                for achieved in sorted(groups, reverse=True):
+                    for k in (0, 1):
+                        if groups[achieved][k]:
+                            counter += 1
+                            push(queues[k], (h, -achieved, counter,
+                                             [state, groups[achieved][k], 0]))
         while True:
-            choices = [k for k in (1, 0) if queues[k]]
-            if not choices:
+            if queues[1] and (not queues[0] or turns[1] <= turns[0]):
+                k = 1
+            elif queues[0]:
+                k = 0
+            else:
                 return exhausted(expanded)
-            k = min(choices, key=turns.__getitem__)
             turns[k] += 1
-            _, _, _, parent_state, o = pop(queues[k])
+            top = queues[k][0][3]
+            parent_state, members, i = top
+            o = members[i]
+            if i + 1 < len(members):
+                top[2] = i + 1
+            else:
+                pop(queues[k])
             if ops[o].apply(parent_state) not in parent:
                 pending = (parent_state, o)
                 break

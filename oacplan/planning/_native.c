@@ -1,5 +1,6 @@
-/* The delete-relaxation heuristics in C: hadd/hFF with preferred operators, hmax and
- * LM-cut over integer-indexed facts and relaxed operators.
+/* The planner's inner loops in C: the delete-relaxation heuristics (hadd/hFF with
+ * preferred operators, hmax, LM-cut) over integer-indexed facts and relaxed
+ * operators, and successor generation from a pre-condition index.
  *
  * The same algorithms as oacplan/planning/heuristics/relaxation.py and lm_cut.py
  * (which run when this module is not built); see their docstrings for the maths.  A
@@ -650,7 +651,7 @@ static PyMethodDef relaxation_methods[] = {
 
 static PyTypeObject RelaxationType = {
     PyVarObject_HEAD_INIT(NULL, 0)
-    .tp_name = "oacplan.planning.heuristics._relaxation.Relaxation",
+    .tp_name = "oacplan.planning._native.Relaxation",
     .tp_doc = "Relaxation(n_facts, pre, add, owner, op_cost, goal)",
     .tp_basicsize = sizeof(Relaxation),
     .tp_flags = Py_TPFLAGS_DEFAULT,
@@ -660,18 +661,133 @@ static PyTypeObject RelaxationType = {
     .tp_methods = relaxation_methods,
 };
 
+/* ---- successor generation ---- */
+
+/* Operators filed under one of their pre-conditions (the trigger): a state looks only
+   at the operators filed under the facts it holds, and at those without
+   pre-conditions. */
+typedef struct {
+    PyObject_HEAD
+    int32_t n_facts, n_ops;
+    Rows pre;
+    Rows by_trigger;        /* fact -> operators filed under it */
+    int32_t *always; int32_t n_always;
+    char *mark;
+    int32_t *found;
+} Successors;
+
+static void successors_dealloc(Successors *self) {
+    rows_free(&self->pre); rows_free(&self->by_trigger);
+    free(self->always); free(self->mark); free(self->found);
+    Py_TYPE(self)->tp_free((PyObject *)self);
+}
+
+static int successors_init(Successors *self, PyObject *args, PyObject *kwds) {
+    int n_facts;
+    PyObject *pre, *trigger;
+    if (!PyArg_ParseTuple(args, "iO!O", &n_facts, &PyList_Type, &pre, &trigger)) return -1;
+    Py_ssize_t n_ops = PyList_GET_SIZE(pre), n;
+    self->n_facts = n_facts;
+    self->n_ops = (int32_t)n_ops;
+    if (read_rows(pre, n_ops, n_ops, &self->pre) < 0) return -1;
+    int32_t *trig;
+    if (read_ints(trigger, &trig, &n) < 0) return -1;
+    if (n != n_ops) { free(trig); PyErr_SetString(PyExc_ValueError, "one trigger per operator"); return -1; }
+    Rows t;
+    t.start = malloc((n_ops + 1) * sizeof(int32_t));
+    t.data = malloc((n_ops + 1) * sizeof(int32_t));
+    self->always = malloc((n_ops + 1) * sizeof(int32_t));
+    self->mark = calloc(n_facts + 1, 1);
+    self->found = malloc((n_ops + 1) * sizeof(int32_t));
+    if (!t.start || !t.data || !self->always || !self->mark || !self->found) {
+        free(trig); PyErr_NoMemory(); return -1;
+    }
+    int32_t rows = 0, n_always = 0;
+    for (int32_t o = 0; o < n_ops; o++) {
+        t.start[o] = rows;
+        if (trig[o] < 0) self->always[n_always++] = o;
+        else t.data[rows++] = trig[o];
+    }
+    t.start[n_ops] = rows;
+    self->n_always = n_always;
+    /* operator -> its trigger as rows of at most one entry, transposed */
+    int rc = transpose(&t, (int32_t)n_ops, n_facts, &self->by_trigger);
+    rows_free(&t);
+    free(trig);
+    return rc;
+}
+
+static int cmp_int32(const void *a, const void *b) {
+    int32_t x = *(const int32_t *)a, y = *(const int32_t *)b;
+    return (x > y) - (x < y);
+}
+
+static PyObject *successors_applicable(Successors *self, PyObject *state) {
+    char *buffer;
+    Py_ssize_t length;
+    if (PyBytes_AsStringAndSize(state, &buffer, &length) < 0) return NULL;
+    const unsigned char *bits = (const unsigned char *)buffer;
+    int32_t n = 0;
+#define HOLDS(f) ((f) / 8 < length && (bits[(f) / 8] >> ((f) % 8) & 1))
+    for (int32_t k = 0; k < self->n_always; k++) self->found[n++] = self->always[k];
+    for (Py_ssize_t b = 0; b < length; b++) {
+        unsigned char byte = bits[b];
+        while (byte) {
+            int32_t f = (int32_t)(b * 8 + __builtin_ctz(byte));
+            byte &= byte - 1;
+            if (f >= self->n_facts) continue;
+            for (int32_t j = self->by_trigger.start[f]; j < self->by_trigger.start[f + 1]; j++) {
+                int32_t o = self->by_trigger.data[j];
+                int ok = 1;
+                for (int32_t k = self->pre.start[o]; k < self->pre.start[o + 1]; k++)
+                    if (!HOLDS(self->pre.data[k])) { ok = 0; break; }
+                if (ok) self->found[n++] = o;
+            }
+        }
+    }
+#undef HOLDS
+    qsort(self->found, n, sizeof(int32_t), cmp_int32);
+    PyObject *out = PyList_New(n);
+    if (!out) return NULL;
+    for (int32_t k = 0; k < n; k++) {
+        PyObject *item = PyLong_FromLong(self->found[k]);
+        if (!item) { Py_DECREF(out); return NULL; }
+        PyList_SET_ITEM(out, k, item);
+    }
+    return out;
+}
+
+static PyMethodDef successors_methods[] = {
+    {"applicable", (PyCFunction)successors_applicable, METH_O,
+     "applicable(state_bytes) -> the applicable operators, ascending"},
+    {NULL, NULL, 0, NULL}
+};
+
+static PyTypeObject SuccessorsType = {
+    PyVarObject_HEAD_INIT(NULL, 0)
+    .tp_name = "oacplan.planning._native.Successors",
+    .tp_doc = "Successors(n_facts, pre, trigger): trigger[o] is o's filing fact, -1 none",
+    .tp_basicsize = sizeof(Successors),
+    .tp_flags = Py_TPFLAGS_DEFAULT,
+    .tp_new = PyType_GenericNew,
+    .tp_init = (initproc)successors_init,
+    .tp_dealloc = (destructor)successors_dealloc,
+    .tp_methods = successors_methods,
+};
+
 static struct PyModuleDef module = {
-    PyModuleDef_HEAD_INIT, "_relaxation",
+    PyModuleDef_HEAD_INIT, "_native",
     "Delete-relaxation heuristics (hFF, hmax, LM-cut) in C.", -1, NULL
 };
 
-PyMODINIT_FUNC PyInit__relaxation(void) {
-    if (PyType_Ready(&RelaxationType) < 0) return NULL;
+PyMODINIT_FUNC PyInit__native(void) {
+    if (PyType_Ready(&RelaxationType) < 0 || PyType_Ready(&SuccessorsType) < 0) return NULL;
     PyObject *m = PyModule_Create(&module);
     if (!m) return NULL;
     Py_INCREF(&RelaxationType);
-    if (PyModule_AddObject(m, "Relaxation", (PyObject *)&RelaxationType) < 0) {
-        Py_DECREF(&RelaxationType);
+    Py_INCREF(&SuccessorsType);
+    if (PyModule_AddObject(m, "Relaxation", (PyObject *)&RelaxationType) < 0 ||
+        PyModule_AddObject(m, "Successors", (PyObject *)&SuccessorsType) < 0) {
         Py_DECREF(m);
         return NULL;
     }
