@@ -29,7 +29,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks import planning_peers  # noqa: E402
+from benchmarks import planning_peers
 
 IPC = ROOT / "tests" / "data" / "ipc"
 

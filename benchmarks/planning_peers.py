@@ -73,7 +73,7 @@ def fast_downward_run(domain: str, problem: str, config: str,
         start = time.perf_counter()
         try:
             run = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
-                                 cwd=work)
+                                 cwd=work, check=False)
         except subprocess.TimeoutExpired:
             return FastDownwardRun("timeout", wall=timeout)
         wall = time.perf_counter() - start

@@ -20,7 +20,8 @@ _HOMES = {"ActionSchema": "schema", "Atom": "schema", "Domain": "schema", "Mark"
           "validate": "schema", "NoPlan": "planner", "Plan": "planner", "Step": "planner",
           "plan": "planner", "DEFAULT_PLANNER": "planners", "PLANNERS": "planners"}
 
-__all__ = sorted(_HOMES)
+__all__ = ["DEFAULT_PLANNER", "PLANNERS", "ActionSchema", "Atom", "Domain", "Mark", "NoPlan",
+           "Parameter", "Plan", "Predicate", "Problem", "Step", "plan", "validate"]
 
 
 def __getattr__(name: str):

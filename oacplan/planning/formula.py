@@ -21,7 +21,6 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from itertools import product
-from typing import Union
 
 from oacplan.planning.fact import Fact
 from oacplan.planning.schema import Atom, Parameter, is_variable
@@ -65,7 +64,7 @@ class Quantified:
     body: Formula
 
 
-Formula = Union[Atom, Equals, Not, And, Or, Imply, Quantified]
+Formula = Atom | Equals | Not | And | Or | Imply | Quantified
 
 #: A conjunction of literals: (positive atoms, negative atoms, equalities, inequalities).
 Literals = tuple[tuple[Atom, ...], tuple[Atom, ...], tuple[tuple[str, str], ...],

@@ -23,8 +23,8 @@ from dataclasses import dataclass, replace
 from operator import itemgetter
 
 from oacplan.planning.fact import Fact, fact_text
-from oacplan.planning.normalize import GOAL_ACTION, compile_adl
 from oacplan.planning.formula import conjunction_literals
+from oacplan.planning.normalize import GOAL_ACTION, compile_adl
 from oacplan.planning.reachability import objects_by_type, relaxed_reachability
 from oacplan.planning.schema import Atom, Domain, Problem, is_variable
 from oacplan.planning.task import Effect, Operator, Task, bits

@@ -28,10 +28,16 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from oacplan.planning.formula import (And, Formula, Quantified, dnf, expand,
-                                      substitute)
-from oacplan.planning.schema import (ActionSchema, Atom, ConditionalEffect, Domain,
-                                     Parameter, Predicate, Problem)
+from oacplan.planning.formula import And, Formula, Quantified, dnf, expand, substitute
+from oacplan.planning.schema import (
+    ActionSchema,
+    Atom,
+    ConditionalEffect,
+    Domain,
+    Parameter,
+    Predicate,
+    Problem,
+)
 
 GOAL_ACTION = "<reach goal>"
 GOAL_FACT = "<goal reached>"

@@ -23,12 +23,11 @@ Planners (``PLANNERS``):
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from oacplan.planning.fact import Fact
 from oacplan.planning.grounding import ground
-from oacplan.planning.normalize import GOAL_ACTION
-from oacplan.planning.planners import DEFAULT_PLANNER, OPTIMAL_PLANNERS, PLANNERS
 from oacplan.planning.heuristics import (
     BlindHeuristic,
     FFHeuristic,
@@ -36,6 +35,8 @@ from oacplan.planning.heuristics import (
     LmCutHeuristic,
 )
 from oacplan.planning.heuristics.relaxation import unreachable_goals
+from oacplan.planning.normalize import GOAL_ACTION
+from oacplan.planning.planners import DEFAULT_PLANNER, OPTIMAL_PLANNERS, PLANNERS
 from oacplan.planning.schema import Domain, Problem, validate
 from oacplan.planning.search import Limits, astar, breadth_first, greedy_best_first
 from oacplan.planning.search.result import LIMIT, SOLVED
@@ -44,8 +45,9 @@ from oacplan.planning.symmetry import Symmetry, interchangeable_objects
 from oacplan.planning.task import Task
 from oacplan.planning.validation import validate_plan
 
-_ASTAR = {"astar-lmcut": LmCutHeuristic, "astar-hmax": HMaxHeuristic,
-          "astar-blind": BlindHeuristic}
+_ASTAR: dict[str, Callable[[Task], Callable[[int], float]]] = {
+    "astar-lmcut": LmCutHeuristic, "astar-hmax": HMaxHeuristic,
+    "astar-blind": BlindHeuristic}
 assert tuple(_ASTAR) == OPTIMAL_PLANNERS
 
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 from oacplan.planning.fact import Fact
 from oacplan.planning.formula import conjunction_literals
-from oacplan.planning.schema import ActionSchema, Atom, Domain, Problem, is_variable
+from oacplan.planning.schema import ActionSchema, Domain, Problem, is_variable
 
 # An argument of a compiled atom: a parameter index (int) or an object name (str).
 Term = int | str
@@ -56,29 +56,32 @@ def _compile_terms(args: tuple[str, ...], position: dict[str, int]) -> tuple[Ter
     return tuple(position[a] if is_variable(a) else a for a in args)
 
 
+def _rule(k: int, schema: ActionSchema, atoms, adds, equal, unequal, record: bool,
+          objects_of: dict[str, list[str]]) -> _Rule:
+    """The rule of schema ``k`` with body ``atoms`` and head ``adds``."""
+    position = {p.name: i for i, p in enumerate(schema.parameters)}
+    ordered = [objects_of[p.type] for p in schema.parameters]
+
+    def term(x: str) -> Term:
+        return position[x] if is_variable(x) else x
+    return _Rule(k, record, [(a.predicate, _compile_terms(a.args, position)) for a in atoms],
+                 [(a.predicate, _compile_terms(a.args, position)) for a in adds],
+                 [(term(a), term(b)) for a, b in (*schema.inequalities, *unequal)],
+                 [(term(a), term(b)) for a, b in (*schema.equalities, *equal)],
+                 [set(objs) for objs in ordered], ordered)
+
+
 def _rules(domain: Domain, objects_of: dict[str, list[str]]) -> list[_Rule]:
     rules = []
     for k, schema in enumerate(domain.actions):
-        position = {p.name: i for i, p in enumerate(schema.parameters)}
-        ordered = [objects_of[p.type] for p in schema.parameters]
-        domains = [set(objs) for objs in ordered]
-
-        def rule(atoms, adds, equal, unequal, record, schema: ActionSchema = schema):
-            return _Rule(
-                k, record, [(a.predicate, _compile_terms(a.args, position)) for a in atoms],
-                [(a.predicate, _compile_terms(a.args, position)) for a in adds],
-                [(_compile_terms((a,), position)[0], _compile_terms((b,), position)[0])
-                 for a, b in (*schema.inequalities, *unequal)],
-                [(_compile_terms((a,), position)[0], _compile_terms((b,), position)[0])
-                 for a, b in (*schema.equalities, *equal)],
-                domains, ordered)
-        rules.append(rule(schema.precondition, schema.add, (), (), True))
+        rules.append(_rule(k, schema, schema.precondition, schema.add, (), (), True,
+                           objects_of))
         for effect in schema.effects:
             if not effect.add:
                 continue
             atoms, _, equal, unequal = conjunction_literals(effect.condition)
-            rules.append(rule((*schema.precondition, *atoms), effect.add, equal, unequal,
-                              False))
+            rules.append(_rule(k, schema, (*schema.precondition, *atoms), effect.add, equal,
+                               unequal, False, objects_of))
     for r in rules:
         r.orders = [_join_order(r, k) for k in range(len(r.body))]
     return rules

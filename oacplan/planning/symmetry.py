@@ -80,7 +80,7 @@ def interchangeable_objects(domain: Domain, problem: Problem) -> list[list[str]]
     groups: dict[tuple, list[str]] = defaultdict(list)
     for obj in sorted(problem.objects):
         groups[problem.objects[obj], signature(obj)].append(obj)
-    classes = []
+    classes: list[list[str]] = []
     for objs in groups.values():
         found: list[list[str]] = []
         for obj in objs:

@@ -34,7 +34,7 @@ if TYPE_CHECKING:
 try:
     from oacplan.planning._native import Successors as _Successors
 except ImportError:  # not compiled: Task.applicable runs in Python
-    _Successors = None
+    _Successors = None  # type: ignore[assignment,misc]
 
 
 def bits(facts) -> int:

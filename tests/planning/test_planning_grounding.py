@@ -5,16 +5,22 @@ from __future__ import annotations
 
 import itertools
 
-from planning_paths import IPC
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from planning_paths import IPC
 from test_planning_pddl import DOMAIN, PROBLEM
 
 from oacplan.planning.grounding import ground, objects_by_type
 from oacplan.planning.pddl import parse_domain, parse_problem, read
 from oacplan.planning.planner import NoPlan, plan
-from oacplan.planning.schema import (ActionSchema, Atom, Domain, Parameter, Predicate,
-                                     Problem)
+from oacplan.planning.schema import (
+    ActionSchema,
+    Atom,
+    Domain,
+    Parameter,
+    Predicate,
+    Problem,
+)
 
 REFRESH = """(define (domain r) (:requirements :strips)
   (:predicates (p ?x) (q ?x))
@@ -81,7 +87,7 @@ def brute_force_operators(domain: Domain, problem: Problem) -> set[str]:
         return Atom(atom.predicate, tuple(binding.get(x, x) for x in atom.args))
 
     def fine(action, binding):
-        value = lambda t: binding.get(t, t)  # noqa: E731
+        value = lambda t: binding.get(t, t)
         return all(value(a) != value(b) for a, b in action.inequalities) and \
             all(value(a) == value(b) for a, b in action.equalities)
 

@@ -12,8 +12,12 @@ import pytest
 from planning_paths import IPC
 
 from oacplan.planning.grounding import ground
-from oacplan.planning.heuristics import FFHeuristic, HMaxHeuristic, LmCutHeuristic
-from oacplan.planning.heuristics import relaxation
+from oacplan.planning.heuristics import (
+    FFHeuristic,
+    HMaxHeuristic,
+    LmCutHeuristic,
+    relaxation,
+)
 from oacplan.planning.pddl import read
 from oacplan.planning.search import breadth_first
 

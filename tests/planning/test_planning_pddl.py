@@ -7,8 +7,13 @@ from planning_paths import IPC
 
 from benchmarks import water_serving
 from oacplan.errors import InputError
-from oacplan.planning.pddl import (domain_text, parse_domain, parse_problem, problem_text,
-                                   read)
+from oacplan.planning.pddl import (
+    domain_text,
+    parse_domain,
+    parse_problem,
+    problem_text,
+    read,
+)
 
 DOMAIN = """(define (domain d)
   (:requirements :strips :typing :negative-preconditions :equality)

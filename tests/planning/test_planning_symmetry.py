@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import pytest
-from planning_paths import IPC
 from hypothesis import given, settings
+from planning_paths import IPC
 from test_planning_grounding import lifted_tasks
 
 from benchmarks import water_serving
@@ -46,7 +46,7 @@ def test_canonical_state_is_in_the_orbit_and_orbit_invariant():
     b = by_name["(grasp cup3 shelf)"].apply(task.init)
     assert a != b and sym.canonical(a) == sym.canonical(b)
     assert sym.canonical(sym.canonical(a)) == sym.canonical(a)
-    assert bin(sym.canonical(a)).count("1") == bin(a).count("1")
+    assert sym.canonical(a).bit_count() == a.bit_count()
 
 
 def test_gripper_balls_symmetry_keeps_optimal_length():

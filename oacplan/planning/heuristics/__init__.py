@@ -10,8 +10,11 @@ hmax and LM-cut admissible).
 
 from oacplan.planning.heuristics.blind import BlindHeuristic
 from oacplan.planning.heuristics.lm_cut import LmCutHeuristic
-from oacplan.planning.heuristics.relaxation import (FFHeuristic, HAddHeuristic,
-                                                    HMaxHeuristic)
+from oacplan.planning.heuristics.relaxation import (
+                                                    FFHeuristic,
+                                                    HAddHeuristic,
+                                                    HMaxHeuristic,
+)
 
 __all__ = ["BlindHeuristic", "FFHeuristic", "HAddHeuristic", "HMaxHeuristic",
            "LmCutHeuristic"]

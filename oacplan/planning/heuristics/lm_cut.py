@@ -148,7 +148,7 @@ class LmCutHeuristic:
             # Incremental hmax: costs only fell, so values only fall; propagate the
             # decreases from the cut in cost order, re-choosing the pcf of an operator
             # whose maximal pre-condition fell.
-            heap = []
+            heap: list[tuple[float, int]] = []
             for o in cut:
                 cost[o] -= m
                 v = op_val[o] = op_val[o] - m

@@ -27,7 +27,7 @@ from oacplan.planning.task import Task, members
 try:
     from oacplan.planning._native import Relaxation as _Relaxation
 except ImportError:  # not compiled: the Python code below runs instead
-    _Relaxation = None
+    _Relaxation = None  # type: ignore[assignment,misc]
 
 INF = math.inf
 
@@ -87,7 +87,7 @@ class RelaxedTask:
                     while len(buckets) <= v:
                         buckets.append([])
                     buckets[v].append(g)
-        left = len(self.goal) - bin(state & self.goal_mask).count("1")
+        left = len(self.goal) - (state & self.goal_mask).bit_count()
         goal_bits = self.goal_mask
         level = 0
         while level < len(buckets) and left:

@@ -11,8 +11,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from oacplan.planning.formula import (And, Equals, Formula, Imply, Not, Or, Quantified,
-                                      is_literal_conjunction)
+from oacplan.planning.formula import (
+    And,
+    Equals,
+    Formula,
+    Imply,
+    Not,
+    Or,
+    Quantified,
+    is_literal_conjunction,
+)
 from oacplan.planning.pddl.lexer import SList, Symbol
 from oacplan.planning.schema import Atom, ConditionalEffect, Parameter
 

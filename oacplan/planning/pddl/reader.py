@@ -16,12 +16,27 @@ from __future__ import annotations
 from pathlib import Path
 
 from oacplan.errors import InputError
-from oacplan.planning.pddl.conditions import (ConditionReader, atom, expect_list,
-                                              expect_symbol, literal_fields, read_effects)
+from oacplan.planning.pddl.conditions import (
+    ConditionReader,
+    atom,
+    expect_list,
+    expect_symbol,
+    literal_fields,
+    read_effects,
+)
 from oacplan.planning.pddl.lexer import SList, Symbol, parse
 from oacplan.planning.pddl.requirements import SUPPORTED_REQUIREMENTS
-from oacplan.planning.schema import (ROOT_TYPE, ActionSchema, Atom, Domain, Parameter,
-                                     Predicate, Problem, either_type, validate)
+from oacplan.planning.schema import (
+    ROOT_TYPE,
+    ActionSchema,
+    Atom,
+    Domain,
+    Parameter,
+    Predicate,
+    Problem,
+    either_type,
+    validate,
+)
 
 
 def _header(node: SList, keyword: str) -> Symbol:
@@ -116,7 +131,7 @@ def _action(node: SList, domain: Domain) -> ActionSchema:
     if len(node) < 2 or not isinstance(node[1], Symbol):
         raise node.mark.error("expected (:action NAME :parameters (...) ...)", ":action")
     name = node[1]
-    fields = {}
+    fields: dict[str, object] = {}
     i = 2
     while i < len(node):
         key = expect_symbol(node[i], "a keyword such as :parameters", node)

@@ -41,7 +41,7 @@ def domain_text(domain: Domain) -> str:
         requirements.append(":negative-preconditions")
     if any(a.equalities or a.inequalities for a in domain.actions):
         requirements.append(":equality")
-    types = [(t, p) for t, p in domain.types.items() if t != ROOT_TYPE]
+    types = [(t, p or ROOT_TYPE) for t, p in domain.types.items() if t != ROOT_TYPE]
     out = [f"(define (domain {domain.name})\n",
            f"  (:requirements {' '.join(requirements)})\n"]
     if types:

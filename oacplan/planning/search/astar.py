@@ -1,9 +1,10 @@
 """A* (Hart, Nilsson & Raphael 1968) with re-opening.
 
-The open list is ordered by ``(f, h, insertion counter)``: lowest ``f = g + h``, ties to
-the lower ``h`` (nearer the goal), then first in first out, which is pyperplan's order,
-so that on the same ground task with the same heuristic the expansion counts agree and
-nothing depends on hash seeds.  A state reached again more cheaply is re-opened, so the
+The open list is ordered by ``(f, h, -insertion counter)``: lowest ``f = g + h``, ties
+to the lower ``h`` (nearer the goal), then last in first out: among states of equal f
+and h the search goes deeper first, which on the plateaus of f that an admissible
+heuristic leaves finds the goal sooner (Asai & Fukunaga 2016, "Tiebreaking strategies
+for A* search").  Nothing depends on hash seeds.  A state reached again more cheaply is re-opened, so the
 first goal expanded is optimal for any admissible heuristic, consistent or not.
 
 With ``canonical`` (see :mod:`oacplan.planning.symmetry`) every successor is replaced by
@@ -15,7 +16,7 @@ from __future__ import annotations
 
 import heapq
 import math
-from typing import Callable
+from collections.abc import Callable
 
 from oacplan.planning.search.result import Limits, SearchResult, exhausted, finished
 from oacplan.planning.task import Task
@@ -61,5 +62,5 @@ def astar(task: Task, heuristic: Callable[[int], float], limits: Limits | None =
                 g[succ] = g_succ
                 parent[succ] = (state, o)
                 counter += 1
-                push(heap, (g_succ + h, h, counter, g_succ, succ))
+                push(heap, (g_succ + h, h, -counter, g_succ, succ))
     return exhausted(expanded, "states (one per symmetry orbit)" if canonical else "states")

@@ -5,8 +5,14 @@ from __future__ import annotations
 
 from collections import deque
 
-from oacplan.planning.search.result import (LIMIT, SOLVED, Limits, SearchResult, exhausted,
-                                            trace)
+from oacplan.planning.search.result import (
+    LIMIT,
+    SOLVED,
+    Limits,
+    SearchResult,
+    exhausted,
+    trace,
+)
 from oacplan.planning.task import Task
 
 
