@@ -14,6 +14,7 @@ table gives coverage, the total wall time and the ratios oacplan / Fast Downward
 the total wall time and of the summed plan lengths (over the tasks both solved).
 
     python benchmarks/ipc.py [--limit 60] [--domains gripper,blocks] [--optimal]
+                             [--without pyperplan]
 """
 
 from __future__ import annotations
@@ -144,6 +145,8 @@ def main() -> None:
     parser.add_argument("--domains", help="comma-separated domain names (default all)")
     parser.add_argument("--optimal", action="store_true",
                         help="A* + LM-cut on tasks 01-03 instead of satisficing search")
+    parser.add_argument("--without", choices=["pyperplan"],
+                        help="leave a peer out (its A* times out on many tasks)")
     parser.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
@@ -160,6 +163,8 @@ def main() -> None:
         planners = {"oacplan": ("gbfs-ff", run_oacplan),
                     "pyperplan": ("pyperplan GBFS+hFF", run_pyperplan),
                     "fd": ("fd lama-first", run_fast_downward)}
+    if args.without:
+        del planners[args.without]
     validator = Validator()
     print(f"per-run limit {args.limit:g} s; wall = whole process; "
           + " / ".join(f"{k}: {c}" for k, (c, _) in planners.items()))

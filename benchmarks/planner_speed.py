@@ -2,9 +2,11 @@
 
 Tasks: the generated water-serving domain (``benchmarks/water_serving.py``: 4N+3-step
 optimal plans, about 4N^2 ground operators; its plain STRIPS form, which pyperplan
-reads) with N = 2, 4, 8, 16, 32 cups, free and with occupied serving spots; the IPC gripper and blocks tasks
-shipped in ``tests/data/ipc``; and the shipped OAC water-serving task scaled to N cups
-(``benchmarks/shipped_water_serving.py``, through ``oacplan.oac``).
+reads) with N = 2, 4, 8, 16, 32 cups, with free, occupied and buffered serving spots;
+the IPC gripper and blocks tasks shipped in ``tests/data/ipc``; and the shipped OAC
+water-serving task scaled to N cups (``benchmarks/shipped_water_serving.py``, through
+``oacplan.oac``).  ``--grounding`` instead times grounding alone, oacplan's against
+pyperplan's, on a typed gripper with one gripper and N balls.
 
 Every run is a separate process with a time limit (best of three for runs under a
 second, the machine being shared).  ``time`` is measured inside that process, from
@@ -32,14 +34,15 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks import planning_peers, shipped_water_serving, water_serving  # noqa: E402
+from benchmarks import planning_peers, shipped_water_serving, water_serving
 
 IPC = ROOT / "tests" / "data" / "ipc"
 IPC_TASKS = {"gripper": ["task01", "task03", "task05", "task10", "task20"],
              "blocks": ["task05", "task10", "task15", "task20", "task30"]}
 OURS = ["oacplan gbfs-ff", "oacplan astar-lmcut"]
 PYPERPLAN = ["pyperplan GBFS+hFF", "pyperplan A*+LM-cut"]
-PLANNERS = OURS + PYPERPLAN + list(planning_peers.FD_SEARCHES)
+FAST_DOWNWARD = ["fd greedy FF", "fd eager greedy FF", "fd lama-first", "fd A*+LM-cut"]
+PLANNERS = OURS + PYPERPLAN + FAST_DOWNWARD
 
 
 def child(planner: str, domain: str, problem: str) -> None:
@@ -88,7 +91,8 @@ def once(planner: str, domain: str, problem: str, limit: float) -> dict:
     command = [sys.executable, __file__, "--child", planner, domain, problem]
     start = time.perf_counter()
     try:
-        done = subprocess.run(command, capture_output=True, text=True, timeout=limit)
+        done = subprocess.run(command, capture_output=True, text=True, timeout=limit,
+                              check=False)
     except subprocess.TimeoutExpired:
         return {"status": "timeout", "wall": limit}
     wall = time.perf_counter() - start
@@ -105,7 +109,7 @@ def families(sizes: list[int], work: Path):
     # The plain STRIPS form of the generated domain, which every planner reads.
     domain = work / "water_domain.pddl"
     domain.write_text(water_serving.STRIPS_DOMAIN)
-    for layout in ("free", "occupied"):
+    for layout in ("free", "occupied", "buffered"):
         for n in sizes:
             problem = work / f"water_{layout}_{n}.pddl"
             problem.write_text(water_serving.problem(n, layout, strips=True))
@@ -134,6 +138,63 @@ def families(sizes: list[int], work: Path):
         yield "shipped", f"shipped water N={n}", str(yaml_file), str(p), None, str(d)
 
 
+TYPED_GRIPPER = """(define (domain gripper-typed)
+  (:requirements :strips :typing)
+  (:types room ball gripper)
+  (:predicates (at-robby ?r - room) (at ?b - ball ?r - room) (free ?g - gripper)
+               (carry ?o - ball ?g - gripper))
+  (:action move :parameters (?from ?to - room)
+    :precondition (at-robby ?from)
+    :effect (and (at-robby ?to) (not (at-robby ?from))))
+  (:action pick :parameters (?obj - ball ?room - room ?gripper - gripper)
+    :precondition (and (at ?obj ?room) (at-robby ?room) (free ?gripper))
+    :effect (and (carry ?obj ?gripper) (not (at ?obj ?room)) (not (free ?gripper))))
+  (:action drop :parameters (?obj - ball ?room - room ?gripper - gripper)
+    :precondition (and (carry ?obj ?gripper) (at-robby ?room))
+    :effect (and (at ?obj ?room) (free ?gripper) (not (carry ?obj ?gripper)))))
+"""
+
+
+def typed_gripper_problem(n: int) -> str:
+    """One gripper, ``n`` balls in room a, all wanted in room b."""
+    balls = [f"ball{i}" for i in range(1, n + 1)]
+    return (f"(define (problem gripper-{n}) (:domain gripper-typed)\n"
+            f"  (:objects rooma roomb - room left - gripper {' '.join(balls)} - ball)\n"
+            f"  (:init (at-robby rooma) (free left) {' '.join(f'(at {b} rooma)' for b in balls)})\n"
+            f"  (:goal (and {' '.join(f'(at {b} roomb)' for b in balls)})))\n")
+
+
+GROUND_CHILD = {
+    "oacplan": ("from oacplan.planning.grounding import ground; import oacplan.planning.pddl",
+                "len(ground(*oacplan.planning.pddl.read(d, p)).operators)"),
+    "pyperplan": ("from benchmarks.planning_peers import pyperplan_task",
+                  "len(pyperplan_task(d, p).operators)"),
+}
+
+
+def grounding(sizes: list[int], limit: float) -> None:
+    """Reading and grounding time (in a fresh process each, imports excluded)."""
+    print(f"{'balls':>6} {'planner':10} {'operators':>9} {'time s':>8}")
+    with tempfile.TemporaryDirectory() as tmp:
+        domain = Path(tmp) / "domain.pddl"
+        domain.write_text(TYPED_GRIPPER)
+        for n in sizes:
+            problem = Path(tmp) / f"p{n}.pddl"
+            problem.write_text(typed_gripper_problem(n))
+            for name, (imports, call) in GROUND_CHILD.items():
+                code = (f"import json, sys, time; {imports}; d, p = sys.argv[1:]; "
+                        f"t = time.perf_counter(); n = {call}; "
+                        "print(json.dumps([n, time.perf_counter() - t]))")
+                try:
+                    done = subprocess.run([sys.executable, "-c", code, str(domain),
+                                           str(problem)], capture_output=True, text=True,
+                                          timeout=limit, cwd=ROOT, check=True)
+                    ops, seconds = json.loads(done.stdout.strip().splitlines()[-1])
+                    print(f"{n:>6} {name:10} {ops:>9} {seconds:>8.3f}", flush=True)
+                except subprocess.TimeoutExpired:
+                    print(f"{n:>6} {name:10} {'timeout':>9}", flush=True)
+
+
 def fmt(value, spec: str) -> str:
     return "-" if value is None else format(value, spec)
 
@@ -142,10 +203,16 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--limit", type=float, default=40.0, help="seconds per run")
     parser.add_argument("--sizes", default="2,4,8,16,32", help="cup counts N")
+    parser.add_argument("--grounding", action="store_true",
+                        help="time grounding of a typed gripper with --balls balls")
+    parser.add_argument("--balls", default="50,100,200,300", help="ball counts")
     parser.add_argument("--child", nargs=3, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         child(*args.child)
+        return
+    if args.grounding:
+        grounding([int(n) for n in args.balls.split(",")], args.limit)
         return
     sizes = [int(n) for n in args.sizes.split(",")]
     gave_up: set[tuple[str, str]] = set()
@@ -191,8 +258,13 @@ def summary(results: dict, sizes: list[int]) -> None:
     def get(label, planner, key):
         return results.get((label, planner), {}).get(key)
 
-    print("targets (issue 4):")
+    print("targets (issues 4 and 15):")
     big = max(sizes)
+    label = f"water buffered N={big}"
+    ours_wall, fd_wall = get(label, OURS[0], "wall"), get(label, "fd eager greedy FF", "wall")
+    if ours_wall is not None and fd_wall is not None:
+        print(f"  {label}: oacplan wall {ours_wall:.3f} s vs fd eager greedy FF "
+              f"{fd_wall:.3f} s ({'no slower' if ours_wall <= fd_wall else 'SLOWER'})")
     for layout in ("free", "occupied"):
         label = f"water {layout} N={big}"
         ours_wall, ours_len = get(label, OURS[0], "wall"), get(label, OURS[0], "length")

@@ -168,6 +168,9 @@ def _simplify(action: GroundAction, reached: set[Fact],
     """The action with what always holds dropped; None if it can never apply."""
     if any(a in constant for a in action.negative_precondition):
         return None
+    if not action.effects and not action.negative_precondition and \
+            all(a in reached for a in action.delete):
+        return action  # the common STRIPS case: nothing to drop
     add, delete = list(action.add), [a for a in action.delete if a in reached]
     effects = []
     for e in action.effects:

@@ -21,8 +21,27 @@ from oacplan.planning.heuristics import (
 from oacplan.planning.pddl import read
 from oacplan.planning.search import breadth_first
 
-native = pytest.importorskip("oacplan.planning._native",
-                             reason="the C extension is not built")
+
+def test_without_the_c_extension_the_planner_finds_the_same_optimal_cost(monkeypatch):
+    # The Python code paths (heuristics and successor generation) on their own.
+    from oacplan.planning import task as task_module
+    from oacplan.planning.planner import plan
+
+    domain, problem = read(*files("gripper", "task01"))
+    with_c = plan(domain, problem, "astar-lmcut").cost
+    monkeypatch.setattr(task_module, "_Successors", None)
+    monkeypatch.setattr(relaxation, "_Relaxation", None)
+    pure = ground(domain, problem)
+    assert pure._native is None and LmCutHeuristic(pure).native is None
+    assert plan(domain, problem, "astar-lmcut").cost == with_c == 11  # pyperplan: 11
+    assert plan(domain, problem, "gbfs-ff").cost >= 11
+
+
+try:
+    from oacplan.planning import _native as native
+except ImportError:
+    native = None  # type: ignore[assignment]
+needs_c = pytest.mark.skipif(native is None, reason="the C extension is not built")
 
 TASKS = [("gripper", "task01"), ("blocks", "task04"), ("logistics", "task01"),
          ("depot", "task01"), ("rovers", "task01"), ("elevators", "task01")]
@@ -48,6 +67,7 @@ def python_only(heuristic):
     return heuristic
 
 
+@needs_c
 @pytest.mark.parametrize("domain, name", TASKS)
 def test_c_heuristics_against_python_hmax_and_each_other(domain, name):
     task = ground(*read(*files(domain, name)))
@@ -63,6 +83,7 @@ def test_c_heuristics_against_python_hmax_and_each_other(domain, name):
         assert set(preferred) <= set(task.applicable(state))
 
 
+@needs_c
 @pytest.mark.parametrize("domain, name", [("gripper", "task01"), ("blocks", "task04")])
 def test_lmcut_is_admissible(domain, name):
     task = ground(*read(*files(domain, name)))
@@ -77,6 +98,7 @@ def test_lmcut_is_admissible(domain, name):
         assert lmcut(state) <= exact
 
 
+@needs_c
 @pytest.mark.parametrize("domain, name", [("scanalyzer", "task03"), ("freecell", "task02"),
                                           ("rovers", "task01")])
 def test_lmcut_on_fast_downwards_translation_equals_fast_downward(domain, name):
@@ -85,6 +107,7 @@ def test_lmcut_on_fast_downwards_translation_equals_fast_downward(domain, name):
         pytest.skip("Fast Downward is not installed")
     sas = peers.fast_downward_translation(*files(domain, name))
     reference = peers.fast_downward_run(*files(domain, name), "fd LM-cut h(init)", 60)
+    assert native is not None
     ours = native.Relaxation(sas.n_facts, sas.pre, sas.add, list(range(len(sas.pre))),
                              sas.cost, sas.goal)
     state = relaxation.state_bytes(sum(1 << f for f in sas.init), sas.n_facts)

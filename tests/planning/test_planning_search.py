@@ -180,3 +180,17 @@ def test_every_planner_is_listed():
     assert set(PLANNERS) == {"gbfs-ff", "gbfs-ff-eager", "astar-lmcut", "astar-hmax",
                              "astar-blind", "bfs"}
     assert members(0b1011) == [0, 1, 3]
+
+
+def test_buffered_water_layout_needs_4n_plus_5_steps_as_fast_downward_finds(tmp_path):
+    from benchmarks import planning_peers, water_serving
+
+    if planning_peers.fast_downward_driver() is None:
+        pytest.skip("Fast Downward is not installed")
+    domain, problem = tmp_path / "d.pddl", tmp_path / "p.pddl"
+    domain.write_text(water_serving.STRIPS_DOMAIN)
+    problem.write_text(water_serving.problem(2, "buffered", strips=True))
+    reference = planning_peers.fast_downward_run(str(domain), str(problem), "fd A*+LM-cut",
+                                                 60)
+    ours = plan(*read(domain, problem), "astar-lmcut")
+    assert ours.cost == reference.cost == water_serving.optimal_length(2, "buffered") == 13
