@@ -17,7 +17,7 @@ def register(subparsers, help: str) -> None:
     parser = subparsers.add_parser(
         "pddl", help=help,
         description="Load a task file and its library and write them as PDDL (STRIPS with "
-                    "typing, negative pre-conditions and equality).")
+                    "typing, negative pre-conditions, equality and action costs).")
     parser.add_argument("task", help="task file (domains/*.yaml)")
     parser.add_argument("--out", required=True, metavar="DIR",
                         help="folder for domain.pddl and problem.pddl (created)")
@@ -30,7 +30,7 @@ def run(args) -> int:
 
     task = load_task(args.task)
     texts = {"domain.pddl": domain_text(task.domain),
-             "problem.pddl": problem_text(task.problem)}
+             "problem.pddl": problem_text(task.problem, task.domain)}
     out = Path(args.out)
     try:
         out.mkdir(parents=True, exist_ok=True)

@@ -134,3 +134,23 @@ def test_round_trip_with_constants_negation_equality():
 def test_unreadable_file_is_input_error(tmp_path):
     with pytest.raises(InputError, match="cannot read"):
         read(tmp_path / "missing.pddl", tmp_path / "p.pddl")
+
+
+def test_action_costs_survive_the_round_trip_and_keep_the_optimal_cost():
+    from dataclasses import replace
+
+    from oacplan.planning.planner import plan
+
+    domain = parse_domain(water_serving.DOMAIN)
+    problem = parse_problem(water_serving.problem(2), domain)
+    # carrying the bottle costs 3: still every carry is needed, so the optimal cost is
+    # that of the 4N + 3 steps with each of the N + 1 carries counted 3 times
+    domain.actions = [replace(a, cost=3 if a.name == "carry" else 1) for a in domain.actions]
+    problem.minimize_cost = True
+    text = domain_text(domain)
+    assert ":action-costs" in text and "(increase (total-cost) 3)" in text
+    domain2 = parse_domain(text)
+    problem2 = parse_problem(problem_text(problem, domain), domain2)
+    expected = water_serving.optimal_length(2) + 2 * (2 + 1)
+    assert plan(domain, problem, "astar-lmcut").cost == expected
+    assert plan(domain2, problem2, "astar-lmcut").cost == expected

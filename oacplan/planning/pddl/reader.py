@@ -161,8 +161,11 @@ def _action(node: SList, domain: Domain) -> ActionSchema:
             pre, neg, eq, neq = literals
     effects = read_effects(fields.get(":effect", SList(node.mark)), f"effect of {name}",
                            node, reader)
+    # Without an increase an action costs 0 in a domain with costs (Fast Downward's
+    # reading); in one without, 1 (it counts only under a metric anyway).
+    cost = effects.cost if effects.has_cost else int("total-cost" not in domain.functions)
     return ActionSchema(str(name), params, tuple(pre), tuple(neg), tuple(eq), tuple(neq),
-                        tuple(effects.add), tuple(effects.delete), effects.cost,
+                        tuple(effects.add), tuple(effects.delete), cost,
                         name.mark, formula, tuple(effects.conditional), effects.cost_term)
 
 

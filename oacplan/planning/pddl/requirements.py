@@ -23,6 +23,8 @@ IMPLIED = {":adl": (":strips", ":typing", ":negative-preconditions", ":equality"
 def used_requirements(domain: Domain) -> set[str]:
     """The requirements the domain's constructs need."""
     used: set[str] = set()
+    if domain.functions:  # only the total cost and the functions costs read
+        used.add(":action-costs")
     if len(domain.types) > 1 or domain.either:
         used.add(":typing")
     for action in domain.actions:
@@ -37,7 +39,7 @@ def used_requirements(domain: Domain) -> set[str]:
             for effect in action.effects:
                 if effect.condition is not None:
                     _formula_requirements(effect.condition, used)
-        if action.cost_term is not None or action.cost:
+        if action.cost_term is not None:
             used.add(":action-costs")
     return used
 
