@@ -6,6 +6,9 @@ relaxation.  Grounding turns negative pre-conditions and goals into positive con
 on complement facts, so the heuristics see them; the ``neg`` conditions an operator of a
 hand-built task may carry are ignored, which only lowers the estimate (and so keeps
 hmax and LM-cut admissible).
+
+hmax, hFF and LM-cut run in the C extension :mod:`oacplan.planning._native` where it is
+built (the same algorithms: the Python code here is what runs without it).
 """
 
 from oacplan.planning.heuristics.blind import BlindHeuristic
