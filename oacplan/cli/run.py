@@ -15,7 +15,7 @@ from oacplan.errors import InputError
 
 
 def register(subparsers, help: str) -> None:
-    from oacplan.planning.planner import DEFAULT_PLANNER, PLANNERS
+    from oacplan.planning.planners import DEFAULT_PLANNER, PLANNERS
 
     parser = subparsers.add_parser(
         "run", help=help,
