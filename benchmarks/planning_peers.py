@@ -14,6 +14,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from oacplan.planning.schema import Atom
@@ -22,8 +23,12 @@ from oacplan.planning.task import Operator, Task, bits
 # configuration -> (driver options, search options)
 FD_SEARCHES = {
     "fd greedy FF": ([], ["--search", "lazy_greedy([ff()], preferred=[ff()])"]),
+    "fd eager greedy FF": ([], ["--search", "eager_greedy([ff()])"]),
     "fd lama-first": (["--alias", "lama-first"], []),
     "fd A*+LM-cut": ([], ["--search", "astar(lmcut())"]),
+    "fd A*+blind": ([], ["--search", "astar(blind())"]),
+    # evaluates the initial state only (no plan has cost below 1): its h(init)
+    "fd LM-cut h(init)": ([], ["--search", "astar(lmcut(), bound=1)"]),
 }
 
 
@@ -37,27 +42,53 @@ def fast_downward_driver() -> Path | None:
 
 def fast_downward(domain: str, problem: str, config: str, timeout: float):
     """(plan length or None, expanded or None, wall seconds, status)."""
+    run = fast_downward_run(domain, problem, config, timeout)
+    return (None if run.plan is None else len(run.plan)), run.expanded, run.wall, run.status
+
+
+@dataclass
+class FastDownwardRun:
+    """What Fast Downward did: its plan (step texts as it prints them, lower case),
+    the plan's cost, expansions, h(init) (as the search reports it) and wall time."""
+
+    status: str
+    plan: list[str] | None = None
+    cost: int | None = None
+    expanded: int | None = None
+    initial_h: int | None = None
+    wall: float | None = None
+
+
+def fast_downward_run(domain: str, problem: str, config: str,
+                      timeout: float) -> FastDownwardRun:
     driver = fast_downward_driver()
     if driver is None:
-        return None, None, None, "not installed"
+        return FastDownwardRun("not installed")
     with tempfile.TemporaryDirectory() as work:
         plan_file = Path(work) / "plan"
         driver_options, search_options = FD_SEARCHES[config]
         command = [sys.executable, str(driver), "--plan-file", str(plan_file),
-                   *driver_options, domain, problem, *search_options]
+                   *driver_options, str(Path(domain).resolve()),
+                   str(Path(problem).resolve()), *search_options]
         start = time.perf_counter()
         try:
             run = subprocess.run(command, capture_output=True, text=True, timeout=timeout,
-                                 cwd=work)
+                                 cwd=work, check=False)
         except subprocess.TimeoutExpired:
-            return None, None, timeout, "timeout"
+            return FastDownwardRun("timeout", wall=timeout)
         wall = time.perf_counter() - start
         expanded = re.findall(r"Expanded (\d+) state", run.stdout)
-        if not plan_file.exists():
-            return None, int(expanded[-1]) if expanded else None, wall, "no plan"
-        steps = [line for line in plan_file.read_text().splitlines()
-                 if line.startswith("(")]
-        return len(steps), int(expanded[-1]) if expanded else None, wall, "solved"
+        initial = re.findall(r"Initial heuristic value for \S+: (\d+)", run.stdout) or \
+            re.findall(r"New best heuristic value for \S+: (\d+)", run.stdout)[:1]
+        out = FastDownwardRun("no plan", expanded=int(expanded[-1]) if expanded else None,
+                              initial_h=int(initial[0]) if initial else None, wall=wall)
+        if plan_file.exists():
+            text = plan_file.read_text()
+            out.plan = [line.strip() for line in text.splitlines() if line.startswith("(")]
+            cost = re.findall(r"; cost = (\d+)", text)
+            out.cost = int(cost[0]) if cost else None
+            out.status = "solved"
+        return out
 
 
 def pyperplan_task(domain: str, problem: str):
@@ -119,3 +150,115 @@ def from_pyperplan(task) -> Task:
            for op in task.operators]
     return Task(task.name, [_atom(f) for f in facts], bits(number[f] for f in task.initial_state),
                 tuple(sorted(number[f] for f in task.goals)), (), ops)
+
+
+def validate_with_unified_planning(domain: str, problem: str, steps: list[str]) -> bool:
+    """Whether the plan (step texts such as ``(move a b)``) is valid for the PDDL task,
+    by unified-planning's sequential plan validator: an independent reader and
+    semantics (ADL and action costs included)."""
+    import unified_planning.shortcuts as up
+    from unified_planning.io import PDDLReader
+
+    up.get_environment().credits_stream = None
+    reader = PDDLReader()
+    task = reader.parse_problem(str(domain), str(problem))
+    plan = reader.parse_plan_string(task, "\n".join(steps))
+    with up.PlanValidator(problem_kind=task.kind) as validator:
+        return validator.validate(task, plan).status.name == "VALID"
+
+
+def pyperplan_plan(domain: str, problem: str, config: str) -> dict:
+    """pyperplan's plan (step texts) or None and its h(init), for a child process."""
+    from pyperplan.heuristics.lm_cut import LmCutHeuristic
+    from pyperplan.heuristics.relaxation import hFFHeuristic
+    from pyperplan.search import astar_search, greedy_best_first_search
+    from pyperplan.search.searchspace import make_root_node
+
+    task = pyperplan_task(domain, problem)
+    heuristic_class = hFFHeuristic if config == "pyperplan GBFS+hFF" else LmCutHeuristic
+    search = greedy_best_first_search if config == "pyperplan GBFS+hFF" else astar_search
+    heuristic = heuristic_class(task)
+    h_init = heuristic(make_root_node(task.initial_state))
+    plan = search(task, heuristic)
+    return {"plan": None if plan is None else [op.name for op in plan],
+            "h_init": None if h_init == float("inf") else int(h_init)}
+
+
+def valid_in_pyperplan(domain: str, problem: str, steps: list[str]) -> bool:
+    """Whether the plan executes on pyperplan's ground task and reaches its goal."""
+    task = pyperplan_task(domain, problem)
+    by_name = {op.name: op for op in task.operators}
+    state = task.initial_state
+    for step in steps:
+        op = by_name.get(step.lower())
+        if op is None or not op.applicable(state):
+            return False
+        state = op.apply(state)
+    return task.goal_reached(state)
+
+
+@dataclass
+class SasTask:
+    """Fast Downward's translation of a task (its ``output.sas``) as STRIPS over the
+    finite-domain facts ``var = value`` (numbered variable by variable): what its
+    heuristics see, in its order."""
+
+    n_facts: int
+    pre: list[tuple[int, ...]]
+    add: list[tuple[int, ...]]
+    cost: list[int]
+    goal: list[int]
+    init: list[int]
+
+
+def fast_downward_translation(domain: str, problem: str) -> SasTask:
+    """Run Fast Downward's translator and read its output (unconditional effects only)."""
+    driver = fast_downward_driver()
+    if driver is None:
+        raise RuntimeError("Fast Downward (up-fast-downward) is not installed")
+    with tempfile.TemporaryDirectory() as work:
+        subprocess.run([sys.executable, str(driver), "--translate",
+                        str(Path(domain).resolve()), str(Path(problem).resolve())],
+                       capture_output=True, cwd=work, check=True)
+        lines = iter((Path(work) / "output.sas").read_text().splitlines())
+    while next(lines) != "end_metric":
+        pass
+    offsets = [0]
+    for _ in range(int(next(lines))):
+        next(lines), next(lines), next(lines)  # begin_variable, name, axiom layer
+        size = int(next(lines))
+        for _ in range(size + 1):  # the values' names, end_variable
+            next(lines)
+        offsets.append(offsets[-1] + size)
+    for _ in range(int(next(lines))):  # mutex groups
+        next(lines)
+        for _ in range(int(next(lines)) + 1):
+            next(lines)
+    next(lines)  # begin_state
+    init = [offsets[v] + int(next(lines)) for v in range(len(offsets) - 1)]
+    next(lines), next(lines)  # end_state, begin_goal
+    goal = []
+    for _ in range(int(next(lines))):
+        var, value = map(int, next(lines).split())
+        goal.append(offsets[var] + value)
+    next(lines)  # end_goal
+    task = SasTask(offsets[-1], [], [], [], goal, init)
+    for _ in range(int(next(lines))):
+        next(lines), next(lines)  # begin_operator, name
+        pre = []
+        for _ in range(int(next(lines))):
+            var, value = map(int, next(lines).split())
+            pre.append(offsets[var] + value)
+        add = []
+        for _ in range(int(next(lines))):
+            n_conditions, var, before, after = map(int, next(lines).split())
+            if n_conditions:
+                raise ValueError("conditional effects are not read")
+            if before >= 0:
+                pre.append(offsets[var] + before)
+            add.append(offsets[var] + after)
+        task.cost.append(int(next(lines)))
+        next(lines)  # end_operator
+        task.pre.append(tuple(pre))
+        task.add.append(tuple(add))
+    return task

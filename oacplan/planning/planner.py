@@ -23,6 +23,7 @@ Planners (``PLANNERS``):
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from oacplan.planning.fact import Fact
@@ -34,6 +35,8 @@ from oacplan.planning.heuristics import (
     LmCutHeuristic,
 )
 from oacplan.planning.heuristics.relaxation import unreachable_goals
+from oacplan.planning.normalize import GOAL_ACTION
+from oacplan.planning.planners import DEFAULT_PLANNER, OPTIMAL_PLANNERS, PLANNERS
 from oacplan.planning.schema import Domain, Problem, validate
 from oacplan.planning.search import Limits, astar, breadth_first, greedy_best_first
 from oacplan.planning.search.result import LIMIT, SOLVED
@@ -42,10 +45,10 @@ from oacplan.planning.symmetry import Symmetry, interchangeable_objects
 from oacplan.planning.task import Task
 from oacplan.planning.validation import validate_plan
 
-_ASTAR = {"astar-lmcut": LmCutHeuristic, "astar-hmax": HMaxHeuristic,
-          "astar-blind": BlindHeuristic}
-PLANNERS = ("gbfs-ff", "gbfs-ff-eager", *_ASTAR, "bfs")
-DEFAULT_PLANNER = "gbfs-ff"
+_ASTAR: dict[str, Callable[[Task], Callable[[int], float]]] = {
+    "astar-lmcut": LmCutHeuristic, "astar-hmax": HMaxHeuristic,
+    "astar-blind": BlindHeuristic}
+assert tuple(_ASTAR) == OPTIMAL_PLANNERS
 
 
 class NoPlan(Exception):
@@ -88,6 +91,27 @@ class Plan:
     def to_json(self) -> dict:
         return {"plan": [str(s) for s in self.steps], "cost": self.cost,
                 "expanded": self.expanded, "time_s": round(self.time_s, 6)}
+
+
+def _steps(task: Task, plan: list[int], problem: Problem) -> list[Step]:
+    """The plan's steps with the facts each relies on and changes in the state it is
+    applied in (conditional effects as they fire); the compiled goal action dropped."""
+    state = {(a.predicate, *a.args) for a in problem.init}
+    steps = []
+    for i in plan:
+        action = task.operators[i].action
+        assert action is not None  # grounding records every operator's ground action
+        if action.schema == GOAL_ACTION:
+            continue
+        add, delete = action.fired(state)
+        state = (state - delete) | add
+        steps.append(Step(action.schema, action.printed_args, action.precondition,
+                          action.negative_precondition,
+                          tuple(f for f in action.add if f in add) +
+                          tuple(sorted(add - set(action.add))),
+                          tuple(f for f in action.delete if f in delete) +
+                          tuple(sorted(delete - set(action.delete)))))
+    return steps
 
 
 def search(task: Task, planner: str = DEFAULT_PLANNER, limits: Limits | None = None,
@@ -138,7 +162,10 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
                      f"are ignored (relaxed reachability): {facts}")
     classes: list[list[str]] = []
     sym = None
-    if symmetry and planner in _ASTAR:
+    # Objects are interchangeable only if no schema names them: not so once ADL is
+    # compiled (quantifiers expand over the objects).
+    strips = all(a.is_strips for a in domain.actions) and problem.goal_formula is None
+    if symmetry and planner in _ASTAR and strips:
         classes = interchangeable_objects(domain, problem)
         try:
             sym = Symmetry(task, classes) if classes else None
@@ -149,14 +176,9 @@ def plan(domain: Domain, problem: Problem, planner: str = DEFAULT_PLANNER,
     if result.status != SOLVED:
         reason = "limit" if result.status == LIMIT else "unsolvable"
         raise NoPlan(reason, f"{reason}: {result.message}", result.expanded)
-    steps = []
-    for i in result.plan:
-        action = task.operators[i].action
-        assert action is not None  # grounding records every operator's ground action
-        steps.append(Step(action.schema, action.args, action.precondition,
-                          action.negative_precondition, action.add, action.delete))
+    steps = _steps(task, result.plan, problem)
     cost = validate_plan(domain, problem, [(s.action, s.args) for s in steps])
-    unit = all(op.cost == 1 for op in task.operators)
+    unit = all(op.cost == 1 for op in task.operators if op.schema != GOAL_ACTION)
     return Plan(steps, cost, planner, planner in _ASTAR or (planner == "bfs" and unit),
                 result.expanded, result.generated, result.evaluated,
                 time.perf_counter() - start, classes)

@@ -7,8 +7,13 @@ from planning_paths import IPC
 
 from benchmarks import water_serving
 from oacplan.errors import InputError
-from oacplan.planning.pddl import (domain_text, parse_domain, parse_problem, problem_text,
-                                   read)
+from oacplan.planning.pddl import (
+    domain_text,
+    parse_domain,
+    parse_problem,
+    problem_text,
+    read,
+)
 
 DOMAIN = """(define (domain d)
   (:requirements :strips :typing :negative-preconditions :equality)
@@ -58,16 +63,18 @@ def position(text: str, marker: str, occurrence: int = 1) -> tuple[int, int]:
 
 @pytest.mark.parametrize("text, marker, words", [
     (DOMAIN.replace("(:types", "(:typess"), ":typess", "not supported"),
-    (DOMAIN.replace(":equality", ":adl"), ":adl", ":adl is not supported"),
+    (DOMAIN.replace(":equality", ":durative-actions"), ":durative-actions",
+     ":durative-actions is not supported"),
     (DOMAIN.replace("cup - graspable graspable", "cup - graspable"), "graspable",
      "parent type 'graspable'"),
-    (DOMAIN.replace("?from ?to - place)", "?from ?to - (either place cup))"), "(either",
-     "'either'"),
+    (DOMAIN.replace("?from ?to - place)", "?from ?to - (either place mug))"), "(either",
+     "'mug' is not declared"),
     (DOMAIN.replace("(free ?to) (not", "(fre ?to) (not"), "(fre ", "unknown predicate"),
     (DOMAIN.replace("(free ?to) (not", "(free ?to ?c) (not"), "(free ?to ?c)",
      "2 arguments"),
     (DOMAIN.replace("(at ?c ?to) (free", "(at ?x ?to) (free"), "(at ?x", "?x"),
-    (DOMAIN.replace("(not (full ?c))", "(or (full ?c))"), "(or", "'or' is not supported"),
+    (DOMAIN.replace("(not (full ?c))", "(when (full ?c) (free ?to))"), "(when",
+     "'when' is not allowed"),
     (DOMAIN.replace("(free ?from) (not", "(free (?from)) (not"), "(?from))",
      "expected an argument"),
     (DOMAIN[:-2], "(define", "never closed"),
@@ -127,3 +134,23 @@ def test_round_trip_with_constants_negation_equality():
 def test_unreadable_file_is_input_error(tmp_path):
     with pytest.raises(InputError, match="cannot read"):
         read(tmp_path / "missing.pddl", tmp_path / "p.pddl")
+
+
+def test_action_costs_survive_the_round_trip_and_keep_the_optimal_cost():
+    from dataclasses import replace
+
+    from oacplan.planning.planner import plan
+
+    domain = parse_domain(water_serving.DOMAIN)
+    problem = parse_problem(water_serving.problem(2), domain)
+    # carrying the bottle costs 3: still every carry is needed, so the optimal cost is
+    # that of the 4N + 3 steps with each of the N + 1 carries counted 3 times
+    domain.actions = [replace(a, cost=3 if a.name == "carry" else 1) for a in domain.actions]
+    problem.minimize_cost = True
+    text = domain_text(domain)
+    assert ":action-costs" in text and "(increase (total-cost) 3)" in text
+    domain2 = parse_domain(text)
+    problem2 = parse_problem(problem_text(problem, domain), domain2)
+    expected = water_serving.optimal_length(2) + 2 * (2 + 1)
+    assert plan(domain, problem, "astar-lmcut").cost == expected
+    assert plan(domain2, problem2, "astar-lmcut").cost == expected

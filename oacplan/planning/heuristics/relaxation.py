@@ -24,24 +24,43 @@ import math
 
 from oacplan.planning.task import Task, members
 
+try:
+    from oacplan.planning._native import Relaxation as _Relaxation
+except ImportError:  # not compiled: the Python code below runs instead
+    _Relaxation = None  # type: ignore[assignment,misc]
+
 INF = math.inf
 
 
-class _Relaxed:
-    """The task's operators as flat lists, shared by the three heuristics."""
+class RelaxedTask:
+    """The delete relaxation of a task as flat lists: one relaxed operator per
+    operator (its pre-conditions and adds) and one per conditional effect (the
+    operator's pre-conditions and the effect's condition, and the effect's adds), each
+    knowing the operator it comes from (``owner``) and costing what that operator costs.
+    """
 
     def __init__(self, task: Task) -> None:
-        ops = task.operators
         self.n_facts = len(task.facts)
-        self.pre = [op.pre for op in ops]
-        self.add = [op.add for op in ops]
-        self.cost = [op.cost for op in ops]
-        self.n_pre = [len(op.pre) for op in ops]
+        self.pre: list[tuple[int, ...]] = []
+        self.add: list[tuple[int, ...]] = []
+        self.owner: list[int] = []
+        for i, op in enumerate(task.operators):
+            self.pre.append(op.pre)
+            self.add.append(op.add)
+            self.owner.append(i)
+            for e in op.effects:
+                self.pre.append(tuple(sorted(set(op.pre) | set(e.condition))))
+                self.add.append(e.add)
+                self.owner.append(i)
+        self.conditional = len(self.owner) > len(task.operators)
+        self.op_cost = [op.cost for op in task.operators]
+        self.cost = [self.op_cost[o] for o in self.owner]
+        self.n_pre = [len(p) for p in self.pre]
         self.users: list[list[int]] = [[] for _ in task.facts]
-        for i, op in enumerate(ops):
-            for f in op.pre:
-                self.users[f].append(i)
-        self.no_pre = [i for i, op in enumerate(ops) if not op.pre]
+        for r, pre in enumerate(self.pre):
+            for f in pre:
+                self.users[f].append(r)
+        self.no_pre = [r for r, pre in enumerate(self.pre) if not pre]
         self.goal = task.goal
         self.goal_mask = task.goal_mask
 
@@ -68,7 +87,7 @@ class _Relaxed:
                     while len(buckets) <= v:
                         buckets.append([])
                     buckets[v].append(g)
-        left = len(self.goal) - bin(state & self.goal_mask).count("1")
+        left = len(self.goal) - (state & self.goal_mask).bit_count()
         goal_bits = self.goal_mask
         level = 0
         while level < len(buckets) and left:
@@ -96,18 +115,36 @@ class _Relaxed:
         return cost, supporter
 
 
+def native(relaxed: RelaxedTask):
+    """The C implementation over ``relaxed`` (:mod:`._relaxation`), or None where it
+    is not built: the heuristics then run the Python code of this module."""
+    if _Relaxation is None:
+        return None
+    return _Relaxation(relaxed.n_facts, relaxed.pre, relaxed.add, relaxed.owner,
+                       relaxed.op_cost, relaxed.goal)
+
+
+def state_bytes(state: int, n_facts: int) -> bytes:
+    """The bitset as the C code reads it."""
+    return state.to_bytes((n_facts + 8) // 8, "little")
+
+
 class HMaxHeuristic:
     def __init__(self, task: Task) -> None:
-        self.relaxed = _Relaxed(task)
+        self.relaxed = RelaxedTask(task)
+        self.native = native(self.relaxed)
 
     def __call__(self, state: int) -> float:
+        if self.native is not None:
+            h = self.native.hmax(state_bytes(state, self.relaxed.n_facts))
+            return INF if h < 0 else h
         cost, _ = self.relaxed.explore(state, True)
         return max((cost[g] for g in self.relaxed.goal), default=0)
 
 
 class HAddHeuristic:
     def __init__(self, task: Task) -> None:
-        self.relaxed = _Relaxed(task)
+        self.relaxed = RelaxedTask(task)
 
     def __call__(self, state: int) -> float:
         cost, _ = self.relaxed.explore(state, False)
@@ -118,15 +155,21 @@ class FFHeuristic:
     """hFF with preferred operators (see the module docstring)."""
 
     def __init__(self, task: Task) -> None:
-        self.relaxed = _Relaxed(task)
+        self.relaxed = RelaxedTask(task)
+        self.native = native(self.relaxed)
 
     def __call__(self, state: int) -> float:
         return self.evaluate(state)[0]
 
     def evaluate(self, state: int) -> tuple[float, list[int]]:
-        """``(h, relaxed plan)``: the relaxed plan's operators, in discovery order."""
+        """``(h, preferred operators)``: ``h`` is the cost of the relaxed plan, each of
+        its operators counted once; the preferred operators are those of its
+        operators whose relaxed pre-conditions hold in ``state``."""
+        if self.native is not None:
+            h, preferred = self.native.ff(state_bytes(state, self.relaxed.n_facts))
+            return (INF, []) if h < 0 else (h, preferred)
         relaxed = self.relaxed
-        cost, supporter = relaxed.explore(state, False)
+        _, supporter = relaxed.explore(state, False)
         plan: list[int] = []
         in_plan = set()
         stack = [g for g in relaxed.goal if not state >> g & 1]
@@ -144,10 +187,14 @@ class FFHeuristic:
                 if p not in seen and not state >> p & 1:
                     seen.add(p)
                     stack.append(p)
-        return sum(relaxed.cost[o] for o in plan), plan
+        owners = list(dict.fromkeys(relaxed.owner[r] for r in plan))
+        preferred = list(dict.fromkeys(
+            relaxed.owner[r] for r in plan
+            if all(state >> p & 1 for p in relaxed.pre[r])))
+        return sum(relaxed.op_cost[o] for o in owners), preferred
 
 
 def unreachable_goals(task: Task) -> list[int]:
     """Goal facts that no relaxed plan from the initial state reaches."""
-    cost, _ = _Relaxed(task).explore(task.init, True)
+    cost, _ = RelaxedTask(task).explore(task.init, True)
     return [g for g in task.goal if cost[g] == INF]
