@@ -4,7 +4,7 @@ A run that is stopped (Ctrl-C, or SIGTERM from ``timeout``, CI or a container) w
 log's ``done`` record with ``interrupted: true`` and exits 128 + the signal's number
 (130, 143), as a shell reports a process killed by it.  :func:`terminate_as_interrupt`
 makes SIGTERM raise like SIGINT does; :func:`deferred` holds both back while a record or
-the log's first lines are written, so a log is never cut inside a line or left empty.
+the log's first line is written, so a log is never cut inside a line or left empty.
 """
 
 from __future__ import annotations
@@ -47,11 +47,37 @@ def terminate_as_interrupt() -> Iterator[None]:
         signal.signal(signal.SIGTERM, previous)
 
 
+_PENDING: list[int] = []          # signals that arrived while deferred
+
+
+def _defer(signum: int, _frame) -> None:
+    _PENDING.append(signum)
+
+
 @contextmanager
 def deferred() -> Iterator[None]:
-    """SIGINT and SIGTERM wait until the block is done, then act."""
-    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, _SIGNALS)
+    """SIGINT and SIGTERM wait until the block is done, then act.
+
+    Python runs signal handlers in the main thread between bytecodes, whichever thread
+    the kernel delivered the signal to (numpy's threads included), so the handlers are
+    swapped for one that notes the signal; at the end the old ones are back and a noted
+    signal is handled by them.  Outside the main thread signals cannot arrive here.
+    """
+    try:
+        previous = {s: signal.signal(s, _defer) for s in _SIGNALS}
+    except ValueError:                  # not the main thread
+        yield
+        return
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+        if _PENDING:
+            signum = _PENDING[0]
+            _PENDING.clear()
+            handler = previous[signum]
+            if callable(handler):
+                handler(signum, None)
+            elif handler == signal.SIG_DFL:
+                raise KeyboardInterrupt if signum == signal.SIGINT else Interrupted(signum)

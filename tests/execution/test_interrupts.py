@@ -67,10 +67,15 @@ def test_sigint_just_after_the_log_opens_and_later(grasp_task, tmp_path):
         assert_stopped_cleanly(run, log, signal.SIGINT)
 
 
-def test_sigint_during_start_up_writes_nothing(grasp_task, tmp_path):
+def test_sigint_while_preparing_stops_cleanly(grasp_task, tmp_path):
+    # land in oacplan's own start (imports done, the task and library being read): as
+    # long after the start as the interpreter and the CLI take to start on this machine now
+    started = time.monotonic()
+    subprocess.run([sys.executable, "-c", "import oacplan.cli"], check=True)
+    delay = time.monotonic() - started
     log = tmp_path / "run.jsonl"
     run = start_run(grasp_task, log)
-    time.sleep(0.3)                  # importing: before any output is opened
+    time.sleep(delay + 0.1)
     run.send_signal(signal.SIGINT)
-    assert_stopped_cleanly(run, log, signal.SIGINT)
-    assert not log.exists()
+    records = assert_stopped_cleanly(run, log, signal.SIGINT)
+    assert records is None or records[-1]["interrupted"] is True
