@@ -154,3 +154,21 @@ def test_action_costs_survive_the_round_trip_and_keep_the_optimal_cost():
     expected = water_serving.optimal_length(2) + 2 * (2 + 1)
     assert plan(domain, problem, "astar-lmcut").cost == expected
     assert plan(domain2, problem2, "astar-lmcut").cost == expected
+
+
+def test_a_goal_nested_beyond_any_domain_is_refused_where_it_deepens():
+    # 20,000 nested (and ...): refused at the 101st '(' of the goal, not by Python's stack
+    depth = 20000
+    text = PROBLEM[:PROBLEM.index("(:goal")] + "(:goal " + "(and " * depth + "(full cup1)" \
+        + ")" * depth + "))"
+    with pytest.raises(InputError) as caught:
+        parse_problem(text, parse_domain(DOMAIN), "deep.pddl")
+    level, offset = 0, 0          # the first '(' at which 100 are open
+    for offset, char in enumerate(text):
+        level += (char == "(") - (char == ")")
+        if level > 100:
+            break
+    line = text.count("\n", 0, offset) + 1
+    column = offset - text.rfind("\n", 0, offset)
+    assert (caught.value.line, caught.value.column) == (line, column)
+    assert "nested more than 100 levels deep" in str(caught.value)

@@ -30,13 +30,19 @@ class SList(list):
         self.mark = mark
 
 
+# Parentheses nested deeper than this are refused where they open: the readers of
+# formulas recurse, and no domain of the competitions nests a tenth as deep.
+MAX_DEPTH = 100
+
+
 def parse(text: str, file: str | None = None) -> SList:
     """The single top-level s-expression of ``text``.
 
     Raises
     ------
     InputError
-        Unbalanced parentheses, text outside the expression, or an empty file.
+        Unbalanced parentheses, text outside the expression, nesting deeper than
+        :data:`MAX_DEPTH`, or an empty file.
     """
     stack: list[SList] = []
     top: SList | None = None
@@ -58,6 +64,8 @@ def parse(text: str, file: str | None = None) -> SList:
             raise mark.error("unexpected text after the closing ')' of the definition",
                              "syntax")
         if char == "(":
+            if len(stack) >= MAX_DEPTH:
+                raise mark.error(f"nested more than {MAX_DEPTH} levels deep", "syntax")
             new = SList(mark)
             if stack:
                 stack[-1].append(new)
