@@ -45,6 +45,7 @@ variants:
         - {file: ../demos/grasp_cup_17.csv, query: [0.67, 0.0]}
         - {file: ../demos/grasp_cup_18.csv, query: [0.65, 0.15]}
       query: pose(?obj).position
+      dmp: ../dmps/grasp_cup.npz
       goal:
         position: pose(?obj).grasp_point
         orientation: approach
@@ -68,6 +69,7 @@ variants:
         - {file: ../demos/grasp_bottle_9.csv, query: [0.66, -0.15]}
         - {file: ../demos/grasp_bottle_10.csv, query: [0.66, 0.0]}
       query: pose(?obj).position
+      dmp: ../dmps/grasp_bottle.npz
       goal:
         position: pose(?obj).grasp_point
         orientation: approach

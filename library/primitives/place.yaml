@@ -45,6 +45,7 @@ variants:
         - {file: ../demos/place_cup_17.csv, query: [0.67, 0.0]}
         - {file: ../demos/place_cup_18.csv, query: [0.65, 0.15]}
       query: pose(?to).position
+      dmp: ../dmps/place_cup.npz
       goal:
         position: pose(?to).top
         orientation: demo
@@ -68,6 +69,7 @@ variants:
         - {file: ../demos/place_bottle_9.csv, query: [0.66, -0.15]}
         - {file: ../demos/place_bottle_10.csv, query: [0.66, 0.0]}
       query: pose(?to).position
+      dmp: ../dmps/place_bottle.npz
       goal:
         position: pose(?to).top
         orientation: demo

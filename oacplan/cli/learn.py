@@ -1,5 +1,6 @@
 """``oacplan learn DEMO.csv --name NAME [--variant V]`` / ``oacplan learn --all``: fit DMPs
-from demonstrations into the library (:mod:`oacplan.oac.learn`).
+from demonstrations into the library, and learn the movements generalized from examples
+into their files (:mod:`oacplan.oac.learn`).
 
 Prints one line per DMP written.  Exit 0; 2 on bad input (nothing written then).
 """
@@ -16,7 +17,9 @@ def register(subparsers, help: str) -> None:
         description="Fit a Cartesian DMP to a demonstration CSV (t,x,y,z,qw,qx,qy,qz,gripper),"
                     " save it in LIBRARY/dmps/ and point the primitive's movement at it "
                     "(demo: and dmp:), editing the primitive file in place.  --all refits "
-                    "every single-demonstration movement of the library from its demo.")
+                    "every single-demonstration movement of the library from its demo and "
+                    "learns every movement generalized from examples (demos:) into "
+                    "LIBRARY/dmps/ (its dmp:), which a run then reads instead of learning.")
     parser.add_argument("demo", nargs="?", metavar="DEMO.csv", help="the demonstration")
     parser.add_argument("--name", help="the primitive (its name: in library/primitives)")
     parser.add_argument("--variant", help="the variant of a primitive with variants")
@@ -25,7 +28,7 @@ def register(subparsers, help: str) -> None:
     parser.add_argument("--n-basis", type=positive_int, metavar="N",
                         help="basis functions (default 50; with --all, each DMP's current)")
     parser.add_argument("--all", action="store_true",
-                        help="refit every movement of the library from its demonstration")
+                        help="refit every movement of the library from its demonstration(s)")
     parser.set_defaults(func=run)
 
 
@@ -44,6 +47,7 @@ def run(args) -> int:
         learned = [learn_movement(args.demo, args.library, args.name, args.variant,
                                   args.n_basis or DEFAULT_N_BASIS)]
     for item in learned:
-        print(f"{item.dmp}  ({item.n_basis} basis functions) from {item.demo}  -> "
+        source = item.demo if item.demo is not None else f"{len(item.examples)} examples"
+        print(f"{item.dmp}  ({item.n_basis} basis functions) from {source}  -> "
               f"{item.primitive}")
     return 0

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
@@ -347,12 +348,12 @@ class CartesianDMP:
         return _trajectory(t, joint.y, joint.yd, joint.ydd, q, omega,
                            self._angular_acceleration(r, omega, b[0::2], tau))
 
-    def save(self, path: str) -> None:
+    def save(self, path: str | os.PathLike) -> None:
         """Write weights and parameters to an NPZ file."""
         save(self, path)
 
     @classmethod
-    def load(cls, path: str) -> CartesianDMP:
+    def load(cls, path: str | os.PathLike) -> CartesianDMP:
         """Read a CartesianDMP written by :meth:`save`."""
         return load(path, cls)
 

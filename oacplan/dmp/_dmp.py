@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import math
+import os
 from collections.abc import Sequence
 
 import numpy as np
@@ -346,12 +347,12 @@ class DMP:
         ydd = b[0::2] - (self.stiffness / tau ** 2) * y - (self.damping / tau) * yd
         return Trajectory(t, y, yd, ydd)
 
-    def save(self, path: str) -> None:
+    def save(self, path: str | os.PathLike) -> None:
         """Write weights and parameters to an NPZ file (see :mod:`._io`)."""
         save(self, path)
 
     @classmethod
-    def load(cls, path: str) -> DMP:
+    def load(cls, path: str | os.PathLike) -> DMP:
         """Read a DMP written by :meth:`save`."""
         return load(path, cls)
 

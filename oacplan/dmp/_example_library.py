@@ -161,6 +161,63 @@ class ExampleLibrary:
     def __len__(self) -> int:
         return len(self._examples)
 
+    # -- saving --------------------------------------------------------------------------
+
+    #: The settings and the per-example terms (stacked over the examples) of :meth:`parameters`.
+    SETTINGS = ("n_basis", "formulation", "kernel_width", "metric", "model", "alpha_x",
+                "stiffness", "spline_degree")
+    TERMS = ("query", "tau", "start", "goal", "gram", "moment", "energy")
+
+    def parameters(self) -> dict:
+        """Everything that defines the library, as arrays and plain values: its settings
+        and its examples' terms stacked (``gram`` packed, see :mod:`._generalize_lwr`), so
+        that :meth:`from_parameters` answers queries without the demonstrations.
+
+        ``kernel_width`` is the width in use: a cross-validated one is kept, so the
+        library read back does not cross-validate again (nor after more examples are
+        added to it).  Cluster labels are saved when they are text (``cluster``).
+        """
+        settings = {"n_basis": self.n_basis, "formulation": self.formulation,
+                    "kernel_width": self.kernel_width, "metric": self._metric,
+                    "model": self.model, "alpha_x": self.alpha_x,
+                    "stiffness": self.stiffness, "spline_degree": self.spline_degree}
+        labels = [e["cluster"] for e in self._examples]
+        if any(label is not None for label in labels) and not all(
+                isinstance(label, str) for label in labels):
+            raise ValueError("cluster: only text labels (or none) can be saved")
+        terms = {key: np.array([e[key] for e in self._examples]) for key in self.TERMS}
+        return {**settings, **terms, "cluster": None if labels[0] is None else np.array(labels)}
+
+    @classmethod
+    def from_parameters(cls, parameters: dict) -> ExampleLibrary:
+        """The inverse of :meth:`parameters` (``ValueError`` naming an inconsistent entry)."""
+        p = dict(parameters)
+        unknown = sorted(set(p) - set(cls.SETTINGS) - set(cls.TERMS) - {"cluster"})
+        if unknown:
+            raise ValueError(f"{unknown[0]}: not a parameter of an ExampleLibrary")
+        library = cls(**{key: p[key] for key in cls.SETTINGS if key in p})
+        terms = {key: np.asarray(p[key], dtype=float) for key in cls.TERMS}
+        labels = p.get("cluster")
+        n, n_basis = len(terms["tau"]), library.n_basis
+        n_query, n_dofs = (np.shape(terms[key])[-1] if np.ndim(terms[key]) == 2 else -1
+                           for key in ("query", "goal"))
+        shapes = {"query": (n, n_query), "tau": (n,), "start": (n, n_dofs),
+                  "goal": (n, n_dofs), "gram": (n, n_basis * (n_basis + 1) // 2),
+                  "moment": (n, n_basis, n_dofs), "energy": (n, n_dofs)}
+        for key, shape in shapes.items():
+            if terms[key].shape != shape or min(shape) < 1:
+                raise ValueError(f"{key}: expected shape {shape}, got {terms[key].shape}")
+        if labels is not None and np.shape(labels) != (n,):
+            raise ValueError(f"cluster: expected {n} labels, got shape {np.shape(labels)}")
+        if not np.all(terms["tau"] > 0.0):
+            raise ValueError("tau: expected positive durations")
+        for k in range(n):
+            example = {key: terms[key][k] for key in cls.TERMS}
+            example.update(tau=float(example["tau"]),
+                           cluster=None if labels is None else str(labels[k]))
+            library._examples.append(example)
+        return library
+
     @property
     def kernel_width(self) -> float:
         """The kernel width in use (the cross-validated one when none was given)."""

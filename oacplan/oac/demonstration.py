@@ -14,6 +14,7 @@ line and column, so a hand-edited recording is fixed where it is wrong.
 
 from __future__ import annotations
 
+import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -48,21 +49,63 @@ def read_demonstration(path: str | Path) -> Demonstration:
         column), saying what was expected.
     """
     path = Path(path)
+    return parse_demonstration(path, read_bytes(path))
+
+
+def read_bytes(path: Path) -> bytes:
+    """The bytes of a demonstration file (:class:`InputError` when it cannot be read)."""
     try:
-        text = path.read_bytes().decode("utf-8")
-    except FileNotFoundError:
-        raise InputError("demonstration: not found", file=str(path)) from None
+        return path.read_bytes()
+    except OSError as error:
+        raise InputError(f"demonstration: {unreadable(error)}", file=str(path)) from None
+
+
+def unreadable(error: OSError) -> str:
+    """Why a file could not be read, in a few words ("not found")."""
+    if isinstance(error, FileNotFoundError):
+        return "not found"
+    return (error.strerror or "unreadable").lower()
+
+
+def parse_demonstration(path: Path, data: bytes) -> Demonstration:
+    """The demonstration in ``data``, the bytes of the file ``path`` (see
+    :func:`read_demonstration`).
+
+    The numbers are parsed by one :func:`numpy.loadtxt` call and checked as arrays;
+    only a file that fails a check is read again row by row, to say where it is wrong.
+    """
+    try:
+        text = data.decode("utf-8")
     except UnicodeDecodeError as error:
         raise InputError(f"expected UTF-8 text (byte {error.start})", file=str(path)) from None
-    except OSError as error:
-        raise InputError(f"demonstration: {(error.strerror or 'unreadable').lower()}",
-                         file=str(path)) from None
-    lines = text.splitlines()
-    header = [cell.strip() for cell in lines[0].split(",")] if lines else []
-    if tuple(header) != COLUMNS:
-        got = f"got {lines[0][:60]!r}" if lines else "the file is empty"
+    first = text.split("\n", 1)[0].rstrip("\r")
+    if tuple(cell.strip() for cell in first.split(",")) != COLUMNS:
+        got = f"got {first[:60]!r}" if text else "the file is empty"
         raise InputError(f"expected the header {','.join(COLUMNS)}, {got}", file=str(path),
                          line=1, column=1)
+    try:
+        values = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2,
+                            comments=None)
+    except ValueError:
+        values = None
+    if values is None or not _valid(values):
+        values = _checked_rows(text, path)
+    return Demonstration(path, values[:, 0], values[:, 1:4], values[:, 4:8], values[:, 8])
+
+
+def _valid(values: np.ndarray) -> bool:
+    """Whether parsed ``values`` pass every check of :func:`_checked_rows`."""
+    if values.shape[1] != len(COLUMNS) or len(values) < MIN_SAMPLES:
+        return False
+    quaternion = values[:, 4:8]
+    return bool(np.isfinite(values).all() and (values[1:, 0] > values[:-1, 0]).all()
+                and (np.sqrt((quaternion * quaternion).sum(axis=1)) >= 1e-6).all())
+
+
+def _checked_rows(text: str, path: Path) -> np.ndarray:
+    """The samples (T, 9) of a file read row by row, or the :class:`InputError` of its
+    first bad row or cell."""
+    lines = text.splitlines()
     rows = []
     for number, line in enumerate(lines[1:], start=2):
         if not line.strip():
@@ -81,7 +124,7 @@ def read_demonstration(path: str | Path) -> Demonstration:
         if math.sqrt(sum(v * v for v in values[4:8])) < 1e-6:
             raise InputError("expected a unit quaternion (w, x, y, z), got a zero one",
                              file=str(path), line=where[4][0], column=where[4][1], field="qw")
-    return Demonstration(path, data[:, 0], data[:, 1:4], data[:, 4:8], data[:, 8])
+    return data
 
 
 def _row(line: str, path: Path, number: int) -> tuple[list[float], list[tuple[int, int]]]:

@@ -20,17 +20,18 @@ temporary name and renamed (:func:`os.replace`), the DMP first: an interrupted o
 refused run leaves the library as it was.
 
 :func:`learn_library` refits every single-demonstration movement of a library from the
-demonstration it names (with the number of basis functions of its current DMP file), so
-``library/`` is reproducible from ``library/demos``; movements generalized from examples
-(``demos:``, Ude section 3) have nothing to fit ahead of the query and are left alone.
-Fitting is deterministic and the DMP files carry no time stamp, so a refit of an
-unchanged library changes no byte.
+demonstration it names (with the number of basis functions of its current DMP file), and
+learns every movement generalized from examples (``demos:``, Ude section 3) into its
+``dmp:`` file (:mod:`oacplan.oac.learned_examples`: the examples' normal-equation terms
+and DMPs, with a digest of the inputs; the ``dmp`` entry is inserted after ``query``
+when missing), so ``library/`` is reproducible from ``library/demos``.  Fitting is
+deterministic and the files carry no time stamp, so a refit of an unchanged library
+changes no byte.
 """
 
 from __future__ import annotations
 
 import os
-import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -38,8 +39,10 @@ import yaml
 
 from oacplan.dmp import CartesianDMP
 from oacplan.errors import InputError
-from oacplan.oac.demonstration import read_demonstration
+from oacplan.oac import learned_examples
+from oacplan.oac.demonstration import parse_demonstration, read_bytes, read_demonstration
 from oacplan.oac.library import Library, load_library
+from oacplan.oac.movement import Movement
 from oacplan.oac.primitive import read_primitive
 from oacplan.oac.source import YNode, read_yaml
 
@@ -49,12 +52,14 @@ DEFAULT_N_BASIS = 50
 
 @dataclass(frozen=True)
 class Learned:
-    """What one learning run wrote: the primitive file, the DMP file, the demonstration."""
+    """What one learning run wrote: the primitive file, the DMP file, and what it was
+    learned from: the demonstration, or the examples' files (``demo`` None then)."""
 
     primitive: Path
     dmp: Path
-    demo: Path
+    demo: Path | None
     n_basis: int
+    examples: tuple[Path, ...] = ()
 
 
 def fit(demo_file: str | Path, n_basis: int = DEFAULT_N_BASIS) -> CartesianDMP:
@@ -99,53 +104,106 @@ def learn_movement(demo_file: str | Path, library: str | Path, name: str,
     text = primitive_file.read_text(encoding="utf-8")
     edited = _edit(text, node, {"demo": _relative(demo_path, primitive_file),
                                 "dmp": _relative(dmp_path, primitive_file)})
+    _write(dmp.save, dmp_path, edited, primitive_file, loaded, variant, demo_path)
+    return Learned(primitive_file, dmp_path, demo_path, dmp.linear.n_basis)
+
+
+def learn_examples(library: str | Path, name: str, variant: str | None = None,
+                   n_basis: int = DEFAULT_N_BASIS) -> Learned:
+    """Learn the examples of primitive ``name`` (``variant``), a movement generalized from
+    examples, into ``LIBRARY/dmps/NAME[_VARIANT].npz`` and name that file as the
+    movement's ``dmp`` (:mod:`oacplan.oac.learned_examples`).
+
+    Raises
+    ------
+    InputError
+        A bad demonstration (at its line and column), an unknown primitive or variant,
+        a movement that is not generalized from examples; nothing is written then.
+    """
+    loaded = load_library(library)
+    node, primitive_file, target = _movement_node(loaded, name, variant)
+    movement = _movement_of(loaded, name, variant)
+    if not movement.examples:
+        raise node.error("this movement is not generalized from examples (demos:): learn "
+                         "its demonstration with DEMO.csv --name")
+    sources = [read_bytes(e.file) for e in movement.examples]
+    demos = [parse_demonstration(e.file, data) for e, data in zip(movement.examples, sources)]
+    try:
+        learned = learned_examples.learn(
+            movement, demos, [learned_examples.file_digest(d) for d in sources], n_basis)
+    except ValueError as error:
+        raise node.error(f"cannot learn the examples: {error}") from None
+    dmp_path = loaded.file.parent / DMP_FOLDER / f"{target}.npz"
+    text = primitive_file.read_text(encoding="utf-8")
+    edited = _edit(text, node, {"dmp": _relative(dmp_path, primitive_file)}, examples=True)
+    _write(lambda path: learned_examples.save(learned, path), dmp_path, edited,
+           primitive_file, loaded, variant, None)
+    return Learned(primitive_file, dmp_path, None, n_basis,
+                   tuple(e.file for e in movement.examples))
+
+
+def _write(save, dmp_path: Path, edited: str, primitive_file: Path, library: Library,
+           variant: str | None, demo: Path | None) -> None:
+    """Write the DMP file (by ``save(path)``) and the edited primitive file, both through
+    a temporary file renamed into place after the edited text read back as a primitive
+    that names them: an interrupted or refused run leaves the library as it was."""
     dmp_path.parent.mkdir(parents=True, exist_ok=True)
     dmp_temp = dmp_path.with_name(f".{dmp_path.name}.tmp")
     yaml_temp = primitive_file.with_name(f".{primitive_file.name}.tmp")
     try:
-        dmp.save(dmp_temp)
+        save(dmp_temp)
         yaml_temp.write_text(edited, encoding="utf-8")
-        _check(yaml_temp, loaded, variant, demo_path, dmp_path)
+        _check(yaml_temp, library, variant, demo, dmp_path)
         os.replace(dmp_temp, dmp_path)
         os.replace(yaml_temp, primitive_file)
     finally:
         for temp in (dmp_temp, yaml_temp):
             temp.unlink(missing_ok=True)
-    return Learned(primitive_file, dmp_path, demo_path, dmp.linear.n_basis)
 
 
 def learn_library(library: str | Path, n_basis: int | None = None) -> list[Learned]:
-    """Refit every single-demonstration movement of ``library`` from its ``demo``.
+    """Refit every single-demonstration movement of ``library`` from its ``demo`` and
+    learn every movement generalized from examples into its file.
 
-    ``n_basis`` defaults, per movement, to that of its current DMP file (so a choice made
+    ``n_basis`` defaults, per movement, to that of its current file (so a choice made
     with ``oacplan learn --n-basis`` survives a refit), else :data:`DEFAULT_N_BASIS`.
     """
     loaded = load_library(library)
-    targets = []
+    targets: list[tuple[str, str | None, Movement]] = []
     for primitive in loaded.primitives.values():
         own = {v.name for v in primitive.variants if _has_own_movement(primitive.file, v.name)}
         for variant in primitive.variants:
             movement = variant.movement
-            if movement.demo is None:
-                continue              # examples (Ude) or a DMP without its demonstration
+            if movement.demo is None and not movement.examples:
+                continue              # a DMP without its demonstration
+            key: tuple[str, str | None] = (primitive.name, variant.name)
             if variant.name is not None and variant.name not in own:
                 key = (primitive.name, None)    # the primitive's shared movement
-            else:
-                key = (primitive.name, variant.name)
             if key not in [t[:2] for t in targets]:
                 targets.append((*key, movement))
     learned = []
-    for name, variant, movement in targets:
-        basis = n_basis
-        if basis is None:
-            basis = DEFAULT_N_BASIS
-            if movement.dmp is not None and movement.dmp.is_file():
-                try:
-                    basis = CartesianDMP.load(movement.dmp).linear.n_basis
-                except (ValueError, OSError, KeyError, zipfile.BadZipFile):
-                    pass              # an unreadable old DMP is simply replaced
-        learned.append(learn_movement(movement.demo, loaded.file, name, variant, basis))
+    for name, variant_name, movement in targets:
+        basis = _current_basis(movement) if n_basis is None else n_basis
+        if movement.examples:
+            learned.append(learn_examples(loaded.file, name, variant_name, basis))
+        else:
+            assert movement.demo is not None
+            learned.append(learn_movement(movement.demo, loaded.file, name, variant_name,
+                                          basis))
     return learned
+
+
+def _current_basis(movement: Movement) -> int:
+    """The basis functions of the movement's current file, else the default (an
+    unreadable old file is simply replaced)."""
+    if movement.dmp is not None and movement.dmp.is_file():
+        try:
+            if movement.examples:
+                return learned_examples.load(movement.dmp).n_basis
+            return CartesianDMP.load(movement.dmp).linear.n_basis
+        except (ValueError, OSError):
+            pass
+    return DEFAULT_N_BASIS
 
 
 # -- finding the movement in the file --------------------------------------------------
@@ -181,6 +239,12 @@ def _movement_node(library: Library, name: str, variant: str | None
     return fields["movement"], primitive.file, f"{name}_{variant}"
 
 
+def _movement_of(library: Library, name: str, variant: str | None) -> Movement:
+    """The loaded movement that :func:`_movement_node` found in the file."""
+    primitive = library.primitives[name]
+    return next(v.movement for v in primitive.variants if variant in (None, v.name))
+
+
 def _has_own_movement(file: Path, variant: str | None) -> bool:
     if variant is None:
         return True
@@ -205,13 +269,14 @@ def _scalar(text: str) -> str:
     return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def _edit(text: str, movement: YNode, values: dict[str, str]) -> str:
+def _edit(text: str, movement: YNode, values: dict[str, str], examples: bool = False) -> str:
     """``text`` with the movement's entries ``values`` set (replaced or inserted).
 
-    ``demos`` is refused: a movement generalized from examples is not one demonstration.
+    ``demos`` is refused unless ``examples``: a movement generalized from examples is
+    not one demonstration.
     """
     entries = movement.mapping()
-    if "demos" in entries:
+    if "demos" in entries and not examples:
         raise entries["demos"].key.error(
             "this movement is generalized from examples (demos:, Ude section 3); learn fits "
             "one demonstration: replace demos and query by demo first")
@@ -223,7 +288,7 @@ def _edit(text: str, movement: YNode, values: dict[str, str]) -> str:
             edits.append((node.start_mark.index, node.end_mark.index, _scalar(value)))
     if missing:
         # after the value of the first source entry present (the movement has one)
-        anchor = next(entries[k] for k in ("demo", "dmp") if k in entries)
+        anchor = next(entries[k] for k in ("demo", "dmp", "query") if k in entries)
         end = anchor.node.end_mark.index
         if movement.node.flow_style:
             insert = "".join(f", {k}: {_scalar(values[k])}" for k in missing)
@@ -240,9 +305,10 @@ def _edit(text: str, movement: YNode, values: dict[str, str]) -> str:
     return text
 
 
-def _check(edited: Path, library: Library, variant: str | None, demo: Path, dmp: Path
-           ) -> None:
-    """The edited file reads back as a primitive whose movement names ``demo`` and ``dmp``."""
+def _check(edited: Path, library: Library, variant: str | None, demo: Path | None,
+           dmp: Path) -> None:
+    """The edited file reads back as a primitive whose movement names ``demo`` (None:
+    examples) and ``dmp``."""
     primitive = read_primitive(edited, library.vocabulary)
     movements = [v.movement for v in primitive.variants if variant in (None, v.name)]
     if not any(m.demo == demo and m.dmp == dmp for m in movements):

@@ -12,6 +12,8 @@ number rather than in the middle of a run.  Format::
       query: pose(?obj).position     #   the query taken from the perceived world, or
       dmp: ../dmps/grasp.npz         # a learned DMP saved to a file (``oacplan learn``),
                                      #   optionally with the demo: it was learned from
+                                     #   (with demos: the examples learned into a file,
+                                     #   ``oacplan learn --all``)
       goal:
         position: pose(?obj).grasp_point   # pose(?x).ATTR | relative | [x, y, z]
         orientation: approach              # approach | demo | start | pose(?x).orientation | [w, x, y, z]
@@ -21,7 +23,10 @@ number rather than in the middle of a run.  Format::
 
 ``dmp`` may go with ``demo``: then the DMP is the one learned from that demonstration
 (``oacplan learn`` writes both), the demonstration stays for its provenance and for what
-execution reads off the recording (where the fingers close, the displacement).
+execution reads off the recording (where the fingers close, the displacement).  With
+``demos`` it is the file the examples were learned into (``oacplan learn --all``,
+:mod:`oacplan.oac.learned_examples`), read instead of learning them while they are
+unchanged.
 
 The examples' query points may have fewer coordinates than the world point of ``query``:
 they are its leading ones (``[x, y]`` of ``pose(?obj).position`` for objects standing on
@@ -103,9 +108,9 @@ def read_movement(node: YNode, parameters: dict[str, YNode]) -> Movement:
     entries = node.mapping(("demo", "demos", "query", "dmp", "goal", "duration"),
                            required=("goal", "duration"))
     sources = [k for k in ("demo", "demos", "dmp") if k in entries]
-    if len(sources) != 1 and sources != ["demo", "dmp"]:
-        raise node.error("expected exactly one of demo, demos, dmp (or dmp with the demo it "
-                         "was learned from)"
+    if len(sources) != 1 and sources not in (["demo", "dmp"], ["demos", "dmp"]):
+        raise node.error("expected exactly one of demo, demos, dmp (or dmp with the demo or "
+                         "demos it was learned from)"
                          + (f", got {', '.join(sources)}" if sources else ""))
     if ("query" in entries) != ("demos" in entries):
         raise node.error("'query' goes with 'demos' (the query point of the examples)")

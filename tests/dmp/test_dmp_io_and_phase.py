@@ -68,3 +68,59 @@ def test_phase_stopping_waits_for_a_held_robot():
 def free_phase(dmp, t):
     """Open-loop phase x(t) = exp(-alpha_x t / tau) (Ude eq. 6)."""
     return math.exp(-dmp.alpha_x * t / dmp.tau)
+
+
+def _npz(path, members: dict[str, bytes]):
+    """An NPZ archive with the given raw ``.npy`` members (stored uncompressed)."""
+    import zipfile
+    with zipfile.ZipFile(path, "w") as archive:
+        for name, data in members.items():
+            archive.writestr(name, data)
+    return path
+
+
+def _npy(array: np.ndarray, shape: tuple | None = None) -> bytes:
+    """``array`` as .npy bytes, its header claiming ``shape`` when given."""
+    import io
+    stream = io.BytesIO()
+    header = np.lib.format.header_data_from_array_1_0(array)
+    if shape is not None:
+        header["shape"] = shape
+    np.lib.format.write_array_header_1_0(stream, header)
+    stream.write(array.tobytes())
+    return stream.getvalue()
+
+
+def test_saved_files_are_checked_before_their_arrays_are_allocated(tmp_path):
+    import tracemalloc
+    dmp = DMP.learn(T, curved_path(T), n_basis=10)
+    good = {f"{key}.npy": _npy(np.asarray(value)) for key, value in dmp.parameters().items()}
+    good["kind.npy"] = _npy(np.asarray("DMP"))
+    assert DMP.load(_npz(tmp_path / "good.npz", good)).parameters()["tau"] == dmp.tau
+    # a header that claims 1e11 x 3 weights (2.4 TB) over the 240 bytes stored
+    huge = dict(good, **{"weights.npy": _npy(dmp.weights, (10 ** 11, 3))})
+    tracemalloc.start()
+    with pytest.raises(ValueError, match=r"weights.npy: the header claims shape "
+                                         r"\(100000000000, 3\) \(2400000000000 bytes\)"):
+        DMP.load(_npz(tmp_path / "huge.npz", huge))
+    assert tracemalloc.get_traced_memory()[1] < 10 ** 7        # bytes at the peak
+    tracemalloc.stop()
+    nan = dmp.weights.copy()
+    nan[3, 1] = np.nan
+    for members, match in [
+            (dict(good, **{"weights.npy": _npy(nan)}), r"weights.npy: expected finite"),
+            (dict(good, **{"weights.npy": _npy(np.array([object()], dtype=object))}),
+             r"weights.npy: expected numbers or text"),
+            (dict(good, **{"weights.npy": _npy(dmp.weights)[:-8]}),
+             r"weights.npy: the header claims shape \(10, 3\) \(240 bytes\), the archive "
+             r"holds 232"),
+            (dict(good, **{"notes.txt": b"hello"}), r"notes.txt: expected only .npy members"),
+            ({k: v for k, v in good.items() if k != "weights.npy"},
+             r"expected the parameters of a DMP")]:
+        with pytest.raises(ValueError, match=match):
+            DMP.load(_npz(tmp_path / "bad.npz", members))
+    (tmp_path / "cut.npz").write_bytes((tmp_path / "good.npz").read_bytes()[:300])
+    with pytest.raises(ValueError, match=r"not a readable NPZ archive"):
+        DMP.load(tmp_path / "cut.npz")
+    with pytest.raises(OSError):
+        DMP.load(tmp_path / "missing.npz")

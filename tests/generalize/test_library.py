@@ -173,3 +173,27 @@ def test_generalized_dmp_is_the_dmp_its_constructor_makes(reach_library):
     other = reach_library.generalize(np.array([0.5, 0.1]))
     assert not np.shares_memory(other.weights, dmp.weights)
     assert not np.array_equal(other.goal, dmp.goal)
+
+
+def test_a_saved_library_answers_queries_as_the_one_it_was_saved_from(reach_library,
+                                                                      tmp_path):
+    # truth: the library that learned the examples; the one read back from its
+    # parameters (and an NPZ file) never sees a demonstration and must give the same DMPs
+    from oacplan.dmp._io import read_npz, write_npz
+    parameters = reach_library.parameters()
+    write_npz(tmp_path / "library.npz", "ExampleLibrary",
+              {k: v for k, v in parameters.items() if v is not None})
+    loaded = ExampleLibrary.from_parameters(read_npz(tmp_path / "library.npz",
+                                                     "ExampleLibrary"))
+    assert len(loaded) == len(reach_library)
+    assert loaded.kernel_width == reach_library.kernel_width       # not cross-validated
+    for query in ([0.31, -0.22], [0.5, 0.1]):
+        a, b = reach_library.generalize(query), loaded.generalize(query)
+        for key, value in a.parameters().items():
+            np.testing.assert_array_equal(getattr(b, key), value, err_msg=key)
+    with pytest.raises(ValueError, match=r"^moment: expected shape \(\d+, 50, 2\)"):
+        ExampleLibrary.from_parameters({**parameters, "moment": parameters["moment"][:, :3]})
+    with pytest.raises(ValueError, match=r"^tau: expected positive durations"):
+        ExampleLibrary.from_parameters({**parameters, "tau": -parameters["tau"]})
+    with pytest.raises(ValueError, match=r"^weights: not a parameter of an ExampleLibrary"):
+        ExampleLibrary.from_parameters({**parameters, "weights": 1.0})

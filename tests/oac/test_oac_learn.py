@@ -159,6 +159,26 @@ def test_bad_demonstrations(workspace, text, message):
         read_demonstration(path)
 
 
+def test_blank_lines_and_crlf_read_as_the_plain_file(workspace):
+    # truth: the shipped file, read as it is
+    plain = LIBRARY / "demos" / "release.csv"
+    lines = plain.read_text().splitlines(keepends=True)
+    messy = ("".join(lines[:5]) + "\n   \n" + "".join(lines[5:])).replace("\n", "\r\n")
+    path = workspace.write("messy.csv", messy)
+    a, b = read_demonstration(plain), read_demonstration(path)
+    for name in ("t", "position", "orientation", "gripper"):
+        np.testing.assert_array_equal(getattr(b, name), getattr(a, name), err_msg=name)
+    # a bad cell after the blank lines is found where it is
+    cells = lines[9].split(",")
+    bad = messy.replace(lines[9].rstrip("\n"), ",".join([*cells[:3], " 1e999", *cells[4:]])
+                        .rstrip("\n"))
+    line, column = where(bad, " 1e999")
+    path = workspace.write("messy.csv", bad)
+    with pytest.raises(InputError, match=rf"^{path}:{line}:{column + 1}: z: expected a finite "
+                                         r"number, got '1e999'"):
+        read_demonstration(path)
+
+
 def test_unknown_primitive_variant_and_example_movements_are_refused(workspace):
     library = workspace.root / "library"
     demo = library / "demos" / "release.csv"

@@ -2,17 +2,23 @@
 
 from __future__ import annotations
 
+import re
+import shutil
+from dataclasses import replace
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from oacplan.dmp import CartesianDMP
 from oacplan.errors import InputError
-from oacplan.oac import load_library
+from oacplan.oac import learned_examples, load_library
 from oacplan.oac.demonstration import read_demonstration
-from oacplan.oac.learn import learn_movement
+from oacplan.oac.learn import learn_examples, learn_movement
 from oacplan.oac.learned import LearnedMovement
 
 from oac_helpers import LIBRARY, where
+from test_oac_learn import snapshot
 
 GRASP_HEIGHT = 0.045      # m: the teacher grasps a cup at half its 9 cm height
 
@@ -82,4 +88,147 @@ def test_bad_queries_and_dmp_files(grasp_cup, workspace):
     line, column = where(text, "../dmps/pour.npz")
     with pytest.raises(InputError, match=rf"pour.yaml:{line}:{column}: movement: DMP file "
                                          r".*pour.npz: cannot be read"):
-        LearnedMovement(movement).dmp()
+        LearnedMovement(movement)
+
+
+BOTTLE_DMP = "../dmps/grasp_bottle.npz"
+
+
+def three_bottle_examples(workspace) -> Path:
+    """The workspace's bottle grasp cut to its first three examples (its file, learned
+    from all eleven, no longer matches); returns the primitive file."""
+    path = workspace.root / "library" / "primitives" / "grasp.yaml"
+    text = path.read_text()
+    for k in range(3, 11):
+        line = next(ln for ln in text.splitlines(keepends=True)
+                    if f"grasp_bottle_{k}.csv" in ln)
+        text = text.replace(line, "")
+    path.write_text(text)
+    return path
+
+
+def assert_same_dmp(a: CartesianDMP, b: CartesianDMP, exact: bool = False) -> None:
+    for key, value in a.parameters().items():
+        other = b.parameters()[key]
+        if exact or not isinstance(value, np.ndarray):
+            np.testing.assert_array_equal(other, value, err_msg=key)
+        else:     # learned on another machine: its rounding (1e-12 relative seen)
+            np.testing.assert_allclose(other, value, rtol=0.0,
+                                       atol=1e-9 * max(1.0, np.abs(value).max()), err_msg=key)
+
+
+def test_examples_are_read_from_their_file_when_made_and_learned_here_alike(workspace,
+                                                                            monkeypatch):
+    library = workspace.root / "library"
+    movement = load_library(library).variants["grasp_bottle"].movement
+    # truth: the same examples learned here from their recordings (no file named)
+    learned_here = LearnedMovement(replace(movement, dmp=None))
+    monkeypatch.setattr(learned_examples, "learn", None)       # the file must do
+    from_file = LearnedMovement(movement)
+    recordings = {p.name: read_demonstration(p) for p in (library / "demos").glob("*.csv")}
+    shutil.rmtree(library)                       # everything was read when it was made
+    for query in [(0.47, -0.12, 0.0), (0.62, 0.04, 0.0), (0.9, 0.9, 0.0)]:
+        try:
+            generalized = from_file.dmp(query)
+        except ValueError as error:          # outside the examples: as learned here
+            with pytest.raises(ValueError, match=re.escape(str(error))):
+                learned_here.dmp(query)
+        else:
+            assert_same_dmp(learned_here.dmp(query), generalized)
+        (near_here, recorded_here), (near, recorded) = (learned_here.nearest(query),
+                                                        from_file.nearest(query))
+        assert_same_dmp(near_here, near)
+        assert recorded.file == recorded_here.file
+        np.testing.assert_array_equal(recorded.position, recordings[recorded.file.name].position)
+        np.testing.assert_array_equal(recorded.t, recorded_here.t)
+
+
+def test_changed_examples_are_learned_again_with_a_note(workspace, capsys):
+    library = workspace.root / "library"
+    primitive = three_bottle_examples(workspace)
+    before = snapshot(library)
+    movement = load_library(library).variants["grasp_bottle"].movement
+    stale = LearnedMovement(movement)
+    line, column = where(primitive.read_text(), BOTTLE_DMP)
+    assert capsys.readouterr().err == (
+        f"oacplan: note: {primitive}:{line}:{column}: movement: grasp_bottle.npz was "
+        "learned from 11 examples, the movement has 3: learning the examples again in "
+        "memory (`oacplan learn --all` updates the file)\n")
+    assert snapshot(library) == before                       # a run writes nothing
+    # truth: the three examples learned here with no file to read
+    truth = LearnedMovement(replace(movement, dmp=None))
+    assert capsys.readouterr().err == ""
+    query = (0.45, -0.2, 0.0)
+    assert_same_dmp(truth.dmp(query), stale.dmp(query), exact=True)
+    # learned into the file, the examples are read from it: then an edited recording
+    learn_examples(library, "grasp", "bottle")
+    LearnedMovement(movement)
+    assert capsys.readouterr().err == ""
+    demo = library / "demos" / "grasp_bottle_1.csv"
+    demo.write_text(demo.read_text().replace("\n0.002083,", "\n0.002084,", 1))
+    LearnedMovement(movement)
+    assert "grasp_bottle_1.csv changed since grasp_bottle.npz was learned" in \
+        capsys.readouterr().err
+
+
+def test_learn_all_writes_the_examples_file_and_inserts_its_line(workspace):
+    library = workspace.root / "library"
+    primitive = three_bottle_examples(workspace)
+    text = primitive.read_text()
+    path, _ = workspace.edit("library/primitives/grasp.yaml",
+                             f"      dmp: {BOTTLE_DMP}\n", "")
+    (library / "dmps" / "grasp_bottle.npz").unlink()
+    learned = learn_examples(library, "grasp", "bottle")
+    assert path.read_text() == text            # the line back where it was, nothing else
+    assert learned.dmp == library / "dmps" / "grasp_bottle.npz" and learned.demo is None
+    assert [p.name for p in learned.examples] == [f"grasp_bottle_{k}.csv" for k in range(3)]
+    movement = load_library(library).variants["grasp_bottle"].movement
+    saved = learned_examples.load(movement.dmp)
+    assert len(saved.library) == 3 and saved.n_basis == 50
+    # truth: the examples learned in memory
+    truth = LearnedMovement(replace(movement, dmp=None))
+    assert_same_dmp(truth.dmp((0.43, -0.2)), LearnedMovement(movement).dmp((0.43, -0.2)),
+                    exact=True)
+    with pytest.raises(InputError, match=r"pour.yaml:\d+:\d+: movement: this movement is "
+                                         r"not generalized from examples"):
+        learn_examples(library, "pour")
+
+
+def test_bad_examples_files(workspace):
+    library = workspace.root / "library"
+    movement = load_library(library).variants["grasp_bottle"].movement
+    text = (library / "primitives" / "grasp.yaml").read_text()
+    line, column = where(text, BOTTLE_DMP)
+    file = library / "dmps" / "grasp_bottle.npz"
+    cases = [(file.read_bytes()[:5000], "not a readable NPZ archive"),
+             (b"", "not a readable NPZ archive"),
+             ((library / "dmps" / "pour.npz").read_bytes(),
+              "expected a saved CartesianExamples, got 'CartesianDMP'")]
+    for data, reason in cases:
+        file.write_bytes(data)
+        with pytest.raises(InputError, match=rf"grasp.yaml:{line}:{column}: movement: DMP "
+                                             rf"file .*grasp_bottle.npz: cannot be read "
+                                             rf"\(.*{re.escape(reason)}"):
+            LearnedMovement(movement)
+    file.unlink()
+    with pytest.raises(InputError, match=rf"grasp.yaml:{line}:{column}: movement: DMP file "
+                                         r".*No such file"):
+        LearnedMovement(movement)
+    (library / "demos" / "grasp_bottle_5.csv").unlink()
+    line, column = where(text, "../demos/grasp_bottle_5.csv")
+    with pytest.raises(InputError, match=rf"grasp.yaml:{line}:{column}: movement: movement "
+                                         r"file .*grasp_bottle_5.csv: not found"):
+        LearnedMovement(movement)
+
+
+def test_a_dmp_file_with_nan_weights_is_refused_at_its_line(workspace):
+    library = workspace.root / "library"
+    path = library / "dmps" / "pour.npz"
+    dmp = CartesianDMP.load(path)
+    dmp.orientation_weights[7, 2] = np.nan
+    dmp.save(path)
+    text = (library / "primitives" / "pour.yaml").read_text()
+    line, column = where(text, "../dmps/pour.npz")
+    with pytest.raises(InputError, match=rf"pour.yaml:{line}:{column}: movement: DMP file "
+                                         r".*orientation_weights.npy: expected finite"):
+        LearnedMovement(load_library(library).variants["pour"].movement)

@@ -54,7 +54,9 @@ def test_movements_are_parsed_and_resolved_against_the_primitive_file():
         [(LIBRARY / "demos" / f"grasp_cup_{i}.csv").resolve() for i in range(len(GRID))]
     assert [e.query for e in grasp_cup.examples] == [tuple(q) for q in GRID]
     assert (grasp_cup.query.variable, grasp_cup.query.attribute) == ("?obj", "position")
-    assert grasp_cup.demo is None and grasp_cup.dmp is None
+    # ... read from the file oacplan learn --all learned the examples into
+    assert grasp_cup.demo is None
+    assert grasp_cup.dmp == (LIBRARY / "dmps" / "grasp_cup.npz").resolve()
     # the bottle grasp likewise, over the spots a bottle may stand at
     grasp_bottle = library.variants["grasp_bottle"].movement
     assert [e.query for e in grasp_bottle.examples] == [tuple(q) for q in BOTTLE_GRID]
