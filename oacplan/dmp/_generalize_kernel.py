@@ -3,13 +3,16 @@
 An example ``k`` influences a query ``q`` with the weight ``K(d(q, q_k) / h)``: the
 tricube kernel (eq. 16) of the weighted Euclidean distance (eq. 17) divided by the kernel
 width ``h``.  The tricube kernel is zero beyond ``d = h``, so only the examples inside
-that ball matter; a k-d tree over the scaled query points finds them in logarithmic time.
+that ball matter.  They are found by one pass over the scaled query points: a library
+holds tens to hundreds of examples, for which a k-d tree saves nothing, and importing
+SciPy's costs a fifth of a second at start-up.  The pass computes the distances as
+:class:`scipy.spatial.cKDTree` does (the squares summed in order), so the support, the
+distances and the order of the nearest examples are the tree's (a test checks them).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 
 def tricube(d: np.ndarray) -> np.ndarray:
@@ -48,11 +51,16 @@ class KernelSupport:
         self.points = np.asarray(points, dtype=float)
         self.scale = np.asarray(scale, dtype=float)
         self.width = float(width)
-        # The tree holds D q / h, so the support is the unit ball and the distance to an
-        # example is already the kernel's argument.
+        # The points are held as D q / h, so the support is the unit ball and the distance
+        # to an example is already the kernel's argument.
         self._factor = self.scale / self.width
         self._scaled = self.points * self._factor
-        self._tree = cKDTree(self._scaled)
+
+    def _squared(self, z: np.ndarray) -> np.ndarray:
+        """Squared distances (M,) of the scaled points from ``z``, summed dimension by
+        dimension (as the k-d tree does)."""
+        offset = self._scaled - z
+        return (offset * offset).sum(axis=1)
 
     def weights(self, query: np.ndarray, exclude: int | None = None
                 ) -> tuple[np.ndarray, np.ndarray]:
@@ -61,10 +69,10 @@ class KernelSupport:
         ``exclude`` leaves one example out (leave-one-out cross-validation).
         """
         z = query * self._factor
-        found = self._tree.query_ball_point(z, 1.0, return_sorted=True)
-        if exclude in found:
-            found.remove(exclude)
-        index = np.array(found, dtype=np.intp)
+        inside = self._squared(z) <= 1.0
+        if exclude is not None:
+            inside[exclude] = False
+        index = np.flatnonzero(inside)
         offset = self._scaled[index] - z
         squared = np.einsum("ij,ij->i", offset, offset)
         kernel = (1.0 - squared * np.sqrt(squared)) ** 3        # tricube, eq. 16
@@ -81,11 +89,12 @@ class KernelSupport:
     def nearest_other(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """For each of ``points`` (P, n), taken from this support's examples, the nearest
         *other* example and its distance in metric units."""
-        distance, index = self._tree.query(np.atleast_2d(points) * self._factor, k=2)
-        return index[:, 1], distance[:, 1] * self.width
+        index, distance = zip(*(self.nearest(point, 2) for point in np.atleast_2d(points)))
+        return np.array([i[1] for i in index]), np.array([d[1] for d in distance])
 
     def nearest(self, query: np.ndarray, k: int = 3) -> tuple[np.ndarray, np.ndarray]:
-        """The ``k`` nearest examples and their distances in metric units (eq. 17)."""
-        k = min(k, len(self.points))
-        distance, index = self._tree.query(query * self._factor, k=k)
-        return np.atleast_1d(index), np.atleast_1d(distance) * self.width
+        """The ``k`` nearest examples (the lower index first among equally near ones) and
+        their distances in metric units (eq. 17)."""
+        squared = self._squared(query * self._factor)
+        index = np.argsort(squared, kind="stable")[:k]
+        return index, np.sqrt(squared[index]) * self.width

@@ -99,7 +99,7 @@ def _read_member(archive: zipfile.ZipFile, info: zipfile.ZipInfo) -> np.ndarray:
     array = np.frombuffer(data, dtype=dtype).reshape(shape, order="F" if fortran else "C")
     if dtype.kind == "f" and not np.isfinite(array).all():
         raise ValueError(f"{name}: expected finite numbers, got NaN or infinity")
-    return array.copy()
+    return array.copy(order="K")          # the stored memory order, as numpy.load gives it
 
 
 def save(dmp, path: str | os.PathLike) -> None:

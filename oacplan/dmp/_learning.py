@@ -16,7 +16,6 @@ exposed on their own.
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 #: Ridge relative to the mean diagonal of :math:`\Phi^T \Phi`.
 REGULARIZATION = 1e-10
@@ -31,6 +30,9 @@ def derivatives(t: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     minimum-jerk demonstration's final acceleration with an error of 6e-2 at 1 kHz,
     the spline with 2e-4), which is what sets the end-point error of a rollout.
     """
+    # Imported here: scipy.interpolate takes a third of a second to import, and a run
+    # that reads its learned movements from their files never learns.
+    from scipy.interpolate import CubicSpline
     spline = CubicSpline(t, y, axis=0)
     return spline(t, 1), spline(t, 2)
 

@@ -78,7 +78,10 @@ def test_rollout_avoids_an_obstacle_on_the_path_and_still_arrives():
     obstacle = np.array([0.5, 0.01, 0.0])
     plain = dmp.rollout(dt=0.002)
     avoided = dmp.rollout(dt=0.002, coupling=[ObstacleAvoidance(obstacle)], duration=2.0)
-    distance = lambda traj: np.linalg.norm(traj.y - obstacle, axis=1).min()
+
+    def distance(traj):
+        return np.linalg.norm(traj.y - obstacle, axis=1).min()
+
     assert distance(plain) < 0.011
     assert distance(avoided) > 0.03
     assert np.abs(avoided.y[-1] - dmp.goal).max() < 1e-3

@@ -135,6 +135,24 @@ def test_linear_recurrence_matches_loop():
     np.testing.assert_allclose(fast, np.array(x)[:, :2], atol=1e-9)
 
 
+@pytest.mark.parametrize("order", [1, 2, 8])
+def test_all_pole_filter_is_scipys_lfilter_to_the_bit(order):
+    # truth: scipy.signal.lfilter, which the rollout used before (the run logs of the
+    # shipped tasks depend on its last bits); zeros of both signs included
+    from scipy.signal import lfilter
+
+    from oacplan.dmp._recurrence import all_pole_filter
+    rng = np.random.default_rng(order)
+    for _ in range(20):
+        c = np.concatenate(([1.0], rng.normal(size=order) * 0.5))
+        x = rng.normal(size=(int(rng.integers(1, 300)), 2, 3)) * 10.0 ** rng.integers(-6, 6)
+        x[rng.random(x.shape) < 0.1] = 0.0
+        x[rng.random(x.shape) < 0.05] = -0.0
+        ours, scipys = all_pole_filter(c, x), lfilter([1.0], c, x, axis=0)
+        assert ours.tobytes() == scipys.tobytes()
+        assert ours.strides == scipys.strides          # the layout too: see the function
+
+
 class Held(CouplingTerm):
     """A coupling term that ignores the state.  Being a term, it takes :meth:`DMP.step`'s
     path of derivative calls (the plain integrators), while the same value given as an

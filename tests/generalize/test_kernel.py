@@ -58,6 +58,34 @@ def test_support_finds_exactly_the_examples_inside_the_kernel():
     assert 7 not in index
 
 
+def test_support_is_the_k_d_trees_to_the_bit():
+    # truth: scipy.spatial.cKDTree, which found the support before; examples put within
+    # a few rounding steps of the support's border included
+    from scipy.spatial import cKDTree
+    rng = np.random.default_rng(5)
+    for trial in range(300):
+        n, count = int(rng.integers(1, 4)), int(rng.integers(2, 40))
+        points = rng.uniform(-1, 1, (count, n))
+        query = rng.uniform(-1, 1, n)
+        if trial % 2:
+            k = rng.integers(count)
+            offset = points[k] - query
+            points[k] = query + offset / np.sqrt(np.sum(offset * offset)) * (
+                1.0 + rng.integers(-3, 4) * 2.2e-16)
+        support, tree = KernelSupport(points, np.ones(n), 1.0), cKDTree(points)
+        index, _ = support.weights(query)
+        inside = tree.query_ball_point(query, 1.0, return_sorted=True)
+        assert set(index) <= set(inside)          # those inside with a non-zero weight
+        assert all(tricube(np.linalg.norm(points[i] - query)) == 0.0 or i in index
+                   for i in inside)
+        near, distance = support.nearest(query, min(3, count))
+        tree_distance, tree_near = tree.query(query, k=min(3, count))
+        np.testing.assert_array_equal(distance, tree_distance)
+        np.testing.assert_array_equal(near, tree_near)
+        other, gap = support.nearest_other(points)
+        np.testing.assert_array_equal(gap, tree.query(points, k=2)[0][:, 1])
+
+
 @pytest.mark.parametrize("order", [1, 2])
 def test_equivalent_kernel_reproduces_polynomials_of_its_order(order):
     # sum_k l_k p(q_k) = p(q) for every polynomial of the model's order (up to the small
