@@ -10,19 +10,34 @@ Cartesian figure.  The closed-loop rows time one control tick, ``step`` fed back
 own state (the peer: its ``step(last_y, last_yd)`` with its default integrators), for
 the same DMPs over the same 999 ticks; the executor-like row adds what the executor
 passes every tick (a goal position and a measured position, i.e. phase stopping), which
-the peer's ``step`` has no arguments for (its figure there is its plain step).
+the peer's ``step`` has no arguments for (its figure there is its plain step).  The
+sequencer rows time what the control loop calls once per 1/240 s tick:
+:meth:`oacplan.dmp.Sequencer.step` on a chain of two of these Cartesian DMPs (with a
+gripper DOF) with the executor's arguments, without and with an obstacle coupling term
+(Pastor eq. 10), against the peer's plain step again.
+
+BLAS threads are limited to one, as in ``generalize_speed.py`` (set the variables to
+measure otherwise): the products here are at most 2,000 x 50 by 50 x 8, where a second
+thread only adds hand-off cost; on this shared two-core machine it made the rollout's one
+matrix product ten times slower.  Run logs do not depend on it (checked: the shipped
+tasks' logs are the same with one thread).
 
     python benchmarks/dmp_speed.py
 """
 
 from __future__ import annotations
 
-import time
+import os
 
-import numpy as np
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-from oacplan.dmp import DMP, CartesianDMP
-from oacplan.dmp import _quaternion as quat
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from oacplan.dmp import DMP, CartesianDMP, ObstacleAvoidance, Sequencer  # noqa: E402
+from oacplan.dmp import _quaternion as quat  # noqa: E402
 
 N_SAMPLES, DT, N_BASIS = 1000, 0.001, 50
 
@@ -46,6 +61,29 @@ def closed_loop(dmp, steps: int, **kwargs):
         state = dmp.initial_state()
         for _ in range(steps):
             state = dmp.step(state, DT, **kwargs)
+    return run
+
+
+def sequenced(dmp: CartesianDMP, steps: int, coupled: bool):
+    """``steps`` ticks of a two-segment chain as the executor runs it: the goal re-bound
+    and the measured position passed every tick (phase stopping), and, ``coupled``, an
+    obstacle 3 cm beside the hand steering it (Pastor eq. 10)."""
+    goal = dmp.linear.goal[:3]
+    chain = Sequencer()
+    for _ in range(2):
+        chain.append(dmp, switch_phase=0.05, goal_position=goal,
+                     goal_quaternion=dmp.goal_quaternion, goal_gripper=[0.02])
+    beside = np.array([0.0, 0.03, 0.0])
+
+    def run():
+        state = chain.initial_state(start_gripper=[0.04])
+        for k in range(steps):
+            position = state.state.position
+            coupling = [ObstacleAvoidance(position + beside, gamma=500.0, beta=1.0,
+                                          falloff=0.02)] if coupled else None
+            state = chain.step(state, DT, goal_position=goal + 1e-4 * np.sin(k / 50.0),
+                               coupling=coupling, actual_position=position + 1e-3,
+                               phase_stop_gain=1e3)
     return run
 
 
@@ -125,12 +163,20 @@ def main() -> None:
     step_executor = best_time(closed_loop(ours_c, steps, goal_position=position[-1],
                                           actual_position=position[0]), 10)
     step_peer = best_time(peer_closed_loop(peer_c, steps), 5)
+    gripper = CartesianDMP.learn(t, position, quaternion, np.linspace(0.04, 0.02, N_SAMPLES),
+                                 n_basis=N_BASIS)
+    tick_free = best_time(sequenced(gripper, steps, False), 5)
+    tick_coupled = best_time(sequenced(gripper, steps, True), 5)
     rows += [("Cartesian learn (ms)", learn_ours * 1e3, learn_peer * 1e3),
              ("Cartesian rollout (us/step)", roll_ours / steps * 1e6, roll_peer / steps * 1e6),
              ("Cartesian closed-loop step (us/step)", step_ours / steps * 1e6,
               step_peer / steps * 1e6),
              ("Cartesian step + goal + measured pos. (us/step)",
               step_executor / steps * 1e6, step_peer / steps * 1e6),
+             ("Sequencer.step, Cartesian, executor's arguments (us/tick)",
+              tick_free / steps * 1e6, step_peer / steps * 1e6),
+             ("Sequencer.step, as above + obstacle coupling (us/tick)",
+              tick_coupled / steps * 1e6, step_peer / steps * 1e6),
              ("Cartesian end-point position error (m)",
               np.abs(ctraj.position[-1] - position[-1]).max(),
               np.abs(peer_pose[-1, :3] - position[-1]).max()),
@@ -149,7 +195,8 @@ def main() -> None:
     rows.append(("Cartesian rollout, orientation loop alone (us/step)", loop / steps * 1e6,
                  roll_peer / steps * 1e6))
 
-    print(f"{N_SAMPLES} samples, dt = {DT * 1e3:g} ms, {N_BASIS} basis functions, RK4")
+    print(f"{N_SAMPLES} samples, dt = {DT * 1e3:g} ms, {N_BASIS} basis functions, RK4, "
+          f"BLAS threads {os.environ['OPENBLAS_NUM_THREADS']}")
     print(f"{'measure':<50} {'oacplan':>12} {'movement_primitives':>20} {'ratio':>8}")
     for name, value_ours, value_peer in rows:
         ratio = value_peer / value_ours if value_ours > 0 else float("inf")

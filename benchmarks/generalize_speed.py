@@ -5,10 +5,10 @@ and 1,000 and 10,000 synthetic examples in a 2-D query space (planar point reach
 varying goal and duration, 2 DOF, 50 basis functions, 200-400 samples each).
 
 The direct implementation is Ude eq. 11 as written: at each query it finds the same
-examples (same k-d tree and kernel), builds the weighted least-squares system from their
+examples (same support search and kernel), builds the weighted least-squares system from their
 raw samples (phase, basis matrix, forcing targets of eq. 9) and solves it; the library
 instead sums normal-equation terms computed once at ``add``.  Both return the same
-weights (the difference is printed).  The tree, the B-spline maps and the DMP are the
+weights (the difference is printed).  The search, the B-spline maps and the DMP are the
 same for both, so the ratio is the cost of touching raw samples at query time.
 
 Usage: ``python benchmarks/generalize_speed.py [--quick]`` (``--quick``: 1,000 examples

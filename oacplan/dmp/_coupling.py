@@ -75,28 +75,50 @@ class ObstacleAvoidance(CouplingTerm):
     def __init__(self, obstacle: ArrayLike, gamma: float = 1000.0,
                  beta: float = 20.0 / math.pi, falloff: float = 0.1):
         self.obstacle = as_vector(obstacle, 3, "obstacle")
+        self._obstacle = tuple(self.obstacle.tolist())
         self.gamma = positive(gamma, "gamma")
         self.beta = positive(beta, "beta")
         self.falloff = positive(falloff, "falloff")
 
     def __call__(self, y: np.ndarray, v: np.ndarray) -> np.ndarray:
+        # In float arithmetic: it is evaluated at every integrator node of every control
+        # tick, where NumPy's cross products cost ten times the arithmetic.  The formulas
+        # are NumPy's operation for operation (dot products summed in order from 0, as
+        # BLAS does for three elements; a test checks the numbers against NumPy's).
         if y.shape != (3,):
             raise ValueError(f"y: ObstacleAvoidance needs 3-D positions, got shape {y.shape}")
-        to_obstacle = self.obstacle - y
-        distance = math.sqrt(float(to_obstacle @ to_obstacle))
-        speed = math.sqrt(float(v @ v))
+        o0, o1, o2 = self._obstacle
+        y0, y1, y2 = y.tolist()
+        v0, v1, v2 = v.tolist()
+        d0, d1, d2 = o0 - y0, o1 - y1, o2 - y2
+        distance = math.sqrt(_dot(d0, d1, d2, d0, d1, d2))
+        speed = math.sqrt(_dot(v0, v1, v2, v0, v1, v2))
         if distance < 1e-12 or speed < 1e-12:
             return np.zeros(3)
-        cos_angle = float(to_obstacle @ v) / (distance * speed)
+        cos_angle = _dot(d0, d1, d2, v0, v1, v2) / (distance * speed)
         angle = math.acos(min(1.0, max(-1.0, cos_angle)))
-        axis = np.cross(to_obstacle, v)
-        norm = math.sqrt(float(axis @ axis))
+        a0, a1, a2 = _cross(d0, d1, d2, v0, v1, v2)
+        norm = math.sqrt(_dot(a0, a1, a2, a0, a1, a2))
         if norm <= 1e-12 * distance * speed:
-            axis = np.cross(v, np.eye(3)[int(np.argmin(np.abs(v)))])
-            norm = math.sqrt(float(axis @ axis))
-        turned = np.cross(axis / norm, v)
-        return (self.gamma * angle * math.exp(-self.beta * angle)
-                * math.exp(-(distance / self.falloff) ** 2)) * turned
+            # heading straight at the obstacle: any axis normal to v, the one off the
+            # coordinate axis v is least along
+            least = min(range(3), key=lambda i: abs((v0, v1, v2)[i]))
+            a0, a1, a2 = _cross(v0, v1, v2, *((1.0, 0.0, 0.0), (0.0, 1.0, 0.0),
+                                              (0.0, 0.0, 1.0))[least])
+            norm = math.sqrt(_dot(a0, a1, a2, a0, a1, a2))
+        t0, t1, t2 = _cross(a0 / norm, a1 / norm, a2 / norm, v0, v1, v2)
+        gain = (self.gamma * angle * math.exp(-self.beta * angle)
+                * math.exp(-(distance / self.falloff) ** 2))
+        return np.array((gain * t0, gain * t1, gain * t2))
+
+
+def _dot(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float) -> float:
+    return 0.0 + (((0.0 + a0 * b0) + a1 * b1) + a2 * b2)
+
+
+def _cross(a0: float, a1: float, a2: float, b0: float, b1: float, b2: float
+           ) -> tuple[float, float, float]:
+    return a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0
 
 
 def coupling_acceleration(coupling: Sequence[CouplingTerm] | ArrayLike | None, n_dims: int,

@@ -57,6 +57,32 @@ def test_steers_away_perpendicular_to_velocity_with_paper_magnitude():
     assert np.linalg.norm(p) == pytest.approx(expected, rel=1e-3)
 
 
+def test_float_arithmetic_is_numpys_eq10_to_the_bit():
+    # truth: eq. 10 written with NumPy's cross and dot products, as the term was before
+    # (the run logs depend on its last bits), heading straight at the obstacle included
+    def with_numpy(term, y, v):
+        to_obstacle = term.obstacle - y
+        distance, speed = math.sqrt(to_obstacle @ to_obstacle), math.sqrt(v @ v)
+        if distance < 1e-12 or speed < 1e-12:
+            return np.zeros(3)
+        angle = math.acos(min(1.0, max(-1.0, (to_obstacle @ v) / (distance * speed))))
+        axis = np.cross(to_obstacle, v)
+        if math.sqrt(axis @ axis) <= 1e-12 * distance * speed:
+            axis = np.cross(v, np.eye(3)[int(np.argmin(np.abs(v)))])
+        turned = np.cross(axis / math.sqrt(axis @ axis), v)
+        return (term.gamma * angle * math.exp(-term.beta * angle)
+                * math.exp(-(distance / term.falloff) ** 2)) * turned
+
+    rng = np.random.default_rng(3)
+    for i in range(3000):
+        term = ObstacleAvoidance(rng.normal(size=3) * 0.3, gamma=500.0, beta=1.0,
+                                 falloff=rng.uniform(0.01, 0.3))
+        y, v = rng.normal(size=3) * 0.3, rng.normal(size=3) * 10.0 ** rng.integers(-3, 2)
+        if i % 5 == 0:
+            v = (term.obstacle - y) * rng.uniform(-2.0, 2.0)
+        assert term(y, v).tobytes() == with_numpy(term, y, v).tobytes()
+
+
 def test_distance_falloff():
     term = ObstacleAvoidance(OBSTACLE)
     v = np.array([1.0, 0.0, 0.0])
