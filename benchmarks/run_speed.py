@@ -67,7 +67,7 @@ def child(task: str, seed: int, randomize: bool, perturb: str | None) -> None:
         figures["result"] = result
         return result
 
-    Sequencer.step, pybullet.stepSimulation = first_tick, counted
+    Sequencer.step, pybullet.stepSimulation = first_tick, counted  # type: ignore[method-assign]
     oacplan.execution.run_task = recorded
     argv = ["run", task, "--quiet", "--seed", str(seed)] + (["--randomize"] if randomize
                                                            else [])
