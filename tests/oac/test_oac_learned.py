@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import io
 import re
 import shutil
+import zipfile
 from dataclasses import replace
 from pathlib import Path
 
@@ -194,13 +196,30 @@ def test_learn_all_writes_the_examples_file_and_inserts_its_line(workspace):
         learn_examples(library, "pour")
 
 
+def huge_member(path: Path, name: str) -> bytes:
+    """The NPZ archive ``path`` with member ``name``'s header claiming 1e11 x 3 floats."""
+    stream = io.BytesIO()
+    header = {"descr": "<f8", "fortran_order": False, "shape": (10 ** 11, 3)}
+    with zipfile.ZipFile(path) as source, zipfile.ZipFile(stream, "w") as archive:
+        for info in source.infolist():
+            data = source.read(info)
+            if info.filename == name:
+                member = io.BytesIO()
+                np.lib.format.write_array_header_1_0(member, header)
+                data = member.getvalue() + data[-24:]
+            archive.writestr(info.filename, data)
+    return stream.getvalue()
+
+
 def test_bad_examples_files(workspace):
     library = workspace.root / "library"
     movement = load_library(library).variants["grasp_bottle"].movement
     text = (library / "primitives" / "grasp.yaml").read_text()
     line, column = where(text, BOTTLE_DMP)
     file = library / "dmps" / "grasp_bottle.npz"
-    cases = [(file.read_bytes()[:5000], "not a readable NPZ archive"),
+    cases = [(huge_member(file, "library.gram.npy"), "library.gram.npy: the header claims "
+              "shape (100000000000, 3) (2400000000000 bytes)"),
+             (file.read_bytes()[:5000], "not a readable NPZ archive"),
              (b"", "not a readable NPZ archive"),
              ((library / "dmps" / "pour.npz").read_bytes(),
               "expected a saved CartesianExamples, got 'CartesianDMP'")]
