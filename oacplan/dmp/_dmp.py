@@ -286,8 +286,8 @@ class DMP:
         if extra is None or isinstance(extra, np.ndarray):
             full = integrator == "abm" and len(history) >= ABM_HISTORY
             g = tick_matrix(integrator, k, d, h, not full)
-            drive = b if extra is None else b + extra
-            inputs = ((state.y, state.yd),) + (history[:ABM_HISTORY] if full else ()) + (drive,)
+            nodes = b if extra is None else b + extra
+            inputs = ((state.y, state.yd),) + (history[:ABM_HISTORY] if full else ()) + (nodes,)
             out = g @ np.concatenate(inputs)
             s = out[:2]
             history = ((out[2:4],) + history)[:ABM_HISTORY] if integrator == "abm" else ()
@@ -295,18 +295,28 @@ class DMP:
             derivative = spring_derivative(k, d, b, extra)
             s, history = advance(integrator, derivative, np.stack((state.y, state.yd)), h,
                                  history)
-        delta = state.goal - target
-        if delta.any():
-            new_goal = target + delta * math.exp(-self.alpha_g * h / tau)
-            spring = self._drive(x[END:], new_goal, state.start, tau, f[END:])[0]
+        # The goal filter and the acceleration at the tick's end in float arithmetic, the
+        # formulas of _drive element by element: the vectors have a few elements, where a
+        # NumPy call costs more than its arithmetic (and the numbers are the same).
+        stiffness, tau_squared = self.stiffness, tau ** 2
+        x_end, targets = float(x[END, 0]), target.tolist()
+        delta = [g - t for g, t in zip(state.goal.tolist(), targets)]
+        if any(delta):
+            decay = math.exp(-self.alpha_g * h / tau)
+            goals = [t + e * decay for t, e in zip(targets, delta)]
+            spring = [(stiffness * g + drive(self.formulation, f_end, g - y0, x_end,
+                                             stiffness)) / tau_squared
+                      for g, y0, f_end in zip(goals, state.start.tolist(), f[END].tolist())]
+            new_goal = np.array(goals)
         else:                   # the goal rests: the drive at the end is b's last row
-            new_goal, spring = target, b[END]
-        ydd = spring - (self.stiffness / tau ** 2) * s[0] - (self.damping / tau) * s[1]
+            new_goal, spring = target, b[END].tolist()
+        c_y, c_yd = stiffness / tau_squared, self.damping / tau
+        ydd = [a - c_y * p - c_yd * v for a, p, v in zip(spring, s[0].tolist(), s[1].tolist())]
         if isinstance(extra, np.ndarray):
-            ydd = ydd + extra
+            ydd = [a + e for a, e in zip(ydd, extra.tolist())]
         elif extra is not None:
-            ydd = ydd + extra(s[0], s[1])
-        return DMPState(state.t + h, float(x[END, 0]), s[0], s[1], ydd, state.start,
+            ydd = [a + e for a, e in zip(ydd, extra(s[0], s[1]).tolist())]
+        return DMPState(state.t + h, x_end, s[0], s[1], np.array(ydd), state.start,
                         new_goal, target, tau, history, h)
 
     def rollout(self, dt: float = 0.002, start: ArrayLike | None = None,

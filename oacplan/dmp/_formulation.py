@@ -49,11 +49,12 @@ def check_goal_scaling(formulation: str, e0: np.ndarray, name: str) -> None:
                          "degree of freedom (Pastor eq. 5 divides by g - y0); use 'pastor'")
 
 
-def drive(formulation: str, f: np.ndarray, e0: np.ndarray, x: np.ndarray,
-          stiffness: float) -> np.ndarray:
+def drive(formulation: str, f: np.ndarray | float, e0: np.ndarray | float,
+          x: np.ndarray | float, stiffness: float) -> np.ndarray | float:
     r"""The phase-driven input :math:`s(x)` (T, D) for forcing values ``f`` (T, D).
 
-    ``x`` is (T, 1) or broadcastable, ``e0`` is :math:`g - y_0` (D,).
+    ``x`` is (T, 1) or broadcastable, ``e0`` is :math:`g - y_0` (D,); or all three are
+    floats, for one element (the same operations).
     """
     if formulation == "pastor":
         return stiffness * (f - e0 * x)          # Pastor eq. 6
