@@ -3,16 +3,21 @@
 An example ``k`` influences a query ``q`` with the weight ``K(d(q, q_k) / h)``: the
 tricube kernel (eq. 16) of the weighted Euclidean distance (eq. 17) divided by the kernel
 width ``h``.  The tricube kernel is zero beyond ``d = h``, so only the examples inside
-that ball matter.  They are found by one pass over the scaled query points: a library
-holds tens to hundreds of examples, for which a k-d tree saves nothing, and importing
-SciPy's costs a fifth of a second at start-up.  The pass computes the distances as
-:class:`scipy.spatial.cKDTree` does (the squares summed in order), so the support, the
-distances and the order of the nearest examples are the tree's (a test checks them).
+that ball matter.  Up to :data:`TREE_SIZE` examples they are found by one pass over the
+scaled query points, which costs no more than a k-d tree's search there and spares a
+run importing SciPy's (a fifth of a second of start-up); larger libraries build
+:class:`scipy.spatial.cKDTree` (a pass over 10,000 examples costs ten times its search).
+The pass computes the distances as the tree does (the squares summed in order), so the
+support, the distances and the order of the nearest examples are the same either way (a
+test checks them).
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+#: The most examples searched by a pass over them rather than a k-d tree.
+TREE_SIZE = 256
 
 
 def tricube(d: np.ndarray) -> np.ndarray:
@@ -55,6 +60,10 @@ class KernelSupport:
         # to an example is already the kernel's argument.
         self._factor = self.scale / self.width
         self._scaled = self.points * self._factor
+        self._tree = None
+        if len(self.points) > TREE_SIZE:
+            from scipy.spatial import cKDTree
+            self._tree = cKDTree(self._scaled)
 
     def _squared(self, z: np.ndarray) -> np.ndarray:
         """Squared distances (M,) of the scaled points from ``z``, summed dimension by
@@ -69,10 +78,16 @@ class KernelSupport:
         ``exclude`` leaves one example out (leave-one-out cross-validation).
         """
         z = query * self._factor
-        inside = self._squared(z) <= 1.0
-        if exclude is not None:
-            inside[exclude] = False
-        index = np.flatnonzero(inside)
+        if self._tree is None:
+            inside = self._squared(z) <= 1.0
+            if exclude is not None:
+                inside[exclude] = False
+            index = np.flatnonzero(inside)
+        else:
+            found = self._tree.query_ball_point(z, 1.0, return_sorted=True)
+            if exclude in found:
+                found.remove(exclude)
+            index = np.array(found, dtype=np.intp)
         offset = self._scaled[index] - z
         squared = np.einsum("ij,ij->i", offset, offset)
         kernel = (1.0 - squared * np.sqrt(squared)) ** 3        # tricube, eq. 16
@@ -89,12 +104,18 @@ class KernelSupport:
     def nearest_other(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """For each of ``points`` (P, n), taken from this support's examples, the nearest
         *other* example and its distance in metric units."""
-        index, distance = zip(*(self.nearest(point, 2) for point in np.atleast_2d(points)))
-        return np.array([i[1] for i in index]), np.array([d[1] for d in distance])
+        if self._tree is not None:
+            distance, found = self._tree.query(np.atleast_2d(points) * self._factor, k=2)
+            return found[:, 1], distance[:, 1] * self.width
+        index, gap = zip(*(self.nearest(point, 2) for point in np.atleast_2d(points)))
+        return np.array([i[1] for i in index]), np.array([d[1] for d in gap])
 
     def nearest(self, query: np.ndarray, k: int = 3) -> tuple[np.ndarray, np.ndarray]:
         """The ``k`` nearest examples (the lower index first among equally near ones) and
         their distances in metric units (eq. 17)."""
+        if self._tree is not None:
+            distance, found = self._tree.query(query * self._factor, k=min(k, len(self.points)))
+            return np.atleast_1d(found), np.atleast_1d(distance) * self.width
         squared = self._squared(query * self._factor)
         index = np.argsort(squared, kind="stable")[:k]
         return index, np.sqrt(squared[index]) * self.width

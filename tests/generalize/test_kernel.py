@@ -86,6 +86,23 @@ def test_support_is_the_k_d_trees_to_the_bit():
         np.testing.assert_array_equal(gap, tree.query(points, k=2)[0][:, 1])
 
 
+def test_large_libraries_search_a_tree_with_the_same_results(monkeypatch):
+    import oacplan.dmp._generalize_kernel as kernel
+    rng = np.random.default_rng(6)
+    points = rng.uniform(-1, 1, (kernel.TREE_SIZE + 50, 2))
+    with_tree = KernelSupport(points, np.array([1.0, 2.0]), 0.2)
+    monkeypatch.setattr(kernel, "TREE_SIZE", len(points))
+    scanned = KernelSupport(points, np.array([1.0, 2.0]), 0.2)
+    assert with_tree._tree is not None and scanned._tree is None
+    for query in rng.uniform(-1, 1, (50, 2)):
+        for a, b in zip(with_tree.weights(query, exclude=3), scanned.weights(query, exclude=3)):
+            np.testing.assert_array_equal(a, b)
+        for a, b in zip(with_tree.nearest(query), scanned.nearest(query)):
+            np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(with_tree.nearest_other(points[:20])[1],
+                                  scanned.nearest_other(points[:20])[1])
+
+
 @pytest.mark.parametrize("order", [1, 2])
 def test_equivalent_kernel_reproduces_polynomials_of_its_order(order):
     # sum_k l_k p(q_k) = p(q) for every polynomial of the model's order (up to the small
