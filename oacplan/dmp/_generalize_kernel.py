@@ -3,13 +3,21 @@
 An example ``k`` influences a query ``q`` with the weight ``K(d(q, q_k) / h)``: the
 tricube kernel (eq. 16) of the weighted Euclidean distance (eq. 17) divided by the kernel
 width ``h``.  The tricube kernel is zero beyond ``d = h``, so only the examples inside
-that ball matter; a k-d tree over the scaled query points finds them in logarithmic time.
+that ball matter.  Up to :data:`TREE_SIZE` examples they are found by one pass over the
+scaled query points, which costs no more than a k-d tree's search there and spares a
+run importing SciPy's (a fifth of a second of start-up); larger libraries build
+:class:`scipy.spatial.cKDTree` (a pass over 10,000 examples costs ten times its search).
+The pass computes the distances as the tree does (the squares summed in order), so the
+support, the distances and the order of the nearest examples are the same either way (a
+test checks them).
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
+
+#: The most examples searched by a pass over them rather than a k-d tree.
+TREE_SIZE = 256
 
 
 def tricube(d: np.ndarray) -> np.ndarray:
@@ -48,11 +56,20 @@ class KernelSupport:
         self.points = np.asarray(points, dtype=float)
         self.scale = np.asarray(scale, dtype=float)
         self.width = float(width)
-        # The tree holds D q / h, so the support is the unit ball and the distance to an
-        # example is already the kernel's argument.
+        # The points are held as D q / h, so the support is the unit ball and the distance
+        # to an example is already the kernel's argument.
         self._factor = self.scale / self.width
         self._scaled = self.points * self._factor
-        self._tree = cKDTree(self._scaled)
+        self._tree = None
+        if len(self.points) > TREE_SIZE:
+            from scipy.spatial import cKDTree
+            self._tree = cKDTree(self._scaled)
+
+    def _squared(self, z: np.ndarray) -> np.ndarray:
+        """Squared distances (M,) of the scaled points from ``z``, summed dimension by
+        dimension (as the k-d tree does)."""
+        offset = self._scaled - z
+        return (offset * offset).sum(axis=1)
 
     def weights(self, query: np.ndarray, exclude: int | None = None
                 ) -> tuple[np.ndarray, np.ndarray]:
@@ -61,10 +78,16 @@ class KernelSupport:
         ``exclude`` leaves one example out (leave-one-out cross-validation).
         """
         z = query * self._factor
-        found = self._tree.query_ball_point(z, 1.0, return_sorted=True)
-        if exclude in found:
-            found.remove(exclude)
-        index = np.array(found, dtype=np.intp)
+        if self._tree is None:
+            inside = self._squared(z) <= 1.0
+            if exclude is not None:
+                inside[exclude] = False
+            index = np.flatnonzero(inside)
+        else:
+            found = self._tree.query_ball_point(z, 1.0, return_sorted=True)
+            if exclude in found:
+                found.remove(exclude)
+            index = np.array(found, dtype=np.intp)
         offset = self._scaled[index] - z
         squared = np.einsum("ij,ij->i", offset, offset)
         kernel = (1.0 - squared * np.sqrt(squared)) ** 3        # tricube, eq. 16
@@ -81,11 +104,18 @@ class KernelSupport:
     def nearest_other(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """For each of ``points`` (P, n), taken from this support's examples, the nearest
         *other* example and its distance in metric units."""
-        distance, index = self._tree.query(np.atleast_2d(points) * self._factor, k=2)
-        return index[:, 1], distance[:, 1] * self.width
+        if self._tree is not None:
+            distance, found = self._tree.query(np.atleast_2d(points) * self._factor, k=2)
+            return found[:, 1], distance[:, 1] * self.width
+        index, gap = zip(*(self.nearest(point, 2) for point in np.atleast_2d(points)))
+        return np.array([i[1] for i in index]), np.array([d[1] for d in gap])
 
     def nearest(self, query: np.ndarray, k: int = 3) -> tuple[np.ndarray, np.ndarray]:
-        """The ``k`` nearest examples and their distances in metric units (eq. 17)."""
-        k = min(k, len(self.points))
-        distance, index = self._tree.query(query * self._factor, k=k)
-        return np.atleast_1d(index), np.atleast_1d(distance) * self.width
+        """The ``k`` nearest examples (the lower index first among equally near ones) and
+        their distances in metric units (eq. 17)."""
+        if self._tree is not None:
+            distance, found = self._tree.query(query * self._factor, k=min(k, len(self.points)))
+            return np.atleast_1d(found), np.atleast_1d(distance) * self.width
+        squared = self._squared(query * self._factor)
+        index = np.argsort(squared, kind="stable")[:k]
+        return index, np.sqrt(squared[index]) * self.width
