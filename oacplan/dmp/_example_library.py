@@ -252,6 +252,18 @@ class ExampleLibrary:
         dmp.weights, dmp.start, dmp.goal, dmp.tau = weights, start, goal, tau
         return dmp
 
+    def covers(self, query: ArrayLike, cluster: Hashable | None = None) -> bool:
+        """Whether some example's kernel support holds ``query`` (:meth:`generalize`
+        needs one; outside every support a caller stands in the nearest example)."""
+        prepared = self._prepared or self._prepare()
+        q = self._as_query(query, prepared)
+        data = prepared["data"]
+        if cluster is None and len(data["labels"]) > 1:
+            nearest, _ = prepared["all"].nearest(q, 1)
+            cluster = data["labels"][data["codes"][nearest[0]]]
+        group = prepared["clusters"][data["labels"][0] if cluster is None else cluster]
+        return len(group.support.weights(q)[0]) > 0
+
     def cross_validate(self, widths: Sequence[float] | None = None
                        ) -> tuple[np.ndarray, np.ndarray]:
         r"""Leave-one-out score of kernel widths.

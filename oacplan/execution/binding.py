@@ -27,9 +27,9 @@ to the objects.  Binding turns that into a DMP instance:
   faster than the arm can follow (:func:`shortest_tau`; a pour also waits at full tilt
   for its water as it runs: :mod:`oacplan.execution.pouring`).
 
-Movements are learned once per process (:class:`oacplan.oac.learned.LearnedMovement`,
-the library's one way to turn a movement section into a DMP): a plan that pours three
-times learns the pouring movement once.
+Movements are learned once per run, before it starts (:func:`learned_movements`,
+through :class:`oacplan.oac.learned.LearnedMovement`, the library's one way to turn a
+movement section into a DMP): a plan that pours three times learns the pour once.
 """
 
 from __future__ import annotations
@@ -140,17 +140,14 @@ def movement_key(movement: Movement) -> tuple:
 
 def learned_movements(task) -> dict[tuple, LearnedMovement]:
     """The learned movement of every variant of ``task``'s library (any of them may be
-    bound), keyed by :func:`movement_key`; learned once per process."""
+    bound), keyed by :func:`movement_key`: every file they read is read and checked
+    now (:class:`~oacplan.oac.learned.LearnedMovement`)."""
     learned: dict[tuple, LearnedMovement] = {}
     for variant in task.library.variants.values():
         key = movement_key(variant.movement)
-        if key not in _LEARNED:
-            _LEARNED[key] = LearnedMovement(variant.movement)
-        learned[key] = _LEARNED[key]
+        if key not in learned:
+            learned[key] = LearnedMovement(variant.movement)
     return learned
-
-
-_LEARNED: dict[tuple, LearnedMovement] = {}
 
 
 class Binder:
@@ -189,10 +186,9 @@ class Binder:
         if learned.query_size is None:
             return learned.dmp(), learned.reference()
         query = self.point(movement.query, values, np.array([1.0, 0, 0, 0]), None, None, None)
-        try:
+        if learned.covers(query):
             return learned.dmp(query), learned.nearest(query)[1]
-        except ValueError:
-            return learned.nearest(query)
+        return learned.nearest(query)
 
     # -- goals ----------------------------------------------------------------------
 
@@ -304,7 +300,7 @@ class Binder:
         (so an unchanged approach gives exactly the taught hand orientation, and the
         object sits in the hand as it was taught to).
         """
-        dt = 1.0 / 240.0
+        dt = self.world.dt
         rollout = dmp.rollout(dt=dt, start_position=start.position,
                               start_quaternion=start.quaternion,
                               start_gripper=[start.gripper], goal_position=goal, tau=tau)

@@ -88,6 +88,11 @@ class LearnedMovement:
                             orientation.orientation_weights, orientation.start_quaternion,
                             orientation.goal_quaternion)
 
+    def covers(self, query: ArrayLike) -> bool:
+        """Whether the examples generalize to ``query`` (some example's kernel support
+        holds it); outside, :meth:`nearest` stands in."""
+        return self._learned().library.covers(self._query(query))
+
     def nearest(self, query: ArrayLike) -> tuple[CartesianDMP, Demonstration]:
         """The example nearest ``query``: its DMP (fitted whole) and its recording -- what
         stands in where the query lies outside every example's kernel support."""

@@ -91,3 +91,59 @@ def test_a_disk_that_fills_during_the_run_is_one_line_and_a_valid_log(grasp_task
         f"oacplan: error: {log}: cannot write: File too large"]
     records = read_log(log)             # every line complete: the cut record removed
     assert records[0]["record"] == "start" and 0 < log.stat().st_size <= 3000
+
+
+def _library_copy(tmp_path: Path) -> Path:
+    """A task on a copy of the shipped library (scene and kinds from the project)."""
+    import shutil
+
+    root = Path(__file__).resolve().parents[2]
+    shutil.copytree(root / "library", tmp_path / "library")
+    task = tmp_path / "task.yaml"
+    task.write_text(f"scene: {root / 'sim/scenes/table.yaml'}\nlibrary: library\nobjects:\n"
+                    "  cup: {type: cup, at: spot_a}\ngoal:\n  - (holding cup)\n")
+    return task
+
+
+@pytest.mark.parametrize("damage", ["nan in a demonstration", "a truncated DMP",
+                                    "a DMP whose header claims 1e11 rows"])
+def test_a_bad_library_file_is_bad_input_before_the_log_opens(tmp_path, capsys, damage):
+    task = _library_copy(tmp_path)
+    library = tmp_path / "library"
+    if damage == "nan in a demonstration":
+        csv = library / "demos" / "release.csv"
+        lines = csv.read_text().splitlines(keepends=True)
+        lines[5] = lines[5].replace(lines[5].split(",")[1], "nan", 1)
+        csv.write_text("".join(lines))
+    elif damage == "a truncated DMP":
+        npz = library / "dmps" / "pour.npz"
+        npz.write_bytes(npz.read_bytes()[:200])
+    else:
+        _claim_huge_weights(library / "dmps" / "pour.npz")
+    log = tmp_path / "run.jsonl"
+    assert main(["run", str(task), "--log", str(log), "--quiet"]) == 2
+    line = one_error_line(capsys)
+    assert line.startswith("oacplan: error: ") and (".yaml:" in line or ".csv:" in line)
+    assert not log.exists()
+
+
+def _claim_huge_weights(npz: Path) -> None:
+    """Rewrite ``npz`` with a ``weights`` member whose header claims 1e11 x 4 floats
+    (3.2 TB) over the 1.6 kB that are there."""
+    import io
+    import zipfile
+
+    import numpy as np
+
+    with np.load(npz) as saved:
+        arrays = dict(saved)
+    with zipfile.ZipFile(npz, "w") as archive:
+        for name, value in arrays.items():
+            member = io.BytesIO()
+            if name == "weights":
+                np.lib.format.write_array_header_1_0(member, {
+                    "descr": "<f8", "fortran_order": False, "shape": (10 ** 11, 4)})
+                member.write(value.tobytes())
+            else:
+                np.save(member, value)
+            archive.writestr(f"{name}.npy", member.getvalue())
