@@ -42,6 +42,8 @@ def register(subparsers, help: str) -> None:
                         help="give up after N replans (default 3)")
     parser.add_argument("--no-avoidance", action="store_true",
                         help="no obstacle coupling (collisions are still checked)")
+    parser.add_argument("--no-check", action="store_true",
+                        help="run each chain without first predicting its geometry")
     parser.add_argument("--quiet", action="store_true", help="no progress line")
     parser.set_defaults(func=run)
 
@@ -70,6 +72,7 @@ def run(args) -> int:
     options = RunOptions(seed=args.seed, planner=args.planner, gui=args.gui, log=args.log,
                          video=args.video, perturb=args.perturb, randomize=args.randomize,
                          max_replans=args.max_replans, avoid=not args.no_avoidance,
+                         feasibility=not args.no_check,
                          progress=None if args.quiet else progress)
     with terminate_as_interrupt():
         result = run_task(args.task, options)

@@ -40,12 +40,16 @@ def test_a_grasp_through_a_standing_cup_is_predicted_and_collides(tmp_path):
             run.close()
     assert str(steps[0]) == "(grasp_cup cup1 spot_f)"
     assert first.obstacle == "cup2" and first.clearance < 0.0
-    # the simulator agrees: run blind (no check, no avoidance), the hand hits cup2
+    # the simulator agrees: run without the check and without avoidance, the hand runs
+    # into cup2 (held apart by the contact, a fraction of a millimetre), the fingers
+    # close 4 cm off the grasp point and hold nothing
     result = run_task(task, RunOptions(seed=0, feasibility=False, avoid=False,
                                        max_replans=0))
-    collisions = [r for r in result.records if r["record"] == "collision"]
-    assert not result.success and collisions and collisions[0]["obstacle"] == "cup2"
-    assert collisions[0]["step"] == 0
+    grasp = next(r for r in result.records if r["record"] == "step_end")
+    assert not result.success
+    assert grasp["nearest_obstacle"] == "cup2" and grasp["min_clearance"] < 0.002
+    assert grasp["outcome"] == "off target" and grasp["goal_error"]["position_mm"] > 20.0
+    assert "expected (holding cup1)" in result.reason
 
 
 def test_a_blocked_step_is_solved_by_moving_the_blocker_first(tmp_path):

@@ -69,9 +69,10 @@ def test_sigint_just_after_the_log_opens_and_later(grasp_task, tmp_path):
 
 def test_sigint_while_preparing_stops_cleanly(grasp_task, tmp_path):
     # land in oacplan's own start (imports done, the task and library being read): as
-    # long after the start as the interpreter and the CLI take to start on this machine now
+    # long after the start as the interpreter takes to import them on this machine now
     started = time.monotonic()
-    subprocess.run([sys.executable, "-c", "import oacplan.cli"], check=True)
+    subprocess.run([sys.executable, "-c", "import oacplan.cli, oacplan.execution.runner"],
+                   check=True)
     delay = time.monotonic() - started
     log = tmp_path / "run.jsonl"
     run = start_run(grasp_task, log)

@@ -1,4 +1,7 @@
-"""Monitoring and replanning, collisions, scripted motion: short physical runs."""
+"""Monitoring and replanning, collisions, scripted motion: short physical runs.
+
+The collision and avoidance tests run the control loop without the geometric check
+before each chain (``feasibility=False``): it would not let the colliding steps run."""
 
 from __future__ import annotations
 
@@ -36,7 +39,7 @@ def test_collision_is_logged_and_fails_the_step(tmp_path):
                       "  cup: {type: cup, at: spot_a}\n"
                       "  ball: {type: ball, position: [0.50, 0.075], size: [0.06], mass: 0.0}\n",
                       "  - (holding cup)\n")
-    result = run_task(task, RunOptions(seed=0, max_replans=0, avoid=False))
+    result = run_task(task, RunOptions(seed=0, max_replans=0, avoid=False, feasibility=False))
     collisions = [r for r in result.records if r["record"] == "collision"]
     assert collisions and collisions[0]["obstacle"] == "ball"
     # the reported contact point lies on the ball's surface (centre 0.03 m up, r 0.03)
@@ -67,7 +70,7 @@ def test_avoidance_keeps_a_carried_cup_clear_of_a_ball_in_its_way(tmp_path):
         task = write_task(tmp_path, "carry", "  cup: {type: cup, at: spot_a}\n"
                           "  ball: {type: ball, position: [0.60, -0.10], size: [0.14], "
                           "mass: 0.0}\n", "  - (at cup spot_g)\n")
-        return run_task(task, RunOptions(seed=0, max_replans=0, avoid=avoid))
+        return run_task(task, RunOptions(seed=0, max_replans=0, avoid=avoid, feasibility=False))
     blind = run(False)
     assert [(r["part"], r["obstacle"]) for r in blind.records
             if r["record"] == "collision"] == [("cup", "ball")]
@@ -87,7 +90,7 @@ def test_a_grasp_couples_only_what_it_is_about_to_touch(tmp_path):
         task = write_task(tmp_path, "near", "  cup: {type: cup, at: spot_a}\n"
                           "  ball: {type: ball, position: [0.425, -0.075], size: [0.14], "
                           "mass: 0.0}\n", "  - (holding cup)\n")
-        result = run_task(task, RunOptions(seed=0, max_replans=0, avoid=avoid))
+        result = run_task(task, RunOptions(seed=0, max_replans=0, avoid=avoid, feasibility=False))
         end = next(r for r in result.records if r["record"] == "step_end")
         return result, end["min_clearance"]
     _, blind = grasp(False)
