@@ -8,7 +8,7 @@ A fault acts once, at a time into a step:
 ``knock``  an object tipped over on its side.
 
 With ``random`` (``--perturb [push|move|knock]``) one fault of that kind is drawn per run
-from the seed: the step (the first or second of the plan), the time into it, and the
+from the seed: the step (any of the first plan's, uniformly), the time into it, and the
 push's direction or the move's; a move or knock acts on a container the hand does not
 hold then, drawn when it acts.  Explicit faults (tests) are :class:`Fault` s.
 """
@@ -51,17 +51,24 @@ class Perturber:
         self.reach = reach          # where a moved object may be set down (the library's)
         self.faults = list(faults)
         self.rng = np.random.default_rng([seed, 7])
-        if random is not None:
-            if random not in KINDS:
-                raise ValueError(f"random: expected one of {', '.join(KINDS)}, got {random!r}")
-            direction = self.rng.normal(size=3)
-            direction[2] = 0.0
-            direction /= np.linalg.norm(direction)
-            step, at = int(self.rng.integers(0, 2)), float(self.rng.uniform(0.3, 0.8))
-            self.faults.append(Fault(random, step, at, direction=tuple(direction),
-                                     offset=tuple(parameters.move_distance * direction[:2])))
+        if random is not None and random not in KINDS:
+            raise ValueError(f"random: expected one of {', '.join(KINDS)}, got {random!r}")
+        self.random = random            # a fault of this kind is drawn with the first plan
         self.done: set[int] = set()
         self.pushing: tuple[float, np.ndarray] | None = None
+
+    def draw(self, steps: int) -> None:
+        """Draw the random fault for a plan of ``steps`` steps (once, for the first plan):
+        the step it hits, uniformly, the time into it and the direction."""
+        if self.random is None:
+            return
+        direction = self.rng.normal(size=3)
+        direction[2] = 0.0
+        direction /= np.linalg.norm(direction)
+        step, at = int(self.rng.integers(0, max(1, steps))), float(self.rng.uniform(0.3, 0.8))
+        self.faults.append(Fault(self.random, step, at, direction=tuple(direction),
+                                 offset=tuple(self.parameters.move_distance * direction[:2])))
+        self.random = None
 
     def tick(self, step: int, elapsed: float) -> None:
         """Called after each physics step with the step running and its elapsed time."""

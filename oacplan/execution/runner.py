@@ -294,6 +294,8 @@ def _plan_and_execute(run: _Run) -> RunResult:
                   planner=result.planner, optimal=result.optimal,
                   expanded=result.expanded, generated=result.generated,
                   time_s=result.time_s)
+        if run.perturber is not None:
+            run.perturber.draw(len(result.steps))
         if not result.steps:
             values = monitor.goal_values()
             success = all(values.values())

@@ -33,3 +33,17 @@ def test_a_moved_or_knocked_bottle_takes_its_water_along():
 def test_a_drawn_fault_must_be_of_a_known_kind():
     with pytest.raises(ValueError, match="push, move, knock"):
         Perturber(world=None, seed=0, random="shove")
+
+
+def test_a_drawn_fault_hits_any_step_of_the_plan():
+    # drawn with the first plan: over 200 seeds every step of a 6-step plan is hit, each
+    # about a sixth of the time (binomial sd 5.3 of 33), at 0.3-0.8 s into it
+    counts = [0] * 6
+    for seed in range(200):
+        perturber = Perturber(world=None, seed=seed, random="push")
+        perturber.draw(6)
+        perturber.draw(6)                       # drawn once: the second call adds none
+        (fault,) = perturber.faults
+        counts[fault.step] += 1
+        assert 0.3 <= fault.at <= 0.8 and abs(np.hypot(*fault.direction[:2]) - 1) < 1e-12
+    assert all(15 <= c <= 52 for c in counts), counts
