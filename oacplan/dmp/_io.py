@@ -16,7 +16,9 @@ from __future__ import annotations
 
 import math
 import os
+import struct
 import zipfile
+import zlib
 from collections.abc import Mapping
 from typing import Any
 
@@ -42,6 +44,12 @@ def write_npz(path: str | os.PathLike, kind: str, members: Mapping[str, ArrayLik
                 np.lib.format.write_array(member, value, allow_pickle=False)
 
 
+# What zipfile, zlib and numpy's header reader raise on a damaged archive: an unknown
+# compression, an "encrypted" flag, a bad stream, a header that is not a dict literal.
+_DAMAGED = (zipfile.BadZipFile, zipfile.LargeZipFile, EOFError, NotImplementedError,
+            RuntimeError, zlib.error, SyntaxError, struct.error, KeyError, OSError)
+
+
 def read_npz(path: str | os.PathLike, kind: str) -> dict[str, Any]:
     """The members of an NPZ written by :func:`write_npz` for ``kind``.
 
@@ -57,14 +65,16 @@ def read_npz(path: str | os.PathLike, kind: str) -> dict[str, Any]:
         :data:`MAX_MEMBER_BYTES`, non-finite floats, or another ``kind``.
     """
     arrays = {}
-    try:
-        with zipfile.ZipFile(path) as archive:
-            for info in archive.infolist():
-                if not info.filename.endswith(".npy"):
-                    raise ValueError(f"{info.filename}: expected only .npy members")
-                arrays[info.filename[:-len(".npy")]] = _read_member(archive, info)
-    except (zipfile.BadZipFile, zipfile.LargeZipFile, EOFError) as error:
-        raise ValueError(f"not a readable NPZ archive ({error})") from None
+    with open(path, "rb") as handle:            # OSError: missing or unreadable
+        try:
+            with zipfile.ZipFile(handle) as archive:
+                for info in archive.infolist():
+                    if not info.filename.endswith(".npy"):
+                        raise ValueError(f"{info.filename}: expected only .npy members")
+                    arrays[info.filename[:-len(".npy")]] = _read_member(archive, info)
+        except _DAMAGED as error:
+            raise ValueError(f"not a readable NPZ archive ({type(error).__name__}: "
+                             f"{error})") from None
     found = arrays.pop("kind", None)
     if found is None or found.ndim != 0 or found.dtype.kind != "U" or str(found) != kind:
         raise ValueError(f"path: expected a saved {kind}, got "

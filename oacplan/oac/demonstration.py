@@ -25,6 +25,10 @@ from oacplan.errors import InputError
 
 COLUMNS = ("t", "x", "y", "z", "qw", "qx", "qy", "qz", "gripper")
 MIN_SAMPLES = 3           # the DMP learner's minimum
+# The largest magnitude of each column: an hour and more of demonstration, 10 m from the
+# robot's base, a quaternion component, a gripper wider than a metre are not a
+# demonstration of an arm on a table (and 1e300 m would learn a DMP with goal 5e299).
+LIMITS = (1e4, 10.0, 10.0, 10.0, 2.0, 2.0, 2.0, 2.0, 1.0)
 
 
 @dataclass(frozen=True)
@@ -97,8 +101,10 @@ def _valid(values: np.ndarray) -> bool:
     """Whether parsed ``values`` pass every check of :func:`_checked_rows`."""
     if values.shape[1] != len(COLUMNS) or len(values) < MIN_SAMPLES:
         return False
+    if not (np.isfinite(values).all() and (np.abs(values) <= LIMITS).all()):
+        return False
     quaternion = values[:, 4:8]
-    return bool(np.isfinite(values).all() and (values[1:, 0] > values[:-1, 0]).all()
+    return bool((values[1:, 0] > values[:-1, 0]).all()
                 and (np.sqrt((quaternion * quaternion).sum(axis=1)) >= 1e-6).all())
 
 
@@ -138,13 +144,16 @@ def _row(line: str, path: Path, number: int) -> tuple[list[float], list[tuple[in
                          f"({','.join(COLUMNS)}), got {len(cells)}", file=str(path),
                          line=number, column=1)
     values = []
-    for cell, column, name in zip(cells, starts, COLUMNS):
+    for cell, column, name, limit in zip(cells, starts, COLUMNS, LIMITS):
         try:
             value = float(cell)
         except ValueError:
             value = None
         if value is None or not math.isfinite(value):
             raise InputError(f"expected a finite number, got {cell.strip()[:30]!r}",
+                             file=str(path), line=number, column=column, field=name)
+        if abs(value) > limit:
+            raise InputError(f"expected a number within +-{limit:g}, got {value:g}",
                              file=str(path), line=number, column=column, field=name)
         values.append(value)
     return values, [(number, c) for c in starts]

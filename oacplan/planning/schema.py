@@ -317,8 +317,6 @@ def validate(domain: Domain, problem: Problem | None = None) -> None:
         check_atom(atom, "goal", None, objects)
     if problem.goal_formula is not None:
         _check_formula(problem.goal_formula, "goal", {}, objects, check_atom, check_type)
-    if not problem.goal and not problem.negative_goal and problem.goal_formula is None:
-        raise NOWHERE.error("the goal is empty: expected at least one goal fact", "goal")
 
 
 def _check_formula(formula: Formula, what: str, variables: dict[str, str],
