@@ -20,10 +20,13 @@ import argparse
 import importlib
 import re
 import sys
+import time
 
 from oacplan import __version__
 from oacplan.errors import InputError
 from oacplan.outputs import OutputError
+
+STARTED = time.perf_counter()        # (nearly) when the process started: the wait counts
 
 # Subcommand modules and their one-line help, in the order ``oacplan --help`` lists them.
 SUBCOMMANDS = {

@@ -9,8 +9,9 @@ its ``done`` record, ``interrupted: true``).
 from __future__ import annotations
 
 import sys
+import time
 
-from oacplan.cli import non_negative_int
+from oacplan.cli import STARTED, non_negative_int
 from oacplan.errors import InputError
 
 
@@ -80,8 +81,11 @@ def run(args) -> int:
         print(file=sys.stderr)
     goal = " ".join(("" if v else "NOT ") + k for k, v in result.goal.items())
     if result.success:
+        # the whole process's wall time beside the movements': start-up, learning and
+        # planning are the user's wait too
         print(f"success: {goal} ({result.steps} steps, {result.replans} replans, "
-              f"{result.simulated:.1f} s simulated, {result.execution:.1f} s wall)")
+              f"{result.simulated:.1f} s simulated in {result.execution:.1f} s; "
+              f"{time.perf_counter() - STARTED:.1f} s wall in all)")
         return 0
     print(f"oacplan: run failed: {result.reason}; goal: {goal}", file=sys.stderr)
     return 1
