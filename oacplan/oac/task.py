@@ -8,6 +8,8 @@ Format (``domains/*.yaml``; paths relative to the file)::
     library: ../library                  # folder with library.yaml, or the file
     objects: {...}                       # see oacplan.oac.objects
     derive: true                         # optional: initial facts from the scene
+    parking: 3                           # optional: free places derived for setting
+                                         #   objects aside (oacplan.oac.parking)
     init: [(filled cup3)]                # optional: more initial facts
     goal: [(filled cup1), (at bottle home), hand_empty]
     simulation: {...}                    # optional, for the execution layer, unchecked
@@ -26,14 +28,16 @@ from oacplan.oac.derive import derive_facts, role_facts
 from oacplan.oac.facts import Condition, parse_condition
 from oacplan.oac.library import LOCATION_TYPE, Library, load_library
 from oacplan.oac.objects import TaskObject, check_placements, read_objects
+from oacplan.oac.parking import COUNT as PARKING
+from oacplan.oac.parking import parking_places
 from oacplan.oac.primitive import Variant
 from oacplan.oac.scene import Scene, read_scene
 from oacplan.oac.source import YNode, read_yaml, resolve
 from oacplan.oac.vocabulary import Vocabulary
 from oacplan.planning.schema import Atom, Domain, Problem, is_variable, validate
 
-KEYS = ("name", "description", "scene", "library", "objects", "derive", "init", "goal",
-        "simulation")
+KEYS = ("name", "description", "scene", "library", "objects", "derive", "parking", "init",
+        "goal", "simulation")
 
 
 @dataclass
@@ -90,9 +94,17 @@ def load_task(path: str | Path) -> Task:
     place_role = vocabulary.signatures["at"][1] if "at" in vocabulary.signatures else None
     objects, fields, own_places = read_objects(entries["objects"], scene, vocabulary,
                                                place_role, _movable(library))
-    if own_places:
-        scene = replace(scene, locations=dict(sorted({**scene.locations,
-                                                      **own_places}.items())))
+    count = entries["parking"].integer(minimum=0) if "parking" in entries else PARKING
+    parking = parking_places(replace(scene, locations={**scene.locations, **own_places}),
+                             [obj.position for obj in objects.values()],
+                             library.geometry.arm_reach, count)
+    for name in parking:
+        if name in objects:
+            raise fields[name]["type"].key.error(f"object name '{name}' is the name of a "
+                                                  "parking place: choose another")
+    if own_places or parking:
+        scene = replace(scene, locations=dict(sorted({**scene.locations, **own_places,
+                                                      **parking}.items())))
     check_placements(objects, fields, scene, entries["objects"])
     derive = entries["derive"].boolean() if "derive" in entries else True
 

@@ -25,6 +25,7 @@ locations:
 TASK = """\
 scene: scene_geometry.yaml
 library: library
+parking: 0
 objects:
   bottle:  {type: bottle, position: [0.51, 0.01], contains: water}   # 0.014 from a
   cup1:    {type: cup, position: [0.50, 0.39]}      # 0.01 from c, 0.09 from b: at c
@@ -82,6 +83,7 @@ def test_overlapping_radii_pick_the_nearest_location(workspace):
     task = load_task(workspace.write("task.yaml", textwrap.dedent("""\
         scene: scene_geometry.yaml
         library: library
+        parking: 0
         objects:
           cup1: {type: cup, position: [0.50, 0.07]}     # 0.07 from left, 0.05 from right
         goal: [(filled cup1)]

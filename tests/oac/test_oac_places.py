@@ -52,3 +52,27 @@ def test_an_unsolvable_goal_names_the_object_out_of_reach(workspace, capsys):
     # 0.90 m: hypot(0.85, 0.3)
     assert err[0].endswith("cup1 stands 0.90 m from the robot's base, beyond the arm's "
                            "reach (0.30-0.75 m)")
+
+
+def test_parking_places_are_free_reachable_and_on_the_table(workspace):
+    task = load_task(workspace.write("task.yaml", TASK.format(position="[0.62, -0.13]",
+                                                              goal="(filled cup1)")))
+    parking = {n: loc for n, loc in task.scene.locations.items() if n.startswith("park_")}
+    named = [loc for n, loc in task.scene.locations.items() if n not in parking]
+    low, high = task.library.geometry.arm_reach
+    assert sorted(parking) == ["park_1", "park_2", "park_3"]
+    for place in parking.values():
+        xy = place.position[:2]
+        assert task.scene.table.holds(*xy) and low <= math.hypot(*xy) <= high
+        for other in [*named, *(p for p in parking.values() if p is not place)]:
+            assert math.dist(xy, other.position[:2]) >= 0.12
+        for obj in task.objects.values():
+            assert math.dist(xy, obj.position) >= 0.12
+        assert (place.name,) in facts(task, "clear") and (place.name,) in facts(task, "reachable")
+    again = load_task(workspace.write("again.yaml", TASK.format(position="[0.62, -0.13]",
+                                                                goal="(filled cup1)")))
+    assert {n: l.position for n, l in again.scene.locations.items() if n in parking} == \
+        {n: l.position for n, l in parking.items()}
+    none = load_task(workspace.write("none.yaml", "parking: 0\n" + TASK.format(
+        position="[0.62, -0.13]", goal="(filled cup1)")))
+    assert not any(n.startswith("park_") for n in none.scene.locations)

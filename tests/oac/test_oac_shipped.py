@@ -115,7 +115,8 @@ def test_water_serving_initial_state():
     assert {"(at bottle home)", "(at cup1 spot_a)", "(at cup2 spot_f)", "(at cup3 spot_g)",
             "(filled bottle)", "(hand_empty)", "(pourer bottle)"} <= init
     assert {a for a in init if a.startswith("(clear")} == \
-        {"(clear spot_b)", "(clear spot_c)", "(clear spot_d)", "(clear spot_e)"}
+        {"(clear spot_b)", "(clear spot_c)", "(clear spot_d)", "(clear spot_e)",
+         "(clear park_1)", "(clear park_2)", "(clear park_3)"}
     # the three cups are within pour reach of home (0.304, 0.269, 0.180 m <= 0.32 m)
     assert {"(pour_reach home spot_a)", "(pour_reach home spot_f)",
             "(pour_reach home spot_g)"} <= init
