@@ -23,6 +23,7 @@ from oacplan.errors import InputError
 # Subcommand modules and their one-line help, in the order ``oacplan --help`` lists them.
 SUBCOMMANDS = {
     "demo": "learn and generalize DMPs from analytic demos; write plots",
+    "evaluate": "run generated (or the shipped) tasks over seeds; count failure classes",
     "learn": "learn a primitive's movement (DMP) from a demonstration",
     "pddl": "write a YAML task as PDDL (domain.pddl, problem.pddl)",
     "plan": "plan a task (YAML or PDDL) and print the plan",
