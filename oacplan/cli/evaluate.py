@@ -117,23 +117,28 @@ def run(args: argparse.Namespace) -> int:
 
     fault = f"a {args.perturb} at a random step" if args.perturb else "no fault"
     poses = "poses jittered within their places" if args.randomize else "poses as written"
-    backend = RayBackend(None if args.ray == "local" else args.ray, args.workers) \
-        if args.ray is not None else LocalBackend(args.workers or 1)
-    where = f"Ray ({args.ray})" if args.ray is not None else \
-        f"{args.workers or 1} local worker{'s' if (args.workers or 1) > 1 else ''}"
-    print(f"{seed_range(list(seeds), args.shipped)}; {fault}; {poses}; {where}", flush=True)
-    if args.shipped:
-        specs = shipped_runs(seeds, args.perturb, args.randomize)
+    backend: LocalBackend | RayBackend
+    if args.ray is not None:
+        backend = RayBackend(None if args.ray == "local" else args.ray, args.workers)
+        where = f"Ray at {args.ray}" if args.ray != "local" else "a local Ray instance"
+        where += f", {args.workers} workers" if args.workers else ""
     else:
-        specs = generated_runs(seeds, out, args.perturb, args.randomize)
-    try:
-        records = evaluate(specs, backend, out)
-    except Interrupted as stop:
-        if stop.records:
-            print(table(stop.records))
-        print(f"interrupted after {len(stop.records)} of {len(specs)} runs; their records: "
-              f"{out / RESULTS}", file=sys.stderr)
-        raise
+        workers = args.workers or 1
+        backend = LocalBackend(workers)
+        where = f"{workers} local worker" + ("s" if workers > 1 else "")
+    with backend:                # a Ray cluster it cannot reach fails before any file
+        print(f"{seed_range(list(seeds), args.shipped)}; {fault}; {poses}; {where}",
+              flush=True)
+        specs = shipped_runs(seeds, args.perturb, args.randomize) if args.shipped else \
+            generated_runs(seeds, out, args.perturb, args.randomize)
+        try:
+            records = evaluate(specs, backend, out)
+        except Interrupted as stop:
+            if stop.records:
+                print(table(stop.records))
+            print(f"interrupted after {len(stop.records)} of {len(specs)} runs; their "
+                  f"records: {out / RESULTS}", file=sys.stderr)
+            raise
     print(table(records))
     files = "" if args.shipped else f"; task files: {out / TASKS} (rerun a run from {out} " \
                                     "with its record's 'rerun' command)"

@@ -2,7 +2,8 @@
 
 >>> from oacplan.evaluation import LocalBackend, evaluate, generated_runs, table
 >>> specs = generated_runs(range(10000, 10100), "ev", perturb="push")   # doctest: +SKIP
->>> print(table(evaluate(specs, LocalBackend(workers=2), "ev")))        # doctest: +SKIP
+>>> with LocalBackend(workers=2) as backend:                            # doctest: +SKIP
+...     print(table(evaluate(specs, backend, "ev")))
 
 Modules
 -------

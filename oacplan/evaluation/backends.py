@@ -7,6 +7,8 @@ is run once more; if its worker dies again it is reported as a ``worker lost`` r
 never dropped.  Workers run single-threaded numerics (:data:`THREADS`): on a shared
 machine the workers, not BLAS threads, use the cores.
 
+Each is a context manager: entering it starts what it needs (the fork server, the Ray
+connection), so that a bad ``--ray`` address fails before anything is written.
 ``LocalBackend`` forks each run from a server process that has imported the heavy
 modules once (``forkserver``; ``spawn`` where there is none), so a run starts in a
 fraction of a second.  ``RayBackend`` submits each run as a Ray task (one CPU, a worker
@@ -23,9 +25,13 @@ import sys
 from collections import deque
 from collections.abc import Callable
 from multiprocessing.connection import Connection, wait
-from typing import Any, cast
+from typing import TYPE_CHECKING, Any, cast
 
-from oacplan.evaluation.runs import WALL, RunSpec, lost
+from oacplan.errors import InputError
+from oacplan.evaluation.runs import WALL, RunSpec, execute, lost
+
+if TYPE_CHECKING:
+    from typing_extensions import Self
 
 ATTEMPTS = 2            # a run is tried this often before it is reported lost
 THREADS = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
@@ -59,8 +65,6 @@ class _Attempts:
 
 def _child(spec: RunSpec, connection: Connection) -> None:
     """A local worker: run ``spec``, send its record."""
-    from oacplan.evaluation.runs import execute
-
     try:
         connection.send(execute(spec))
     except KeyboardInterrupt:
@@ -97,27 +101,36 @@ def _start_quiet_server() -> None:
 
 
 class LocalBackend:
-    """Local worker processes, at most ``workers`` at once."""
+    """Local worker processes, at most ``workers`` at once.  Used as a context manager
+    (``with LocalBackend(2) as backend: backend.run(...)``), like :class:`RayBackend`."""
 
     def __init__(self, workers: int = 1):
         self.workers = workers
-
-    def run(self, specs: list[RunSpec], deliver: Deliver) -> None:
         method = "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() \
             else "spawn"
-        context: Any = multiprocessing.get_context(method)     # its Process, Pipe
+        self.context: Any = multiprocessing.get_context(method)    # its Process, Pipe
+
+    def __enter__(self) -> Self:
         os.environ.update(THREADS)       # before the fork server starts: it imports numpy
-        if method == "forkserver":
-            context.set_forkserver_preload(PRELOAD)
+        if self.context.get_start_method() == "forkserver":
+            self.context.set_forkserver_preload(PRELOAD)
             _start_quiet_server()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        """The fork server stays for the next evaluation of this process."""
+
+    def run(self, specs: list[RunSpec], deliver: Deliver) -> None:
+        """Run ``specs``, each record to ``deliver`` as it arrives."""
         attempts = _Attempts(specs)
         running: dict[Connection, tuple[multiprocessing.process.BaseProcess, RunSpec]] = {}
         try:
             while attempts.queue or running:
                 while attempts.queue and len(running) < self.workers:
                     spec = attempts.next()
-                    receiver, sender = context.Pipe(duplex=False)
-                    process = context.Process(target=_child, args=(spec, sender), daemon=True)
+                    receiver, sender = self.context.Pipe(duplex=False)
+                    process = self.context.Process(target=_child, args=(spec, sender),
+                                                   daemon=True)
                     process.start()
                     sender.close()
                     running[receiver] = (process, spec)
@@ -140,33 +153,46 @@ class LocalBackend:
                 process.join()
 
 
-def _ray_execute(spec: RunSpec) -> dict:
-    from oacplan.evaluation.runs import execute
-
-    return execute(spec)
-
-
 class RayBackend:
-    """Ray tasks on the cluster at ``address`` (None: a local instance of ``workers``
-    CPUs); at most ``workers`` in flight (None: as many as the cluster has CPUs)."""
+    """Ray tasks on the cluster at ``address`` (None: a new local instance of
+    ``workers`` CPUs), at most ``workers`` in flight (None: as many as the cluster has
+    CPUs).  Entering it connects (:class:`InputError` when it cannot), leaving it
+    disconnects."""
 
     def __init__(self, address: str | None = None, workers: int | None = None):
         self.address = address
         self.workers = workers
 
-    def run(self, specs: list[RunSpec], deliver: Deliver) -> None:
+    def __enter__(self) -> Self:
         import logging
 
         import ray
 
-        ray.init(address=self.address,
-                 num_cpus=self.workers if self.address is None else None,
-                 include_dashboard=False, log_to_driver=False, logging_level=logging.WARNING,
-                 runtime_env={"env_vars": dict(THREADS)})
+        try:
+            ray.init(address=self.address,
+                     num_cpus=self.workers if self.address is None else None,
+                     include_dashboard=False, log_to_driver=False,
+                     logging_level=logging.WARNING, runtime_env={"env_vars": dict(THREADS)})
+        except (ConnectionError, RuntimeError, ValueError) as error:
+            why = (str(error).strip() or type(error).__name__).splitlines()[0]
+            where = self.address or "a new local instance"
+            raise InputError(f"cannot start or reach Ray at {where}: {why}",
+                             field="--ray") from None
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        import ray
+
+        ray.shutdown()
+
+    def run(self, specs: list[RunSpec], deliver: Deliver) -> None:
+        """Run ``specs``, each record to ``deliver`` as it arrives."""
+        import ray
+
         attempts = _Attempts(specs)
         flying: dict = {}
         try:
-            task = ray.remote(num_cpus=1, max_calls=1, max_retries=0)(_ray_execute)
+            task = ray.remote(num_cpus=1, max_calls=1, max_retries=0)(execute)
             limit = self.workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
             while attempts.queue or flying:
                 while attempts.queue and len(flying) < limit:
@@ -183,4 +209,3 @@ class RayBackend:
         finally:
             for ref in flying:          # interrupted: a cluster would run them on
                 ray.cancel(ref, force=True)
-            ray.shutdown()

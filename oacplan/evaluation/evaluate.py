@@ -2,7 +2,8 @@
 
 >>> from oacplan.evaluation import LocalBackend, evaluate, generated_runs
 >>> specs = generated_runs(range(10000, 10010), "out")           # doctest: +SKIP
->>> records = evaluate(specs, LocalBackend(workers=2), "out")     # doctest: +SKIP
+>>> with LocalBackend(workers=2) as backend:                      # doctest: +SKIP
+...     records = evaluate(specs, backend, "out")
 
 ``DIR`` (``--out``) receives ``tasks/generated_SEED.yaml`` (the generated task files,
 each runnable with ``oacplan run`` from ``DIR``), ``results.jsonl`` (one record per run,
@@ -76,7 +77,7 @@ def shipped_runs(seeds: Iterable[int], perturb: str | None = None,
 
 def evaluate(specs: list[RunSpec], backend, out: str | Path,
              progress: Progress | None = None) -> list[dict]:
-    """Run ``specs`` on ``backend`` (:mod:`.backends`), each record appended to
+    """Run ``specs`` on ``backend`` (:mod:`.backends`, entered), each record appended to
     ``out/results.jsonl`` as it arrives; ``out/report.txt`` at the end.  Returns the
     records in run order."""
     out = Path(out)

@@ -5,12 +5,13 @@
 >>> print(task.text("../sim/scenes/table.yaml", "../library"))   # doctest: +SKIP
 
 From the seed (one :func:`numpy.random.default_rng` stream) the generator draws a rule
-of the goal grammar (:mod:`.goals`), a layout with at least what the rule needs on the
-shipped scene (:mod:`.layout`: 1-4 cups, 0-3 coasters, 0-1 bottle of water, 0-2
+of the goal grammar (:mod:`.goals`), then a layout with at least what the rule needs on
+the shipped scene (:mod:`.layout`: 1-4 cups, 0-3 coasters, 0-1 bottle of water, 0-2
 obstacles, at named spots and free positions) and the rule's goal.  It plans the task
 (:func:`oacplan.planning.plan`, at most :data:`MAX_EXPANSIONS` states, a deterministic
-limit) and draws again, from the same stream, until a plan is found and the goal does
-not hold at the start.  The same seed gives the same task text.
+limit) and draws layout and goal again, from the same stream and for the same rule, until
+a plan is found and the goal does not hold at the start.  The same seed gives the same
+task text.
 
 A graspable object at a free position is planned as standing at a place of its own,
 named as the run names the place of an object it finds standing at no named place
@@ -23,7 +24,6 @@ evaluation counts it so).
 from __future__ import annotations
 
 import hashlib
-import itertools
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -153,10 +153,9 @@ class TaskGenerator:
         """The task of ``seed`` (see the module docstring)."""
         rng = np.random.default_rng(seed)
         spots = list(self.scene.locations)
-        for draw in itertools.count(1):
-            if draw > MAX_DRAWS:
-                raise RuntimeError(f"seed {seed}: no solvable task in {MAX_DRAWS} draws")
-            rule = draw_rule(rng)
+        # once: a rule whose tasks are often unsolvable is drawn as often as the others
+        rule = draw_rule(rng)
+        for draw in range(1, MAX_DRAWS + 1):
             placements = draw_layout(self.table, draw_counts(rule, rng), rng)
             if placements is None:
                 continue
@@ -173,7 +172,7 @@ class TaskGenerator:
                 continue
             return GeneratedTask(seed, name, goal, tuple(placements),
                                  tuple(str(step) for step in found.steps), draw)
-        raise AssertionError("unreachable")
+        raise RuntimeError(f"seed {seed}: no solvable task in {MAX_DRAWS} draws")
 
     def problem(self, name: str, placements: list[Placement], goal: Goal) -> Problem:
         """The planning problem of a layout and goal: the library's rules derive the

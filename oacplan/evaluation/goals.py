@@ -157,8 +157,3 @@ def draw_goal(rule: str, placements: list[Placement], spots: list[str],
     facts = tuple(f for part_facts, _ in parts for f in part_facts) + ("hand_empty",)
     sentence = "; ".join(text for _, text in parts).replace("; then", ", then")
     return Goal(rule, facts, sentence[:1].upper() + sentence[1:] + ".")
-
-
-def needs(rule: str) -> tuple[int, int, bool]:
-    """The least (cups, coasters, bottle) a layout for ``rule`` has."""
-    return _NEEDS[rule]

@@ -25,7 +25,7 @@ from oacplan.evaluation import (
 from oacplan.evaluation.backends import _Attempts
 
 pytestmark = pytest.mark.sim
-GENERATED = (6, 12, 16, 19, 24, 25)          # generated tasks planned in 3 steps
+GENERATED = (6, 19, 24, 25, 58, 61)          # generated tasks planned in 3 steps
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +51,8 @@ def _run(backend, specs: list[RunSpec], deliver=None) -> list[dict]:
         if deliver is not None:
             deliver(record)
 
-    backend.run(specs, collect)
+    with backend:
+        backend.run(specs, collect)
     return sorted(records, key=lambda r: r["run"])
 
 
