@@ -1,19 +1,21 @@
 """Where the runs run: local worker processes, or Ray tasks on a local or remote cluster.
 
-Both backends run :func:`.runs.execute` in a fresh process per run (a run's simulator
-and caches never see another run's), at most ``workers`` at once, and hand each record
-to ``deliver`` as it arrives.  A run whose worker dies -- a crash, a kill, a lost node --
-is run once more; if its worker dies again it is reported as a ``worker lost`` record,
-never dropped.  Workers run single-threaded numerics (:data:`THREADS`): on a shared
-machine the workers, not BLAS threads, use the cores.
+Both backends run :func:`.runs.execute`, at most ``workers`` runs at once, and hand each
+record to ``deliver`` as it arrives.  A run whose worker dies -- a crash, a kill, a lost
+node -- is run once more; if its worker dies again it is reported as a ``worker lost``
+record, never dropped.  Workers run single-threaded numerics (:data:`THREADS`): on a
+shared machine the workers, not BLAS threads, use the cores.
 
 Each is a context manager: entering it starts what it needs (the fork server, the Ray
 connection), so that a bad ``--ray`` address fails before anything is written.
-``LocalBackend`` forks each run from a server process that has imported the heavy
-modules once (``forkserver``; ``spawn`` where there is none), so a run starts in a
-fraction of a second.  ``RayBackend`` submits each run as a Ray task (one CPU, a worker
-process that exits after it: ``max_calls=1``) to the cluster at ``address``, or to a
-local Ray instance of ``workers`` CPUs.
+``LocalBackend`` runs each run in a fresh process, forked from a server process that has
+imported the heavy modules once (``forkserver``; ``spawn`` where there is none), so a run
+starts in a fraction of a second.  ``RayBackend`` submits each run as a Ray task (one
+CPU) to the cluster at ``address``, or to a local Ray instance of ``workers`` CPUs; Ray
+runs task after task in its worker processes, which saves each run a worker's start and
+the learning of the library's movements (cached per process, deterministic); a run
+builds and closes its own simulator, so the records are those of fresh processes
+(``tests/evaluation/test_backends.py``).
 """
 
 from __future__ import annotations
@@ -168,11 +170,15 @@ class RayBackend:
 
         import ray
 
+        # A local instance's workers inherit this environment; a cluster's get it as
+        # their runtime environment (which makes each worker start slower).
+        os.environ.update(THREADS)
         try:
             ray.init(address=self.address,
                      num_cpus=self.workers if self.address is None else None,
                      include_dashboard=False, log_to_driver=False,
-                     logging_level=logging.WARNING, runtime_env={"env_vars": dict(THREADS)})
+                     logging_level=logging.WARNING,
+                     runtime_env=None if self.address is None else {"env_vars": THREADS})
         except (ConnectionError, RuntimeError, ValueError) as error:
             why = (str(error).strip() or type(error).__name__).splitlines()[0]
             where = self.address or "a new local instance"
@@ -192,7 +198,7 @@ class RayBackend:
         attempts = _Attempts(specs)
         flying: dict = {}
         try:
-            task = ray.remote(num_cpus=1, max_calls=1, max_retries=0)(execute)
+            task = ray.remote(num_cpus=1, max_retries=0)(execute)
             limit = self.workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
             while attempts.queue or flying:
                 while attempts.queue and len(flying) < limit:

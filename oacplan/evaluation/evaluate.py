@@ -77,9 +77,9 @@ def shipped_runs(seeds: Iterable[int], perturb: str | None = None,
 
 def evaluate(specs: list[RunSpec], backend, out: str | Path,
              progress: Progress | None = None) -> list[dict]:
-    """Run ``specs`` on ``backend`` (:mod:`.backends`, entered), each record appended to
-    ``out/results.jsonl`` as it arrives; ``out/report.txt`` at the end.  Returns the
-    records in run order."""
+    """Run ``specs`` on ``backend`` (:mod:`.backends`, entered), the longest first, each
+    record appended to ``out/results.jsonl`` as it arrives; ``out/report.txt`` at the
+    end.  Returns the records in run order."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     progress = progress or Progress(len(specs))
@@ -91,8 +91,11 @@ def evaluate(specs: list[RunSpec], backend, out: str | Path,
             records.append(record)
             progress.update(record)
 
+        # Longest first (a generated task's plan length stands for its run's): the last
+        # runs to start are short ones, and the workers finish together.
+        queue = sorted(specs, key=lambda s: -len(s.generated.plan) if s.generated else 0)
         try:
-            backend.run(specs, deliver)
+            backend.run(queue, deliver)
         except KeyboardInterrupt:
             raise Interrupted(sorted(records, key=lambda r: r["run"])) from None
         finally:

@@ -1,9 +1,10 @@
 """Backends: the same records whichever backend and however many workers ran them;
 a killed worker's run is run again; a run lost twice is reported, never dropped.
 
-The runs are the cheapest there are: the shipped pick_and_place (3 steps) at two seeds,
-and six generated tasks planned in 3 steps (refused today: an object stands beyond the
-run's 0.75 m workspace check, within the library's 0.80 m reach).
+The runs are the cheapest there are: the shipped pick_and_place (3 steps, poses jittered,
+a push) at two seeds, and six generated tasks planned in 3 steps (refused today: an
+object stands beyond the run's 0.75 m workspace check, within the library's 0.80 m
+reach).
 """
 
 from __future__ import annotations
@@ -25,13 +26,13 @@ from oacplan.evaluation import (
 from oacplan.evaluation.backends import _Attempts
 
 pytestmark = pytest.mark.sim
-GENERATED = (6, 19, 24, 25, 58, 61)          # generated tasks planned in 3 steps
+GENERATED = (6, 19, 24, 25, 58, 61)      # generated tasks planned in 3 steps
 
 
 @pytest.fixture(scope="module")
 def specs() -> list[RunSpec]:
-    """Eight runs: pick_and_place at seeds 0 and 1 (poses jittered, a push), then the
-    generated tasks, numbered 0-7."""
+    """Eight runs: pick_and_place at seeds 0 and 1, then the generated tasks, numbered
+    0-7."""
     shipped = [s for s in shipped_runs(range(2), "push", randomize=True)
                if s.task == "pick_and_place"]
     generator = TaskGenerator()
@@ -62,9 +63,9 @@ def two_workers(specs) -> list[dict]:
 
 
 def test_two_workers_give_what_one_gives(specs, two_workers):
-    one = _run(LocalBackend(workers=1), specs[:1] + specs[2:5])
+    one = _run(LocalBackend(workers=1), specs[1:5])
     assert [r["run"] for r in two_workers] == list(range(8))
-    expected = [without_wall(r) for r in two_workers if r["run"] in (0, 2, 3, 4)]
+    expected = [without_wall(r) for r in two_workers[1:5]]
     assert [without_wall(r) for r in one] == expected
     executed = [r for r in two_workers if r["steps"]]
     assert executed and all(r["wall"]["attempts"] == 1 for r in two_workers)
@@ -82,7 +83,7 @@ def test_a_killed_worker_is_run_again(specs, two_workers):
                 killed.append(child.pid)
                 os.kill(child.pid, signal.SIGKILL)
 
-    records = _run(LocalBackend(workers=2), [specs[0], specs[2]], kill_the_others)
+    records = _run(LocalBackend(workers=2), specs[:2], kill_the_others)
     assert len(killed) == 1
     again = [r for r in records if r["wall"]["attempts"] == 2]
     assert len(records) == 2 and len(again) == 1
@@ -102,6 +103,8 @@ def test_a_run_lost_twice_is_reported_as_such(specs):
 
 
 def test_ray_gives_what_local_workers_give(specs, two_workers):
+    """Ray's workers run one run after another; the local backend, each in a fresh
+    process: the records are the same."""
     pytest.importorskip("ray")
     records = _run(RayBackend(workers=2), specs)
     assert [without_wall(r) for r in records] == [without_wall(r) for r in two_workers]
