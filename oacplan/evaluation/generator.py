@@ -24,20 +24,21 @@ evaluation counts it so).
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass, replace
+import tempfile
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from oacplan.evaluation.goals import Goal, draw_counts, draw_goal, draw_rule
 from oacplan.evaluation.layout import TYPES, Placement, Table, draw_layout
-from oacplan.oac.derive import derive_facts
-from oacplan.oac.library import LOCATION_TYPE, load_library
-from oacplan.oac.objects import TaskObject
-from oacplan.oac.scene import Location, read_scene
+from oacplan.oac.kinds import read_kind
+from oacplan.oac.library import load_library
+from oacplan.oac.scene import read_scene
+from oacplan.oac.task import load_task
 from oacplan.planning.planner import NoPlan, plan
-from oacplan.planning.schema import Atom, Problem
-from oacplan.world.objects import SIM_DIR, load_kind
+from oacplan.planning.schema import Problem
+from oacplan.world.objects import SIM_DIR
 
 ROOT = SIM_DIR.parent
 SHIPPED_SCENE = SIM_DIR / "scenes" / "table.yaml"
@@ -99,26 +100,31 @@ class GeneratedTask:
 
     def body(self) -> str:
         """The file after ``scene`` and ``library``: objects, goal, simulation."""
-        lines = ["objects:"]
-        for p in self.placements:
-            fields = [f"type: {p.type}"] + ([f"kind: {p.kind}"] if p.kind != p.type else [])
-            fields.append(f"at: {p.at}" if p.at is not None
-                          else f"position: [{_number(p.position[0])}, "
-                               f"{_number(p.position[1])}]")
-            for key, value in p.properties.items():
-                fields.append(f"{key}: " + (f"[{', '.join(_number(v) for v in value)}]"
-                                            if isinstance(value, list) else str(value)))
-            lines.append(f"  {p.name}: {{{', '.join(fields)}}}")
-        lines.append("goal:")
-        lines += [f"  - {fact}" for fact in self.goal.facts]
-        if any(p.kind == "bottle" for p in self.placements):
-            lines += ["simulation:", f"  fill_share: {FILL_SHARE}"]
-        return "\n".join(lines) + "\n"
+        return task_body(self.name, self.goal, self.placements)
 
     @property
     def digest(self) -> str:
         """SHA-256 of :meth:`body` and the header: the task, whatever paths it names."""
         return hashlib.sha256((self._header() + self.body()).encode()).hexdigest()
+
+
+def task_body(name: str, goal: Goal, placements) -> str:
+    """A task file's objects, goal and simulation section for ``placements``."""
+    lines = ["objects:"]
+    for p in placements:
+        fields = [f"type: {p.type}"] + ([f"kind: {p.kind}"] if p.kind != p.type else [])
+        fields.append(f"at: {p.at}" if p.at is not None
+                      else f"position: [{_number(p.position[0])}, "
+                           f"{_number(p.position[1])}]")
+        for key, value in p.properties.items():
+            fields.append(f"{key}: " + (f"[{', '.join(_number(v) for v in value)}]"
+                                        if isinstance(value, list) else str(value)))
+        lines.append(f"  {p.name}: {{{', '.join(fields)}}}")
+    lines.append("goal:")
+    lines += [f"  - {fact}" for fact in goal.facts]
+    if any(p.kind == "bottle" for p in placements):
+        lines += ["simulation:", f"  fill_share: {FILL_SHARE}"]
+    return "\n".join(lines) + "\n"
 
 
 def _number(value: object) -> str:
@@ -137,13 +143,11 @@ class TaskGenerator:
 
     def __init__(self, scene: str | Path = SHIPPED_SCENE,
                  library: str | Path = SHIPPED_LIBRARY):
-        from oacplan.world.scene import load_layout  # imports the simulator
-
         self.library = load_library(library)
         self.scene = read_scene(Path(scene).resolve())
+        self.library_path = Path(library).resolve()
         self.domain = self.library.domain()
-        objects_dir = load_layout(scene).objects_dir
-        kinds = {kind: load_kind(kind, objects_dir) for kind in TYPES}
+        kinds = {kind: read_kind(kind, self.scene.objects_dir) for kind in TYPES}
         reach = self.library.geometry.arm_reach
         if reach is None:
             raise ValueError(f"{self.library.file}: the generator needs geometry.arm_reach")
@@ -175,26 +179,12 @@ class TaskGenerator:
         raise RuntimeError(f"seed {seed}: no solvable task in {MAX_DRAWS} draws")
 
     def problem(self, name: str, placements: list[Placement], goal: Goal) -> Problem:
-        """The planning problem of a layout and goal: the library's rules derive the
-        initial facts, with a place of its own for each graspable object at a free
-        position (see the module docstring)."""
-        from oacplan.execution.places import SUFFIX  # imports the simulator
-
-        vocabulary = self.library.vocabulary
-        radius = min(loc.radius for loc in self.scene.locations.values())
-        locations = dict(self.scene.locations)
-        objects: dict[str, TaskObject] = {}
-        for p in placements:
-            at = p.at
-            if at is None and vocabulary.fits(p.type, "graspable"):
-                at = p.name + SUFFIX
-                locations[at] = Location(at, (*p.position, 0.0), radius)
-            objects[p.name] = TaskObject(p.name, p.type, p.kind, at, p.position,
-                                         properties=dict(p.properties))
-        scene = replace(self.scene, locations=dict(sorted(locations.items())))
-        init = set(derive_facts(vocabulary, self.library.geometry, scene, objects))
-        typed = {place: LOCATION_TYPE for place in scene.locations}
-        typed.update({n: o.type for n, o in objects.items()})
-        facts = [fact.strip("()").split() for fact in goal.facts]
-        return Problem(name, self.domain.name, dict(sorted(typed.items())), init,
-                       [Atom(f[0], tuple(f[1:])) for f in facts], [])
+        """The planning problem of a layout and goal, as ``oacplan run`` reads the task
+        file: through the one loader (:func:`oacplan.oac.load_task`: the library's rules,
+        the places of free objects, the parking places)."""
+        text = task_body(name, goal, placements)
+        with tempfile.TemporaryDirectory() as folder:
+            path = Path(folder) / f"{name}.yaml"
+            path.write_text(f"scene: {self.scene.file}\nlibrary: {self.library_path}\n"
+                            + text, encoding="utf-8")
+            return load_task(path).problem

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from oacplan.oac.scene import Scene
-from oacplan.world.objects import Kind
+from oacplan.oac.kinds import Kind
 
 # m between the footprints of two objects on the table: the open fingers reach 2.3 cm
 # beyond a cup's rim (8 cm opening plus 1 cm fingers round a 5.5 cm cup), so nearer
@@ -78,7 +78,7 @@ class Table:
     reach : (min, max)
         The arm's reach (m), the library's ``geometry.arm_reach``.
     kinds : dict
-        Kind name -> :class:`~oacplan.world.objects.Kind` of every kind placed.
+        Kind name -> :class:`~oacplan.oac.kinds.Kind` of every kind placed.
     """
 
     def __init__(self, scene: Scene, reach: tuple[float, float], kinds: dict[str, Kind]):

@@ -122,8 +122,8 @@ def test_the_grammar_and_the_counts_are_all_drawn(generated, written):
 
 
 def test_the_file_loads_as_the_problem_the_generator_planned(generated, tmp_path):
-    """``oacplan run``'s loader reads the text as the generator's problem, less the
-    places the generator gives free cups and bottles (issue 14 item 2)."""
+    """``oacplan run`` reads the file as the problem the generator planned (the one
+    loader, with the places of free cups and bottles and the parking places)."""
     from oacplan.oac import load_task
 
     generator = TaskGenerator()
@@ -133,11 +133,8 @@ def test_the_file_loads_as_the_problem_the_generator_planned(generated, tmp_path
         path.write_text(task.text(SHIPPED_SCENE, SHIPPED_LIBRARY))
         loaded = load_task(path).problem
         planned = generator.problem(task.name, list(task.placements), task.goal)
-        own = {n for n in planned.objects if n.endswith("_stands")}
         assert loaded.goal == planned.goal and not set(loaded.goal) <= loaded.init
-        assert {a for a in planned.init if not own & set(a.args)} <= loaded.init, seed
-        if not own:
-            assert loaded.init == planned.init and loaded.objects == planned.objects
+        assert loaded.init == planned.init and loaded.objects == planned.objects, seed
 
 
 def test_fast_downward_solves_what_the_generator_keeps(generated, tmp_path):
@@ -166,19 +163,17 @@ def test_the_simulator_finds_no_two_objects_touching(generated, tmp_path):
     cup the coaster it stands on)."""
     import pybullet
 
-    from oacplan.execution.runner import object_specs
     from oacplan.oac import load_task
     from oacplan.world import World
+    from oacplan.world.placement import object_specs
 
     built = 0
     for seed in SEEDS[::10]:
         task = generated[seed]
-        if any(math.hypot(*p.position) > 0.75 for p in task.placements):
-            continue                    # the run's workspace check would refuse it today
         path = tmp_path / f"{task.name}.yaml"
         path.write_text(task.text(SHIPPED_SCENE, SHIPPED_LIBRARY))
         loaded = load_task(path)
-        with World(object_specs(loaded), scene=loaded.scene.file) as world:
+        with World(object_specs(loaded.objects, loaded.scene), scene=loaded.scene) as world:
             for a, b in itertools.combinations(world.bodies, 2):
                 if {loaded.objects[a].at, loaded.objects[b].at} & {a, b}:
                     continue
