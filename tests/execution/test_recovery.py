@@ -51,9 +51,9 @@ def test_a_grasp_after_a_release_starts_from_the_taught_start_posture():
 
 
 def test_a_drawn_move_during_the_reach_is_followed_by_the_grasp():
-    # --perturb move, seed 5: 0.65 s into the grasp a person moves the cup 6 cm (onto free
+    # --perturb move, seed 10: 0.44 s into the grasp a person moves the cup 6 cm (onto free
     # table, the hand still far); perception re-binds the grasp's goal, the hand follows
-    result = run_task(ROOT / "domains/pick_and_place.yaml", RunOptions(seed=5, perturb="move"))
+    result = run_task(ROOT / "domains/pick_and_place.yaml", RunOptions(seed=10, perturb="move"))
     fault = next(r for r in result.records if r["record"] == "perturb")
     assert fault["fault"] == "move" and fault["target"] == "red_cup" and fault["step"] == 0
     assert np.hypot(*fault["offset"]) == pytest.approx(FaultParameters().move_distance, abs=1e-5)   # logged rounded
