@@ -32,7 +32,9 @@ from oacplan.dmp import Sequencer
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.binding import BoundStep, Goal
 from oacplan.execution.parameters import ChainParameters, ExecutionParameters
+from oacplan.execution.recorders import TickSample
 from oacplan.world.gripper import CLOSING, MAX_OPENING
+from oacplan.world.perception import Pose
 from oacplan.world.scripted import Script, Waypoint
 
 
@@ -126,7 +128,8 @@ class Executor:
     motions : ScriptedMotions
     perturber : Perturber or None
     progress : callable (step, action, time) or None
-    recorder : VideoRecorder or None
+    recorder : Recorder or None
+        Gets a :class:`~oacplan.execution.recorders.TickSample` after every physics step.
     avoid : bool
         Couple the obstacle avoidance into the movement (the collision check runs
         either way).
@@ -206,9 +209,7 @@ class Executor:
         self.motions.tick()
         if self.perturber is not None:
             self.perturber.tick(bound.index, world.time - chain.record.start_time)
-        if self.recorder is not None:
-            self.recorder.tick()
-        return self._observe(chain, bound, position)
+        return self._observe(chain, bound, Pose(position, quaternion))
 
     def _advance(self, chain: _Chain, k: int, measured) -> None:
         """The sequencer's step: goal from perception now, obstacle coupling, phase
@@ -243,13 +244,17 @@ class Executor:
         chain.outcome.records.append(StepRecord(bound.index, world.time))
         self._log_start(bound, hand)
 
-    def _observe(self, chain: _Chain, bound: BoundStep, commanded) -> ChainOutcome | None:
+    def _observe(self, chain: _Chain, bound: BoundStep, commanded: Pose) -> ChainOutcome | None:
         """Tracking, clearance and the checks after a tick; the outcome on a failure."""
         world, record, p = self.world, chain.record, self.parameters.chain
-        tcp = world.arm.tcp_pose()[0]
-        record.errors.append(float(np.linalg.norm(commanded - tcp)))
+        tcp, tcp_quaternion = world.arm.tcp_pose()
+        record.errors.append(float(np.linalg.norm(commanded.position - tcp)))
         chain.clearances = self._clearances(bound)
         nearest = min(chain.clearances, key=lambda c: c.distance, default=None)
+        if self.recorder is not None:
+            self.recorder.tick(TickSample(world.time, bound.index, commanded,
+                                          Pose(tcp, tcp_quaternion), nearest,
+                                          bound.demo.position))
         if nearest is not None and nearest.distance < record.min_clearance:
             record.min_clearance, record.nearest = nearest.distance, nearest.obstacle
         if self.ticks % p.sample_every == 0:
@@ -378,7 +383,7 @@ class Executor:
             s = script(world.time - start)
             world.controller.tick(s.position, s.orientation, command, s.velocity,
                                   s.angular_velocity)
-            self._step_world()
+            self._step_world(Pose(s.position, s.orientation))
 
     def _hold(self, seconds: float = 0.3) -> None:
         """Hold the hand where it is (measured) for ``seconds``."""
@@ -388,11 +393,12 @@ class Executor:
         command = 0.0 if opening < MAX_OPENING - CLOSING else opening
         for _ in range(int(round(seconds / world.dt))):
             world.controller.tick(p, q, command)
-            self._step_world()
+            self._step_world(Pose(p, q))
 
-    def _step_world(self) -> None:
-        """One physics step outside a movement: scripted motion and the video go on."""
+    def _step_world(self, commanded: Pose) -> None:
+        """One physics step outside a movement: scripted motion and the recorder go on."""
         self.world.step()
         self.motions.tick()
         if self.recorder is not None:
-            self.recorder.tick()
+            self.recorder.tick(TickSample(self.world.time, None, commanded,
+                                          Pose(*self.world.arm.tcp_pose())))

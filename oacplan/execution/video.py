@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from oacplan.errors import InputError
+from oacplan.execution.recorders import TickSample
 from oacplan.outputs import check_file, write_whole
 
 FPS = 15
@@ -41,7 +42,8 @@ class VideoRecorder:
         self.frames: list[np.ndarray] = []
         self.count = 0
 
-    def tick(self) -> None:
+    def tick(self, sample: TickSample) -> None:
+        """A frame every few physics steps (the sample is not needed: the world is drawn)."""
         self.count += 1
         if self.count % self.every:
             return
