@@ -73,13 +73,23 @@ def _start(value) -> bool:
     return isinstance(value, dict) and _point(value.get("position"))
 
 
+def _seen(value) -> bool:
+    return isinstance(value, dict) and all(
+        isinstance(o, dict) and _point(o.get("position")) and _number(o.get("radius"))
+        and _number(o.get("height")) for o in value.values())
+
+
 # record kind -> field -> (check, what is expected); the fields ``show`` reads (``?``:
 # checked where present).
 FIELDS = {
     "plan": {"steps": (_texts, "a list of steps"), "planner": (_text, "a planner name"),
              "cost": (_number, "a number"), "expanded": (_whole, "a whole number")},
     "step_start": {"start": (_start, "{position: [x, y, z], ...}"),
-                   "obstacles": (_texts, "a list of object names")},
+                   "obstacles": (_texts, "a list of object names"),
+                   "step?": (_whole, "a whole number"), "action?": (_text, "a schema name"),
+                   "arguments?": (_texts, "a list of object names"),
+                   "goal?": (_start, "{position: [x, y, z], ...}"),
+                   "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}")},
     "step_end": {"step": (_whole, "a whole number"), "action": (_text, "a schema name"),
                  "arguments": (_texts, "a list of object names"),
                  "outcome": (_text, "an outcome"),

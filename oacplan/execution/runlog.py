@@ -28,6 +28,7 @@ from __future__ import annotations
 import json
 import os
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -68,6 +69,7 @@ class RunLog:
         self.path = None if path is None else Path(path)
         self.clock = clock
         self.records: list[dict] = []
+        self.listeners: list[Callable[[dict], None]] = []
         self._start = time.perf_counter()
         self._fd: int | None = None     # unbuffered: a record is on disk when written
         self._size = 0                  # bytes of complete records on disk
@@ -93,7 +95,16 @@ class RunLog:
                     self._abandon()
                     raise OutputError(self.path, error) from None
                 self._size = os.lseek(self._fd, 0, os.SEEK_CUR)
+        for listener in self.listeners:
+            listener(entry)
         return entry
+
+    def listen(self, listener: Callable[[dict], None]) -> None:
+        """Call ``listener(record)`` with every record written so far and every one
+        written from now on, each as it is written (a recorder of the run)."""
+        for entry in self.records:
+            listener(entry)
+        self.listeners.append(listener)
 
     def _abandon(self) -> None:
         """Cut a half-written record off and stop writing (what is written stays)."""

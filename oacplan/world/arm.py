@@ -13,6 +13,7 @@ opening stays centred on the TCP.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -101,6 +102,19 @@ class Panda:
         link = pybullet.getLinkState(self.body, TCP_LINK, computeForwardKinematics=True,
                                      physicsClientId=self.client)
         return np.array(link[4]), from_pybullet(link[5])
+
+    def link_poses(self, links: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+        """Positions (n, 3) and orientations (n, 4), ``(w, x, y, z)``, of the links'
+        inertial frames (the frames PyBullet places their collision shapes in); link -1
+        is the base."""
+        moving = [k for k in links if k >= 0]
+        states = pybullet.getLinkStates(self.body, moving, computeForwardKinematics=True,
+                                        physicsClientId=self.client) if moving else []
+        by_link = dict(zip(moving, states, strict=True))
+        base = pybullet.getBasePositionAndOrientation(self.body, physicsClientId=self.client)
+        frames = [by_link[k] if k >= 0 else base for k in links]
+        return (np.array([f[0] for f in frames], dtype=float).reshape(-1, 3),
+                np.array([from_pybullet(f[1]) for f in frames]).reshape(-1, 4))
 
     def state(self) -> ArmState:
         """Everything the controller and the monitor read, in one call per quantity."""

@@ -66,6 +66,37 @@ def _convex(vertices: np.ndarray, triangles: np.ndarray):
     return fcl.Convex(vertices, len(triangles), flat)
 
 
+@dataclass(frozen=True)
+class LinkMesh:
+    """One link's collision mesh: ``vertices`` (V, 3, m) in the link's inertial frame
+    (:meth:`~oacplan.world.arm.Panda.link_poses`), ``triangles`` (F, 3) indices."""
+
+    link: int
+    name: str
+    vertices: np.ndarray
+    triangles: np.ndarray
+
+
+def link_meshes(arm) -> list[LinkMesh]:
+    """The collision mesh of every link of ``arm`` that has one, the base (link -1)
+    first: what a viewer draws the arm with, the meshes the clearances are measured
+    to (:class:`ArmGeometry`)."""
+    body, client = arm.body, arm.client
+    meshes = []
+    for link in range(-1, pybullet.getNumJoints(body, physicsClientId=client)):
+        shapes = pybullet.getCollisionShapeData(body, link, physicsClientId=client)
+        if not shapes or shapes[0][2] != pybullet.GEOM_MESH:
+            continue
+        shape = shapes[0]
+        vertices, triangles = _read_obj(Path(shape[4].decode()))
+        placed = vertices * np.asarray(shape[3]) @ to_matrix(from_pybullet(shape[6])).T \
+            + np.asarray(shape[5])
+        name = (pybullet.getBodyInfo(body, physicsClientId=client)[0] if link < 0 else
+                pybullet.getJointInfo(body, link, physicsClientId=client)[12]).decode()
+        meshes.append(LinkMesh(link, name.replace("panda_", ""), placed, triangles))
+    return meshes
+
+
 class ArmGeometry:
     """FCL mirror of the Panda's links near the table.
 

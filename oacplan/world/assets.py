@@ -29,7 +29,8 @@ class Body:
 
     ``com_height`` is the height of the body's base (inertial) frame above the object
     frame (the bottom centre): PyBullet reports the base frame, the package the object.
-    ``size`` is the kind's size with the spec's override applied.
+    ``size`` is the kind's size with the spec's override applied, ``colour`` its RGBA
+    (0 to 1) as drawn.
     """
 
     name: str
@@ -40,6 +41,7 @@ class Body:
     com_height: float
     wall: float = 0.0
     segments: int = 0
+    colour: tuple[float, ...] = (0.6, 0.6, 0.6, 1.0)
 
     @property
     def height(self) -> float:
@@ -121,7 +123,7 @@ def build_body(client: int, name: str, kind: Kind, size, colour, mass: float,
                             rollingFriction=0.0001 if shape == "sphere" else 0.0,
                             physicsClientId=client)
     return Body(name, kind.name, shape, tuple(size), body, com, kind.wall,
-                kind.segments if shape == "container" else 0)
+                kind.segments if shape == "container" else 0, tuple(colour))
 
 
 def build_table(client: int, size, center) -> int:
