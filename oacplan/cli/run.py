@@ -31,6 +31,10 @@ def register(subparsers, help: str) -> None:
     parser.add_argument("--seed", type=non_negative_int, default=0,
                         help="seed of --randomize and --perturb (default 0)")
     parser.add_argument("--video", metavar="PATH", help="write a .gif (or .mp4) of the run")
+    parser.add_argument("--rerun", nargs="?", const=True, metavar="PATH",
+                        help="write a Rerun recording of the run (.rrd; needs oacplan[viz]); "
+                             "without PATH, stream it to a Rerun viewer opened on this "
+                             "display")
     parser.add_argument("--planner", choices=PLANNERS, default=DEFAULT_PLANNER,
                         help=f"search and heuristic (default {DEFAULT_PLANNER})")
     parser.add_argument("--perturb", nargs="?", const="push", metavar="KIND",
@@ -70,7 +74,8 @@ def run(args) -> int:
             print(f"step {step + 1} {action} from t = {t:.2f} s", file=sys.stderr, flush=True)
 
     options = RunOptions(seed=args.seed, planner=args.planner, gui=args.gui, log=args.log,
-                         video=args.video, perturb=args.perturb, randomize=args.randomize,
+                         video=args.video, rerun=args.rerun, perturb=args.perturb,
+                         randomize=args.randomize,
                          max_replans=args.max_replans, avoid=not args.no_avoidance,
                          feasibility=not args.no_check,
                          progress=None if args.quiet else progress)

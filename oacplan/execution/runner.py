@@ -35,6 +35,7 @@ from oacplan.execution.interrupts import deferred, signal_number
 from oacplan.execution.monitor import Monitor
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.execution.places import stand_in_places, stranded
+from oacplan.execution.recorders import Recorder, Recorders
 from oacplan.execution.runlog import RunLog
 from oacplan.execution.simulation import ScriptedMotions, Simulation, read_simulation
 from oacplan.execution.video import check_video_path
@@ -60,6 +61,7 @@ class RunOptions:
     gui: bool = False
     log: str | Path | None = None
     video: str | Path | None = None
+    rerun: str | Path | bool | None = None    # a .rrd path, or True: spawn the viewer
     perturb: str | None = None       # a drawn fault: push, move or knock (perturb.KINDS)
     randomize: bool = False
     max_replans: int = MAX_REPLANS
@@ -99,6 +101,7 @@ class PreparedRun:
     simulation: Simulation
     objects: list[ObjectSpec]
     movements: dict
+    rerun: Path | None = None       # the recording's checked path (None: the viewer)
 
 
 def input_files(task: Task) -> set[Path]:
@@ -144,7 +147,11 @@ def prepare(path_or_task, options: RunOptions) -> PreparedRun:
         check_file(options.log, "--log", inputs)
     if options.video:
         check_video_path(options.video, inputs)
-    return PreparedRun(task, options, simulation, objects, movements)
+    rerun = None
+    if options.rerun:
+        from oacplan.viz import check_target
+        rerun = check_target(options.rerun, "--rerun", inputs)
+    return PreparedRun(task, options, simulation, objects, movements, rerun)
 
 
 def supports(task: Task) -> list[str]:
@@ -173,10 +180,14 @@ class _Run:
                                prepared.simulation.fill_share, supports(task),
                                task.library.bookkeeping)
         self.motions = ScriptedMotions(self.world, prepared.simulation.motions)
-        self.recorder = None
+        recorders: list[Recorder] = []
         if options.video:
             from oacplan.execution.video import VideoRecorder
-            self.recorder = VideoRecorder(self.world, options.video)
+            recorders.append(VideoRecorder(self.world, options.video))
+        if options.rerun:
+            from oacplan.viz import RunRecorder
+            recorders.append(RunRecorder(self.world, self.log, prepared.rerun))
+        self.recorder = Recorders(recorders) if recorders else None
         self.perturber = None
         if options.perturb is not None or options.faults:
             from oacplan.execution.perturb import Perturber
