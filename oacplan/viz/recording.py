@@ -5,8 +5,8 @@ A recording for a file is kept in memory and written when it is closed
 viewer is streamed to a viewer spawned on this machine as it is made.  Only the
 simulated time is a timeline (Rerun's wall-clock ``log_time`` and ``log_tick`` are
 off) and the recording id is derived from what identifies the run, so the same run
-gives the same recording, wall clock aside: Rerun's own chunk and row ids are drawn
-from the clock.
+gives the same recording -- the same entities, times and values; Rerun's own chunk and
+row ids and the id of the layout (blueprint) it carries are drawn afresh each time.
 """
 
 from __future__ import annotations

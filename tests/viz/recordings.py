@@ -62,6 +62,15 @@ def read_recording(path) -> dict[str, Rows]:
     return entities
 
 
+def stores(path) -> list[tuple[str, str, str]]:
+    """(kind, application id, recording id) of each store in the file."""
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(str(path))
+    return [(s.kind, s.application_id, s.recording_id)
+            for s in [*reader.recordings(), *reader.blueprints()]]
+
+
 def logged_records(entities: dict[str, Rows]) -> list[tuple[float, dict]]:
     """The run-log records the recording holds (``log/<kind>``) with the time each is
     logged at, ordered by time and then by content (records at one time are in no

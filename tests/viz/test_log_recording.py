@@ -7,7 +7,7 @@ import json
 
 import numpy as np
 import pytest
-from recordings import by_time, logged_records, read_recording, time_range
+from recordings import by_time, logged_records, read_recording, stores, time_range
 
 from oacplan.cli import main
 
@@ -114,6 +114,10 @@ def test_the_tcp_and_clearance_are_the_logs_samples(log, tmp_path, capsys):
 def test_the_same_log_gives_the_same_recording(log, tmp_path, capsys):
     first = _show(log, tmp_path / "a.rrd", capsys)
     second = _show(log, tmp_path / "b.rrd", capsys)
+    # the recording's id is the run's; the layout (blueprint) store's is Rerun's draw
+    a, b = stores(tmp_path / "a.rrd"), stores(tmp_path / "b.rrd")
+    assert [kind for kind, _, _ in a] == [kind for kind, _, _ in b] == ["recording", "blueprint"]
+    assert a[0] == b[0]
     assert first.keys() == second.keys()
     for entity in first:
         assert first[entity].times == second[entity].times, entity
