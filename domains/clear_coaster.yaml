@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../oacplan/schemas/task.schema.json
 # The coaster is taken: a blue cup stands on it.  The red cup can go on the coaster only
 # after the blue cup has been moved to some clear spot, so the plan must order the two
 # moves and choose where the blue cup goes (optimal: 6 steps).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../oacplan/schemas/task.schema.json
 # Pastor et al. 2009, Fig. 13: grasp a red cup and place it on a green coaster while a
 # blue ball-like obstacle stands between them (avoided by the movement, not the plan).
 # Plan: grasp, place, release (3 steps).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../oacplan/schemas/task.schema.json
 # Water serving when only one of three cups is within pour reach (0.32 m) of the
 # bottle's home: cup2 (spot_d, 0.48 m) and cup3 (spot_c, 0.58 m) are too far.  Either the
 # bottle moves to a spot in reach of all cups (spot_a) and comes back, or the far cups

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../oacplan/schemas/task.schema.json
 # Two cups on two coasters, to be swapped.  Neither can go first onto a coaster that is
 # taken, so one cup must wait on a free spot: grasp, place on a spot, release; move the
 # other; bring the first (9 steps, optimal).  The plan chooses which cup waits and where.

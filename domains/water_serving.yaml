@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../oacplan/schemas/task.schema.json
 # Pastor et al. 2009, Fig. 12: a bottle of water and three cups on the table.  Fill every
 # cup and put the bottle back where it stood.  All three cups are within pour reach of
 # the bottle's home, so the plan is grasp, pour three times, retreat, release (6 steps).

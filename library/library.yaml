@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../oacplan/schemas/library.schema.json
 # The motion library of the tabletop tasks (Pastor et al. 2009, section III and IV-D):
 # what objects are, what they can serve as, the facts the primitives talk about, the
 # geometric rules that derive static facts from the scene, and the primitives.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/primitive.schema.json
 # Grasp: reach for an object standing at a place, close the gripper on it and lift it
 # clear (Pastor IV-D).  Grasp and lift are one primitive, as in Pastor's library
 # (grasping, placing, releasing, pouring, retreating): a lift always follows a grasp, so

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/primitive.schema.json
 # Place: carry a held object (upright, as lifted by grasp) to a clear place and set it
 # down there; the gripper stays closed.  Releasing is a primitive of its own, as in
 # Pastor's pick-and-place (grasping, placing, releasing): it also ends the water serving

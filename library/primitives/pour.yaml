@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/primitive.schema.json
 # Pour: move the held pourer over a cup, tilt it until the water runs, tilt it back
 # (Pastor Fig. 8 and 12: one demonstration, generalized to each cup by its goal).  The
 # pourer stays in the pouring posture, from which it can pour into the next cup or

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/primitive.schema.json
 # Release: open the gripper around an object that stands at a place and move the hand
 # up and away.  It needs the object standing (at): nothing is dropped from the air.
 name: release

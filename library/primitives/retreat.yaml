@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/primitive.schema.json
 # Retreat: bring the pourer back from the pouring posture and set it down upright where
 # it was lifted from ("retreating bottle" in Pastor's water serving: grasping, pouring,
 # retreating, releasing).  The gripper stays closed; `release` follows.

@@ -33,6 +33,7 @@ SUBCOMMANDS = {
     "plan": "plan a task (YAML or PDDL) and print the plan",
     "reproduce": "reproduce a table or figure of the papers",
     "run": "plan a task and execute it in the simulator",
+    "schema": "print the JSON Schema of a file format, for editors",
     "show": "print a run log as a table (and plot it)",
 }
 

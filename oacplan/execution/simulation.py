@@ -23,11 +23,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from oacplan.oac.keys.task import MOTION, SIMULATION
 from oacplan.oac.source import read_yaml
 from oacplan.world.scripted import min_jerk
 
-KEYS = ("fill_share", "motions")
-DEFAULT_FILL_SHARE = 0.25
+KEYS = SIMULATION.names
+DEFAULT_FILL_SHARE: float = SIMULATION.default("fill_share")
 
 
 @dataclass(frozen=True)
@@ -63,13 +64,13 @@ def read_simulation(task) -> Simulation:
     motions = []
     if "motions" in entries and not entries["motions"].is_null():
         for item in entries["motions"].sequence():
-            fields = item.mapping(("object", "after", "move", "duration"),
-                                  required=("object", "move", "duration"))
+            fields = item.mapping(MOTION.names, required=MOTION.required)
             name = fields["object"].name("an object name")
             if name not in task.objects:
                 raise fields["object"].error(f"'{name}' is not an object of the task "
                                              f"(objects: {', '.join(task.objects)})")
-            after = fields["after"].number(minimum=0.0) if "after" in fields else 0.0
+            after = fields["after"].number(minimum=0.0) if "after" in fields \
+                else MOTION.default("after")
             move = fields["move"].numbers((2,), "displacements [dx, dy] (m)")
             duration = fields["duration"].number(positive=True)
             motions.append(Motion(name, after, (move[0], move[1]), duration))

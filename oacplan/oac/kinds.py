@@ -25,17 +25,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from oacplan.errors import InputError
+from oacplan.oac.keys.scene import CONTAINER_KEYS, KIND, MAX_SEGMENTS, SIZES
 from oacplan.oac.source import YNode, read_yaml
 
-# Shape -> what its size values mean (their number is the length of the tuple).
-SIZES = {"container": ("outer diameter", "height"),
-         "cylinder": ("diameter", "height"),
-         "sphere": ("diameter",),
-         "box": ("x", "y", "z")}
-KEYS = ("shape", "size", "mass", "friction", "colour", "graspable", "wall", "bottom",
-        "segments", "particles")
-CONTAINER_KEYS = ("wall", "bottom", "segments")
-MAX_SEGMENTS = 15       # PyBullet crashes on more than 16 visual shapes in one body
+KEYS = KIND.names
 
 
 @dataclass(frozen=True)
@@ -72,8 +65,7 @@ def read_kind(name: str, directory: Path, named_by: YNode | None = None) -> Kind
             raise named_by.error(message)
         raise InputError(message, field="kind")
     entries = read_yaml(path, None, "object kind file").mapping(KEYS,
-                                                                required=("shape", "size",
-                                                                          "mass"))
+                                                                required=KIND.required)
     shape = entries["shape"].scalar()
     if shape not in SIZES:
         raise entries["shape"].error(f"expected one of {', '.join(SIZES)}, got "
@@ -88,15 +80,16 @@ def read_kind(name: str, directory: Path, named_by: YNode | None = None) -> Kind
     fields: dict = dict(shape=shape, size=size,
                         mass=entries["mass"].number(minimum=0.0),
                         friction=entries["friction"].number(minimum=0.0)
-                        if "friction" in entries else 1.0,
+                        if "friction" in entries else KIND.default("friction"),
                         colour=_colour(entries["colour"]) if "colour" in entries
-                        else (0.7, 0.7, 0.7, 1.0),
+                        else KIND.default("colour"),
                         graspable=entries["graspable"].boolean() if "graspable" in entries
-                        else False,
+                        else KIND.default("graspable"),
                         particles=entries["particles"].integer(minimum=0)
-                        if "particles" in entries else 0)
+                        if "particles" in entries else KIND.default("particles"))
     if shape == "container":
-        fields["wall"] = entries["wall"].number(minimum=1e-4) if "wall" in entries else 0.004
+        fields["wall"] = entries["wall"].number(minimum=1e-4) if "wall" in entries \
+            else KIND.default("wall")
         fields["bottom"] = entries["bottom"].number(minimum=1e-4) if "bottom" in entries \
             else fields["wall"]
         if "segments" in entries:

@@ -20,19 +20,14 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from oacplan.oac.keys.library import DERIVED, GEOMETRY, LIBRARY, LOCATION_TYPE
 from oacplan.oac.primitive import Primitive, Variant, read_primitive
 from oacplan.oac.source import YNode, read_yaml, resolve
 from oacplan.oac.vocabulary import Vocabulary, read_vocabulary
 from oacplan.planning.schema import ActionSchema, Domain
 
 LIBRARY_FILE = "library.yaml"
-KEYS = ("name", "description", "types", "roles", "predicates", "bookkeeping", "geometry",
-        "primitives")
-# Predicates whose initial facts follow from the scene (oacplan.oac.derive), with the
-# arity the rule needs.  A library that does not declare one simply gets no such facts.
-DERIVED = {"at": 2, "clear": 1, "hand_empty": 0, "filled": 1, "reachable": 1,
-           "pour_reach": 2}
-LOCATION_TYPE = "location"
+KEYS = LIBRARY.names
 
 
 @dataclass(frozen=True)
@@ -63,6 +58,7 @@ class Library:
     primitives: dict[str, Primitive] = field(default_factory=dict)
     variants: dict[str, Variant] = field(default_factory=dict)
     bookkeeping: frozenset[str] = frozenset()
+    description: str = ""
 
     @property
     def schemas(self) -> list[ActionSchema]:
@@ -87,7 +83,7 @@ def load_library(path: str | Path, named_by: YNode | None = None) -> Library:
         path = path / LIBRARY_FILE
     path = path.resolve()
     root = read_yaml(path, named_by, "library file")
-    entries = root.mapping(KEYS, required=("name", "predicates", "primitives"))
+    entries = root.mapping(KEYS, required=LIBRARY.required)
     name = entries["name"].name("a library name")
     vocabulary = read_vocabulary(entries.get("types"), entries.get("roles"),
                                  entries["predicates"])
@@ -102,7 +98,9 @@ def load_library(path: str | Path, named_by: YNode | None = None) -> Library:
                                  f"take {arity} parameter(s), got {declared.arity}")
     geometry = _geometry(entries.get("geometry"), vocabulary, root)
     bookkeeping = _bookkeeping(entries.get("bookkeeping"), vocabulary)
-    library = Library(name, path, vocabulary, geometry, bookkeeping=bookkeeping)
+    description = entries["description"].string() if "description" in entries else ""
+    library = Library(name, path, vocabulary, geometry, bookkeeping=bookkeeping,
+                      description=description)
 
     files_node = entries["primitives"]
     if files_node.is_null() or isinstance(files_node.scalar(), str):
@@ -165,7 +163,7 @@ def _check_observable(library: Library) -> None:
 
 
 def _geometry(node: YNode | None, vocabulary: Vocabulary, root: YNode) -> Geometry:
-    entries = {} if node is None else node.mapping(("arm_reach", "pour_reach"))
+    entries = {} if node is None else node.mapping(GEOMETRY.names)
     arm_reach = pour_reach = None
     if "arm_reach" in entries:
         low, high = entries["arm_reach"].numbers((2,), "distances (m)")

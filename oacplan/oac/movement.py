@@ -44,13 +44,10 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from oacplan.oac.keys.primitive import EXAMPLE, GOAL, KEYWORDS, MOVEMENT, POSE_ATTRIBUTES
 from oacplan.oac.source import YNode, resolve
 from oacplan.planning.schema import Mark
 
-POSE_ATTRIBUTES = ("position", "grasp_point", "top", "pour_point", "orientation")
-KEYWORDS = {"position": ("relative",),
-            "orientation": ("approach", "demo", "start"),
-            "gripper": ("open", "closed", "start")}
 _CALL = re.compile(r"(?P<function>[a-z_]+)\((?P<variable>[^()]*)\)(\.(?P<attribute>\w+))?\Z")
 
 
@@ -105,8 +102,7 @@ class Movement:
 
 def read_movement(node: YNode, parameters: dict[str, YNode]) -> Movement:
     """Read a ``movement`` section; ``parameters`` are the primitive's (name -> node)."""
-    entries = node.mapping(("demo", "demos", "query", "dmp", "goal", "duration"),
-                           required=("goal", "duration"))
+    entries = node.mapping(MOVEMENT.names, required=MOVEMENT.required)
     sources = [k for k in ("demo", "demos", "dmp") if k in entries]
     if len(sources) != 1 and sources not in (["demo", "dmp"], ["demos", "dmp"]):
         raise node.error("expected exactly one of demo, demos, dmp (or dmp with the demo or "
@@ -172,8 +168,7 @@ def read_movement(node: YNode, parameters: dict[str, YNode]) -> Movement:
         raise binding_node.error(f"expected {' or '.join(KEYWORDS[key])} or {shapes[key]}, "
                                  f"got {binding_node.describe()}")
 
-    goal_entries = entries["goal"].mapping(("position", "orientation", "gripper"),
-                                           required=("position",))
+    goal_entries = entries["goal"].mapping(GOAL.names, required=GOAL.required)
     goal = {key: binding(key, value) for key, value in goal_entries.items()}
     duration = entries["duration"].number(positive=True)
     demo = resolve(entries["demo"], "demonstration") if "demo" in entries else None
@@ -185,7 +180,7 @@ def read_movement(node: YNode, parameters: dict[str, YNode]) -> Movement:
             raise entries["demos"].error("expected a list of at least one example")
         dimension = None
         for item in items:
-            fields = item.mapping(("file", "query"), required=("file", "query"))
+            fields = item.mapping(EXAMPLE.names, required=EXAMPLE.required)
             point = fields["query"].numbers((1, 2, 3), "numbers (the query point)")
             if dimension is not None and len(point) != dimension:
                 raise fields["query"].error(f"expected {dimension} numbers like the first "

@@ -27,13 +27,13 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from oacplan.errors import InputError
+from oacplan.oac.keys.task import OBJECT
 from oacplan.oac.scene import Location, Scene, own_place
 from oacplan.oac.source import YNode
 from oacplan.oac.vocabulary import Vocabulary
 from oacplan.planning.schema import Mark
 
-KEYS = ("type", "kind", "at", "position", "yaw", "size", "colour", "mass", "contains",
-        "particles")
+KEYS = OBJECT.names
 
 
 @dataclass(frozen=True)
@@ -85,7 +85,7 @@ def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary, place_role: 
         if name in scene.locations:
             raise spec.key.error(f"object name '{name}' is taken by a location of the scene "
                                  f"{scene.file}")
-        fields = spec.mapping(KEYS, required=("type",))
+        fields = spec.mapping(KEYS, required=OBJECT.required)
         types[name] = vocabulary.check_type(fields["type"], roles=False)
         if ("at" in fields) == ("position" in fields):
             raise spec.error("expected exactly one of 'at' (a place name) or 'position' "
@@ -150,7 +150,7 @@ def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary, place_role: 
                 properties[key] = _property(key, fields[key])
         kind = fields["kind"].name("a kind (sim/objects/KIND.yaml)") if "kind" in fields \
             else types[name]
-        yaw = fields["yaw"].number() if "yaw" in fields else 0.0
+        yaw = fields["yaw"].number() if "yaw" in fields else OBJECT.default("yaw")
         objects[name] = TaskObject(name, types[name], kind, place, xy, yaw, properties,
                                    specs[name].key.mark)
     return dict(sorted(objects.items())), fields_of, created

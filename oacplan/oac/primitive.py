@@ -32,14 +32,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from oacplan.oac.facts import Condition, parse_condition
+from oacplan.oac.keys.primitive import PRIMITIVE, VARIANT
 from oacplan.oac.movement import Movement, read_movement
 from oacplan.oac.source import YNode, read_yaml
 from oacplan.oac.vocabulary import Vocabulary, parameter_name
 from oacplan.planning.schema import ActionSchema, Atom, Mark, Parameter, is_variable
 
-KEYS = ("name", "description", "parameters", "pre", "add", "delete", "cost", "behaviour",
-        "movement", "variants")
-DEFAULT_BEHAVIOUR = "move"
+KEYS = PRIMITIVE.names
+DEFAULT_BEHAVIOUR: str = PRIMITIVE.default("behaviour")
 
 
 @dataclass(frozen=True)
@@ -78,7 +78,7 @@ def read_primitive(path: Path, vocabulary: Vocabulary, named_by: YNode | None = 
                    ) -> Primitive:
     """Read and check one primitive file against the library's vocabulary."""
     root = read_yaml(path, named_by, "primitive file")
-    entries = root.mapping(KEYS, required=("name", "parameters", "pre", "add"))
+    entries = root.mapping(KEYS, required=PRIMITIVE.required)
     name = entries["name"].name("a primitive name")
     description = entries["description"].string() if "description" in entries else ""
     parameter_nodes = {} if entries["parameters"].is_null() else entries["parameters"].mapping()
@@ -96,7 +96,7 @@ def read_primitive(path: Path, vocabulary: Vocabulary, named_by: YNode | None = 
     pre = conditions("pre", True, True, "a pre-condition")
     add = conditions("add", False, False, "an add effect")
     delete = conditions("delete", False, False, "a delete effect")
-    cost = entries["cost"].integer(minimum=0) if "cost" in entries else 1
+    cost = entries["cost"].integer(minimum=0) if "cost" in entries else PRIMITIVE.default("cost")
     behaviour = entries["behaviour"].name("a behaviour (grasp, place, release, pour, move)") \
         if "behaviour" in entries else DEFAULT_BEHAVIOUR
     behaviour_mark = (entries["behaviour"] if "behaviour" in entries else root).mark
@@ -117,7 +117,7 @@ def read_primitive(path: Path, vocabulary: Vocabulary, named_by: YNode | None = 
         variants_node = entries["variants"]
         for variant, spec in variants_node.mapping().items():
             spec.key.name("a variant name")
-            fields = spec.mapping(("parameters", "movement"))
+            fields = spec.mapping(VARIANT.names)
             narrowed = dict(parameters)
             if "parameters" in fields:
                 for var, type_node in fields["parameters"].mapping(tuple(parameters)).items():

@@ -23,12 +23,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from oacplan.oac.keys.scene import LOCATION, ROBOT, SCENE, TABLE
 from oacplan.oac.source import YNode, read_yaml, resolve
 from oacplan.planning.schema import Mark
 
-KEYS = ("objects", "table", "robot", "locations")
-DEFAULT_OBJECTS = "../objects"
-DEFAULT_BASE_RADIUS = 0.12      # m: the Panda's base link and its cable outlet
+KEYS = SCENE.names
+DEFAULT_OBJECTS = SCENE.default("objects")
+DEFAULT_BASE_RADIUS = ROBOT.default("base_radius")    # m: the Panda's base and cable outlet
 
 
 @dataclass(frozen=True)
@@ -70,8 +71,8 @@ def read_scene(path: Path, named_by: YNode | None = None) -> Scene:
     """Read and check a scene file (:class:`InputError` at the first problem)."""
     path = Path(path).resolve()
     root = read_yaml(path, named_by, "scene file")
-    entries = root.mapping(KEYS, required=("table", "locations"))
-    table_fields = entries["table"].mapping(("size", "center"), required=("size", "center"))
+    entries = root.mapping(KEYS, required=SCENE.required)
+    table_fields = entries["table"].mapping(TABLE.names, required=TABLE.required)
     size = table_fields["size"].numbers((3,), "sizes [x, y, thickness] (m)")
     if min(size) <= 0:
         raise table_fields["size"].error(f"expected positive sizes, got {list(size)}")
@@ -79,7 +80,7 @@ def read_scene(path: Path, named_by: YNode | None = None) -> Scene:
     table = Table((size[0], size[1], size[2]), (center[0], center[1]))
     base_radius = DEFAULT_BASE_RADIUS
     if "robot" in entries:
-        robot = entries["robot"].mapping(("base_radius",))
+        robot = entries["robot"].mapping(ROBOT.names)
         if "base_radius" in robot:
             base_radius = robot["base_radius"].number(minimum=0.0)
     if "objects" in entries:
@@ -89,7 +90,7 @@ def read_scene(path: Path, named_by: YNode | None = None) -> Scene:
     locations = {}
     for name, spec in entries["locations"].mapping().items():
         spec.key.name("a location name")
-        fields = spec.mapping(("position", "radius"), required=("position", "radius"))
+        fields = spec.mapping(LOCATION.names, required=LOCATION.required)
         position = fields["position"].numbers((2, 3), "coordinates (m)")
         radius = fields["radius"].number(positive=True)
         if not table.holds(position[0], position[1]):

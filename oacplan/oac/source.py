@@ -274,6 +274,8 @@ class YNode:
 
     def integer(self, minimum: int | None = None) -> int:
         value = self.scalar()
+        if isinstance(value, float) and value.is_integer():
+            value = int(value)      # 12.0 is 12, as JSON (and the editors' schemas) read it
         if isinstance(value, bool) or not isinstance(value, int):
             raise self.error(f"expected a whole number, got {self.describe()}")
         if minimum is not None and value < minimum:

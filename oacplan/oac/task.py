@@ -24,6 +24,7 @@ from pathlib import Path
 
 from oacplan.oac.derive import derive_facts, role_facts
 from oacplan.oac.facts import Condition, parse_condition
+from oacplan.oac.keys.task import TASK
 from oacplan.oac.library import LOCATION_TYPE, Library, load_library
 from oacplan.oac.objects import TaskObject, check_placements, read_objects
 from oacplan.oac.primitive import Variant
@@ -32,8 +33,7 @@ from oacplan.oac.source import YNode, read_yaml, resolve
 from oacplan.oac.vocabulary import Vocabulary
 from oacplan.planning.schema import Atom, Domain, Problem, is_variable, validate
 
-KEYS = ("name", "description", "scene", "library", "objects", "derive", "init", "goal",
-        "simulation")
+KEYS = TASK.names
 
 
 @dataclass
@@ -77,7 +77,7 @@ def load_task(path: str | Path) -> Task:
     """
     path = Path(path).resolve()
     root = read_yaml(path, None, "task file")
-    entries = root.mapping(KEYS, required=("scene", "library", "objects", "goal"))
+    entries = root.mapping(KEYS, required=TASK.required)
     if "name" in entries:
         name = entries["name"].name("a task name")
     else:
@@ -94,7 +94,7 @@ def load_task(path: str | Path) -> Task:
         scene = replace(scene, locations=dict(sorted({**scene.locations,
                                                       **own_places}.items())))
     check_placements(objects, fields, scene, entries["objects"])
-    derive = entries["derive"].boolean() if "derive" in entries else True
+    derive = entries["derive"].boolean() if "derive" in entries else TASK.default("derive")
 
     typed = {name_: LOCATION_TYPE for name_ in scene.locations}
     typed.update({name_: obj.type for name_, obj in objects.items()})

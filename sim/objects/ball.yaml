@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/kind.schema.json
 # The ball obstacle.  size: [diameter] (m).  mass 0: it stays where the task puts it.
 shape: sphere
 size: [0.07]

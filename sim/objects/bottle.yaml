@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/kind.schema.json
 # A bottle: a taller container; `particles` small spheres inside it are its water.
 shape: container
 size: [0.065, 0.20]

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/kind.schema.json
 # A box.  size: [x, y, z] (m).
 shape: box
 size: [0.05, 0.05, 0.05]

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/kind.schema.json
 # A coaster: a flat disc a cup can be put on.  size: [diameter, thickness] (m).
 shape: cylinder
 size: [0.09, 0.006]

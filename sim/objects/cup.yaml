@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/kind.schema.json
 # A cup: an open cylinder built from flat wall segments and a bottom (PyBullet collides a
 # moving concave mesh as its convex hull, so a container must be a compound of convex
 # pieces).  size: [outer diameter, height] (m).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/kind.schema.json
 # One water particle: a small, light sphere.  size: [diameter] (m).  friction 0.4: at 0.1
 # (ice marbles) the layer on the bottle's bottom slid out as one gush as soon as the
 # bottle passed level (9-20 of 40 particles per pour, whatever the hold); at 0.4 the

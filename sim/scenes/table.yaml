@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../oacplan/schemas/scene.schema.json
 # The shared workbench: a Franka Panda mounted at the origin of the world frame, which is
 # the robot base frame (x forward, y left, z up), on a table whose top surface is z = 0.
 #
