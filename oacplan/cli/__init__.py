@@ -28,6 +28,7 @@ from oacplan.outputs import OutputError
 # Subcommand modules and their one-line help, in the order ``oacplan --help`` lists them.
 SUBCOMMANDS = {
     "demo": "learn and generalize DMPs from analytic demos; write plots",
+    "describe": "print a task as the planner sees it (places, reach, facts)",
     "learn": "learn a primitive's movement (DMP) from a demonstration",
     "pddl": "write a YAML task as PDDL (domain.pddl, problem.pddl)",
     "plan": "plan a task (YAML or PDDL) and print the plan",
