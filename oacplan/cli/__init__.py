@@ -31,12 +31,14 @@ STARTED = time.perf_counter()        # (nearly) when the process started: the wa
 # Subcommand modules and their one-line help, in the order ``oacplan --help`` lists them.
 SUBCOMMANDS = {
     "demo": "learn and generalize DMPs from analytic demos; write plots",
+    "describe": "print a task as the planner sees it (places, reach, facts)",
     "evaluate": "run generated (or the shipped) tasks over seeds; count failure classes",
     "learn": "learn a primitive's movement (DMP) from a demonstration",
     "pddl": "write a YAML task as PDDL (domain.pddl, problem.pddl)",
     "plan": "plan a task (YAML or PDDL) and print the plan",
     "reproduce": "reproduce a table or figure of the papers",
     "run": "plan a task and execute it in the simulator",
+    "schema": "print the JSON Schema of a file format, for editors",
     "show": "print a run log as a table (and plot it)",
 }
 

@@ -26,9 +26,9 @@ from pathlib import Path
 
 from oacplan.oac.derive import derive_facts, role_facts
 from oacplan.oac.facts import Condition, parse_condition
+from oacplan.oac.keys.task import TASK
 from oacplan.oac.library import LOCATION_TYPE, Library, load_library
 from oacplan.oac.objects import TaskObject, check_placements, read_objects
-from oacplan.oac.parking import COUNT as PARKING
 from oacplan.oac.parking import parking_places
 from oacplan.oac.primitive import Variant
 from oacplan.oac.scene import Scene, read_scene
@@ -36,8 +36,7 @@ from oacplan.oac.source import YNode, read_yaml, resolve
 from oacplan.oac.vocabulary import Vocabulary
 from oacplan.planning.schema import Atom, Domain, Problem, is_variable, validate
 
-KEYS = ("name", "description", "scene", "library", "objects", "derive", "parking", "init",
-        "goal", "simulation")
+KEYS = TASK.names
 
 
 @dataclass
@@ -81,7 +80,7 @@ def load_task(path: str | Path) -> Task:
     """
     path = Path(path).resolve()
     root = read_yaml(path, None, "task file")
-    entries = root.mapping(KEYS, required=("scene", "library", "objects", "goal"))
+    entries = root.mapping(KEYS, required=TASK.required)
     if "name" in entries:
         name = entries["name"].name("a task name")
     else:
@@ -94,19 +93,20 @@ def load_task(path: str | Path) -> Task:
     place_role = vocabulary.signatures["at"][1] if "at" in vocabulary.signatures else None
     objects, fields, own_places = read_objects(entries["objects"], scene, vocabulary,
                                                place_role, _movable(library))
-    count = entries["parking"].integer(minimum=0) if "parking" in entries else PARKING
+    count = (entries["parking"].integer(minimum=0) if "parking" in entries
+             else TASK.default("parking"))
     parking = parking_places(replace(scene, locations={**scene.locations, **own_places}),
                              [obj.position for obj in objects.values()],
                              library.geometry.arm_reach, count)
-    for name in parking:
-        if name in objects:
-            raise fields[name]["type"].key.error(f"object name '{name}' is the name of a "
-                                                  "parking place: choose another")
+    for place in parking:
+        if place in objects:
+            raise fields[place]["type"].key.error(f"object name '{place}' is the name of a "
+                                                   "parking place: choose another")
     if own_places or parking:
         scene = replace(scene, locations=dict(sorted({**scene.locations, **own_places,
                                                       **parking}.items())))
     check_placements(objects, fields, scene, entries["objects"])
-    derive = entries["derive"].boolean() if "derive" in entries else True
+    derive = entries["derive"].boolean() if "derive" in entries else TASK.default("derive")
 
     typed = {name_: LOCATION_TYPE for name_ in scene.locations}
     typed.update({name_: obj.type for name_, obj in objects.items()})

@@ -61,6 +61,7 @@ def test_parking_places_are_free_reachable_and_on_the_table(workspace):
     named = [loc for n, loc in task.scene.locations.items() if n not in parking]
     low, high = task.library.geometry.arm_reach
     assert sorted(parking) == ["park_1", "park_2", "park_3"]
+    assert task.name == "task"          # the file's name, whatever the places are called
     for place in parking.values():
         xy = place.position[:2]
         assert task.scene.table.holds(*xy) and low <= math.hypot(*xy) <= high
