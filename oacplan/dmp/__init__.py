@@ -8,7 +8,7 @@ from ._cartesian import CartesianDMP, CartesianState
 from ._coupling import CouplingTerm, ObstacleAvoidance
 from ._dmp import DMP
 from ._example_library import ExampleLibrary
-from ._sequencer import SequenceRollout, SequenceState, Sequencer
+from ._sequencer import Sequencer, SequenceRollout, SequenceState
 from ._state import DMPState
 from ._trajectory import CartesianTrajectory, Trajectory
 

@@ -10,22 +10,41 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _orientation, _quaternion as quat
+from . import _orientation
+from . import _quaternion as quat
 from ._basis import basis_matrix, extended_forcing, forcing, with_ones
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
 from ._coupling import CouplingTerm
-from ._dmp import (DEFAULT_PHASE_STOP_GAIN, DMP, half_step_phase, sample_times, stepped,
-                   tick_coupling, tick_phases)
-from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, check_goal_scaling,
-                           drive, forcing_targets)
+from ._dmp import (
+    DEFAULT_PHASE_STOP_GAIN,
+    DMP,
+    half_step_phase,
+    sample_times,
+    stepped,
+    tick_coupling,
+    tick_phases,
+)
+from ._formulation import (
+    DEFAULT_FORMULATION,
+    DEFAULT_STIFFNESS,
+    check_goal_scaling,
+    drive,
+    forcing_targets,
+)
 from ._integrators import DEFAULT_INTEGRATOR, INTEGRATORS
 from ._io import load, save
 from ._learning import derivatives, solve_weights
 from ._state import DMPState
 from ._trajectory import CartesianTrajectory
-from ._validation import (as_quaternion, as_quaternions, as_samples, as_times, as_vector,
-                          choice, positive)
-
+from ._validation import (
+    as_quaternion,
+    as_quaternions,
+    as_samples,
+    as_times,
+    as_vector,
+    choice,
+    positive,
+)
 
 #: The orientation's goal in its own chart.
 _ORIGIN = np.zeros(3)

@@ -14,8 +14,13 @@ from ._basis import basis_centres, basis_widths, extended_forcing, with_ones
 from ._canonical import DEFAULT_ALPHA_X, phase, phase_rate
 from ._coupling import CouplingTerm, coupling_acceleration
 from ._demonstration import demonstration_terms
-from ._formulation import (DEFAULT_FORMULATION, DEFAULT_STIFFNESS, FORMULATIONS,
-                           critical_damping, drive)
+from ._formulation import (
+    DEFAULT_FORMULATION,
+    DEFAULT_STIFFNESS,
+    FORMULATIONS,
+    critical_damping,
+    drive,
+)
 from ._integrators import ABM_HISTORY, DEFAULT_INTEGRATOR, END, INTEGRATORS, START, advance
 from ._io import load, save
 from ._learning import solve_weights

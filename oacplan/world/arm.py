@@ -16,9 +16,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 import pybullet_data
 
+from oacplan.world.bullet import pybullet
 from oacplan.world.frames import from_pybullet
 from oacplan.world.gripper import MAX_OPENING
 

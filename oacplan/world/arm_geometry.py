@@ -20,8 +20,8 @@ from pathlib import Path
 
 import fcl
 import numpy as np
-from oacplan.world.bullet import pybullet
 
+from oacplan.world.bullet import pybullet
 from oacplan.world.frames import from_pybullet, to_matrix
 from oacplan.world.geometry import GeometryMirror
 

@@ -14,11 +14,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
-from oacplan.world.frames import from_axis_angle, to_pybullet
 from oacplan.oac.kinds import Kind
-
+from oacplan.world.bullet import pybullet
+from oacplan.world.frames import from_axis_angle, to_pybullet
 
 LIFT = 0.0005      # m between a container's wall segments and its bottom face
 

@@ -23,7 +23,6 @@ import numpy as np
 from oacplan.world.frames import to_matrix
 from oacplan.world.perception import Perception
 
-
 UPRIGHT = np.radians(15.0)     # largest tilt (rad) of a standing object
 ON_TABLE = 0.02                # m: bottom at most this high to be "at" a spot
 STACK_TOLERANCE = 0.01         # m between X's bottom and Y's top for "on"

@@ -10,9 +10,9 @@ a tilted bottle too).
 from __future__ import annotations
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
 from oacplan.world.assets import Body
+from oacplan.world.bullet import pybullet
 from oacplan.world.frames import from_pybullet, to_matrix
 
 

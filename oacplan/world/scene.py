@@ -26,9 +26,9 @@ from oacplan.world.bullet import pybullet
 from oacplan.world.control import TaskSpaceController
 from oacplan.world.filling import fill_positions
 from oacplan.world.frames import from_pybullet, to_matrix, to_pybullet
+from oacplan.world.objects import SIM_DIR, ObjectSpec
 from oacplan.world.particles import RESTING, count_inside, inside, positions
 from oacplan.world.perception import Pose
-from oacplan.world.objects import SIM_DIR, ObjectSpec
 from oacplan.world.placement import check_objects
 
 DEFAULT_SCENE = SIM_DIR / "scenes" / "table.yaml"

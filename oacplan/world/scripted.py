@@ -17,9 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from oacplan.world.gripper import MAX_OPENING
 from oacplan.world.frames import conjugate, from_axis_angle, multiply, slerp, to_matrix
 from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.gripper import MAX_OPENING
 from oacplan.world.perception import Perception
 
 

@@ -22,18 +22,18 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
 from oacplan.errors import InputError
 from oacplan.oac.demonstration import COLUMNS, read_demonstration
+from oacplan.world.bullet import pybullet
 from oacplan.world.facts import filled, hand_empty, holding
+from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.particles import count_inside
 from oacplan.world.perception import Perception
 from oacplan.world.scene import World
 from oacplan.world.scripted import Script, Waypoint, grasp, grasp_waypoints, pour_waypoints, run
-from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
 
 RATE = 480                      # Hz, as the Sarcos recordings
 HEADER = ",".join(COLUMNS)     # the format of oacplan.oac.demonstration

@@ -30,8 +30,8 @@ import numpy as np
 from oacplan.dmp import CartesianDMP, ExampleLibrary
 from oacplan.world.facts import ON_TABLE, holding, upright
 from oacplan.world.frames import multiply, to_matrix
-from oacplan.world.gripper import MAX_OPENING, grip_command, reach_end
 from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.gripper import MAX_OPENING, grip_command, reach_end
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.perception import Perception
 from oacplan.world.scene import World

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from dmp_demos import curved_path, rotating_pose, rotation_angle
 
-from oacplan.dmp import DMP, CartesianDMP, CouplingTerm
-from oacplan.dmp import _orientation, _quaternion as quat
+from oacplan.dmp import DMP, CartesianDMP, CouplingTerm, _orientation
+from oacplan.dmp import _quaternion as quat
 from oacplan.dmp._cartesian import _chart_tuple
 from oacplan.dmp._integrators import advance
 from oacplan.dmp._recurrence import linear_recurrence

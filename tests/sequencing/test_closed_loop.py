@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from chains import CORNERS, DT, TAU, jump, primitive, smooth_floor
-from oacplan.dmp import CouplingTerm, DMP, Sequencer
+
+from oacplan.dmp import DMP, CouplingTerm, Sequencer
 
 
 def chain(dmp: DMP, switch: float = 0.6) -> Sequencer:

@@ -5,8 +5,7 @@ import pybullet
 import pytest
 
 from oacplan.errors import InputError
-from oacplan.world import ObjectSpec, World, load_layout
-from oacplan.world import scene
+from oacplan.world import ObjectSpec, World, load_layout, scene
 from oacplan.world.facts import at, hand_empty, observe
 from oacplan.world.particles import count_inside
 from oacplan.world.perception import Perception

@@ -57,6 +57,7 @@ def test_a_demonstration_that_bumps_the_table_is_refused():
 def test_the_shipped_demonstrations_are_the_seeded_teachers(tmp_path):
     # the first recording of each of record_library's teachers, byte for byte
     from pathlib import Path
+
     from oacplan.world.teacher import APPROACH, BOTTLE_GRID, GRID, SINGLE
     shipped = Path(__file__).resolve().parents[2] / "library" / "demos"
     for teacher, kind, xy, name in ((Teacher(0), "cup", SINGLE["grasp_cup"], "grasp_cup"),

@@ -6,10 +6,17 @@ import numpy as np
 import pytest
 
 from oacplan.world import ObjectSpec, World
-from oacplan.world.teacher import read_csv, read_grid
 from oacplan.world.gripper import reach_end
-from oacplan.world.trials import (Generalizers, follow, grasp_succeeded, grid_trials,
-                                  pastor_grasp, ude_grasp, ude_library)
+from oacplan.world.teacher import read_csv, read_grid
+from oacplan.world.trials import (
+    Generalizers,
+    follow,
+    grasp_succeeded,
+    grid_trials,
+    pastor_grasp,
+    ude_grasp,
+    ude_library,
+)
 
 DEMOS = Path(__file__).resolve().parents[2] / "library" / "demos"
 DT = 1.0 / 240.0
