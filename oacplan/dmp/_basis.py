@@ -22,6 +22,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 #: Value of a Gaussian at its neighbour's centre.
 OVERLAP = 0.5
@@ -74,7 +75,7 @@ def with_ones(weights: np.ndarray) -> np.ndarray:
     return np.hstack((weights, np.ones((weights.shape[0], 1))))
 
 
-def extended_forcing(x: np.ndarray, extended: np.ndarray, centres: np.ndarray,
+def extended_forcing(x: ArrayLike, extended: np.ndarray, centres: np.ndarray,
                      widths: np.ndarray) -> np.ndarray:
     """:func:`forcing` with the weights given as :func:`with_ones` of them."""
     x = np.asarray(x, dtype=float).reshape(-1)

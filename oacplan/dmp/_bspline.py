@@ -20,7 +20,8 @@ from collections.abc import Sequence
 import numpy as np
 
 
-def _span_values(x: float, knots: Sequence[float], degree: int) -> tuple[int, list[float]]:
+def _span_values(x: float, knots: Sequence[float] | np.ndarray,
+                 degree: int) -> tuple[int, list[float]]:
     r"""Index of the first non-zero basis function at ``x`` and the ``degree + 1`` values.
 
     In the knot span :math:`t_s \le x < t_{s+1}` only :math:`B_{s-k}, \dots, B_s` are

@@ -273,13 +273,13 @@ class CartesianDMP:
             self._linear_coupling(coupling), n, tau), integrator, x, f[:, :n], b[:, :n])
         # Orientation, in the chart of the goal in use, in float arithmetic (a tick's
         # quaternions are single 4-vectors).
-        b = b[:, n:].tolist()
+        b_start, b_middle, b_end = b[:, n:].tolist()
         r = _chart_tuple(tuple(state.quaternion.tolist()), g)
         key = (h, g)
         history = state.history if state.history_key == key else ()
         k, d = dmp.stiffness / tau ** 2, dmp.damping / tau
         s, history = _orientation.tick(integrator, r + tuple(state.angular_velocity.tolist()),
-                                       h, -k, -d, *b, history)
+                                       h, -k, -d, b_start, b_middle, b_end, history)
         r_new, omega = s[:3], s[3:]
         q_target = (state.goal_quaternion_target if goal_quaternion is None
                     else _aligned(as_quaternion(goal_quaternion, "goal_quaternion"),
@@ -292,7 +292,8 @@ class CartesianDMP:
         p0, p1, p2, p3 = state.quaternion.tolist()
         if q[0] * p0 + q[1] * p1 + q[2] * p2 + q[3] * p3 < 0.0:   # the sign of the last tick
             q = (-q[0], -q[1], -q[2], -q[3])
-        acceleration = [bi - k * ri - d * wi for bi, ri, wi in zip(b[2], r_new, omega)]
+        acceleration = [bi - k * ri - d * wi
+                        for bi, ri, wi in zip(b_end, r_new, omega, strict=True)]
         return CartesianState(new_linear, np.array(q), np.array(omega), np.array(acceleration),
                               state.start_quaternion, np.array(new_goal), q_target, history,
                               key)
@@ -356,11 +357,11 @@ class CartesianDMP:
         b = self._orientation_drive(x, -self._chart(state.start_quaternion, g), tau,
                                     f[:, lin.n_dims:])
         nodes = b.tolist()
-        states = np.array(_orientation.rollout(
+        chart = np.array(_orientation.rollout(
             integrator, tuple(r0.tolist() + state.angular_velocity.tolist()), h,
             -lin.stiffness / tau ** 2, -lin.damping / tau, nodes[0:-1:2], nodes[1::2],
             nodes[2::2]))
-        r, omega = states[:, :3], states[:, 3:]
+        r, omega = chart[:, :3], chart[:, 3:]
         q = quat.make_continuous(quat.multiply(quat.exp_rotation(r), g))
         if float(q[0] @ state.quaternion) < 0.0:
             q = -q

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Sequence
+from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -137,5 +138,6 @@ def coupling_acceleration(coupling: Sequence[CouplingTerm] | ArrayLike | None, n
             return None
         terms = list(coupling)
         return lambda y, yd: sum(term(y, tau * yd) for term in terms) / tau ** 2
-    constant = as_vector(coupling, n_dims, "coupling") / tau ** 2
+    # not terms, so an acceleration measured outside
+    constant = as_vector(cast("ArrayLike", coupling), n_dims, "coupling") / tau ** 2
     return lambda y, yd: constant

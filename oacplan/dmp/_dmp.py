@@ -6,6 +6,7 @@ import functools
 import math
 import os
 from collections.abc import Sequence
+from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -107,7 +108,8 @@ def tick_coupling(coupling: Sequence[CouplingTerm] | ArrayLike | None, n_dims: i
             isinstance(coupling, Sequence)
             and all(isinstance(c, CouplingTerm) for c in coupling)):
         return coupling_acceleration(coupling, n_dims, tau)
-    return as_vector(coupling, n_dims, "coupling") / tau ** 2
+    # not terms, so an acceleration measured outside
+    return as_vector(cast("ArrayLike", coupling), n_dims, "coupling") / tau ** 2
 
 
 class DMP:

@@ -288,7 +288,7 @@ class ExampleLibrary:
         """
         return self._cross_validate(self._stacked(), widths)
 
-    def _cross_validate(self, data: dict, widths: Sequence[float] | None
+    def _cross_validate(self, data: dict, widths: Sequence[float] | np.ndarray | None
                         ) -> tuple[np.ndarray, np.ndarray]:
         groups = [np.flatnonzero(data["codes"] == c) for c in range(len(data["labels"]))]
         scored = [g for g in groups if len(g) > 1]
@@ -333,7 +333,9 @@ class ExampleLibrary:
                 return weights
             # The equivalent kernel's negative weights made the system indefinite (very
             # unequal examples): the locally constant model is always well posed.
-        return blend(kernel, gram, moment)
+        weights = blend(kernel, gram, moment)
+        assert weights is not None, "non-negative kernel weights give a definite system"
+        return weights
 
     def _weights(self, q: np.ndarray, cluster: Hashable | None, prepared: dict
                  ) -> tuple[np.ndarray, _Cluster]:

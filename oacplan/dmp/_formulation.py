@@ -29,6 +29,8 @@ the same code.
 
 from __future__ import annotations
 
+from typing import overload
+
 import numpy as np
 
 FORMULATIONS = ("pastor", "ude", "schaal")
@@ -47,6 +49,15 @@ def check_goal_scaling(formulation: str, e0: np.ndarray, name: str) -> None:
     if formulation == "schaal" and np.any(np.abs(e0) < 1e-9):
         raise ValueError(f"{name}: the 'schaal' formulation needs goal != start in every "
                          "degree of freedom (Pastor eq. 5 divides by g - y0); use 'pastor'")
+
+
+@overload
+def drive(formulation: str, f: np.ndarray, e0: np.ndarray | float, x: np.ndarray | float,
+          stiffness: float) -> np.ndarray: ...
+
+
+@overload
+def drive(formulation: str, f: float, e0: float, x: float, stiffness: float) -> float: ...
 
 
 def drive(formulation: str, f: np.ndarray | float, e0: np.ndarray | float,

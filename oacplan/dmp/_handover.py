@@ -159,6 +159,7 @@ def take_over(dmp: DMP | CartesianDMP, tau: float | None, goal: dict, target: Ta
     parameters = dmp.parameters()
     parameters["weights"] = parameters["weights"] + profile * delta
     if isinstance(dmp, CartesianDMP):
+        assert isinstance(first, CartesianState) and target.angular_acceleration is not None
         e0 = -CartesianDMP._chart(first.start_quaternion, first.goal_quaternion)
         rotation = offset(base.formulation, base.stiffness, e0, lin.tau,
                            target.angular_acceleration - first.angular_acceleration)
@@ -175,7 +176,9 @@ def coupling_at(coupling, dmp, lin: DMPState) -> np.ndarray:
     """Acceleration of ``coupling`` at the successor's first state (its tau)."""
     if coupling is None or (isinstance(coupling, Sequence) and not coupling):
         return np.zeros_like(lin.ydd)
+    term = coupling_acceleration(coupling, 3 if isinstance(dmp, CartesianDMP) else dmp.n_dims,
+                                 lin.tau)
+    assert term is not None, "coupling is not empty"
     if isinstance(dmp, CartesianDMP):
-        term = coupling_acceleration(coupling, 3, lin.tau)
         return np.concatenate((term(lin.y[:3], lin.yd[:3]), np.zeros(dmp.n_gripper)))
-    return coupling_acceleration(coupling, dmp.n_dims, lin.tau)(lin.y, lin.yd)
+    return term(lin.y, lin.yd)

@@ -23,9 +23,12 @@ from ._integrators import ABM_HISTORY, START, Derivative, abm_step, advance, rk4
 from ._recurrence import linear_recurrence
 
 Coupling = Callable[[np.ndarray, np.ndarray], np.ndarray]
+#: The drive at the nodes of a tick: arrays, one constant per node, or one array whose
+#: first axis is the node.
+Drive = Sequence[np.ndarray] | Sequence[float] | np.ndarray
 
 
-def spring_derivative(k: float, d: float, drive: Sequence[np.ndarray],
+def spring_derivative(k: float, d: float, drive: Drive,
                       coupling: Coupling | None = None) -> Derivative:
     """Derivative ``F(node, s)`` for states ``s`` (..., 2, D).
 
@@ -84,7 +87,8 @@ def linear_rollout(integrator: str, s0: np.ndarray, h: float, k: float, d: float
         m, u = _affine_map(integrator, k, d, h, drive)
         return linear_recurrence(m, u, s0, slice(0, 2))
     # ABM bootstraps with RK4 (as advance() does), then runs the 8-state recurrence.
-    head, history = [s0], []
+    head: list[np.ndarray] = [s0]
+    history: list[np.ndarray] = []
     for n in range(min(ABM_HISTORY, n_steps)):
         f = spring_derivative(k, d, [node[n] for node in drive])
         history.insert(0, f(START, head[-1]))

@@ -29,6 +29,7 @@ make an RK4 step about ten times slower (3 us here against some 30 us).  They ar
 from __future__ import annotations
 
 import math
+from typing import cast
 
 from ._integrators import ABM_HISTORY
 
@@ -90,7 +91,7 @@ def tick(integrator: str, s: State, h: float, k: float, d: float, b0: Vector, bm
     """
     f_now = derivative(*s, b0, k, d)
     if integrator == "euler":
-        return tuple([si + h * fi for si, fi in zip(s, f_now)]), ()  # type: ignore
+        return cast(State, tuple([si + h * fi for si, fi in zip(s, f_now, strict=True)])), ()
     if integrator == "rk4":
         return _rk4(s, h, k, d, bm, b1, f_now), ()
     if len(history) < ABM_HISTORY:
@@ -98,11 +99,13 @@ def tick(integrator: str, s: State, h: float, k: float, d: float, b0: Vector, bm
     else:
         f1, f2, f3 = history[:ABM_HISTORY]
         c = h / 24.0
-        predicted = [s[i] + c * (55.0 * f_now[i] - 59.0 * f1[i] + 37.0 * f2[i] - 9.0 * f3[i])
-                     for i in range(6)]
+        predicted = cast(State, tuple([
+            s[i] + c * (55.0 * f_now[i] - 59.0 * f1[i] + 37.0 * f2[i] - 9.0 * f3[i])
+            for i in range(6)]))
         f_end = derivative(*predicted, b1, k, d)
-        s_next = tuple([s[i] + c * (9.0 * f_end[i] + 19.0 * f_now[i] - 5.0 * f1[i] + f2[i])
-                        for i in range(6)])  # type: ignore[assignment]
+        s_next = cast(State, tuple([
+            s[i] + c * (9.0 * f_end[i] + 19.0 * f_now[i] - 5.0 * f1[i] + f2[i])
+            for i in range(6)]))
     return s_next, ((f_now,) + history)[:ABM_HISTORY]
 
 

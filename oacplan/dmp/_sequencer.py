@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -230,7 +231,7 @@ class Sequencer:
         acceleration (coupling included).  Goal keywords act on the segment active at
         the start of the tick; rebind later segments with :meth:`set_goal`.
         """
-        new = state.dmp.step(state.state, dt, **kwargs)
+        new = _step(state.dmp, state.state, dt, **kwargs)
         t = state.t + float(dt)
         segment = self.segments[state.index]
         if state.index + 1 == len(self.segments) or not segment.switch_due(new):
@@ -269,9 +270,14 @@ class Sequencer:
         if total < 1:
             raise ValueError(f"duration: expected at least one step of dt = {h}, "
                              f"got {duration}")
-        pieces, switches, done, extra, target = [], [], 0, None, None
+        pieces: list[Trajectory | CartesianTrajectory] = []
+        switches: list[int] = []
+        done = 0
+        extra: np.ndarray | None = None
+        target: Target | None = None
         for k, segment in enumerate(self.segments):
             if k > 0:
+                assert target is not None, "set at the end of the predecessor's segment"
                 dmp, _, extra = take_over(segment.dmp, segment.tau, segment.goal, target,
                                           coupling)
                 start = target.start
@@ -296,6 +302,16 @@ def _kind(dmp) -> type:
     if isinstance(dmp, DMP):
         return DMP
     raise ValueError(f"dmp: expected a DMP or CartesianDMP, got {type(dmp).__name__}")
+
+
+def _step(dmp: DMP | CartesianDMP, state: DMPState | CartesianState, dt: float,
+          **kwargs: Any) -> DMPState | CartesianState:
+    """``dmp.step`` of ``state``, which is of the DMP's own kind."""
+    if isinstance(dmp, CartesianDMP):
+        assert isinstance(state, CartesianState)
+        return dmp.step(state, dt, **kwargs)
+    assert isinstance(state, DMPState)
+    return dmp.step(state, dt, **kwargs)
 
 
 def _kind_name(dmp) -> str:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 
 
@@ -12,7 +13,7 @@ class Row:
 
     label: str
     measured: list[float]
-    paper: list[float | None] | None = None
+    paper: Sequence[float | None] | None = None
 
 
 @dataclass
@@ -63,5 +64,5 @@ class Report:
         return asdict(self)
 
 
-def _number(value: float) -> str:
+def _number(value: float | None) -> str:
     return "nan" if value is None or math.isnan(value) else f"{value:.3f}"

@@ -31,13 +31,14 @@ class SplineLibrary:
         Coefficients per DOF (the counterpart of the DMP's basis functions).
     velocities : bool
         Fit positions and velocities instead of positions only.
-    kernel_width : float
-        Kernel width in query units (take the DMP library's, for a like comparison).
+    kernel_width : float or None
+        Kernel width in query units (take the DMP library's, for a like comparison);
+        None until it is set, before the first query.
     model : {"constant", "linear", "quadratic"}
         Local model in query space, as in :class:`oacplan.dmp.ExampleLibrary`.
     """
 
-    def __init__(self, n_coefficients: int, velocities: bool, kernel_width: float,
+    def __init__(self, n_coefficients: int, velocities: bool, kernel_width: float | None,
                  model: str = "quadratic"):
         interior = np.linspace(0.0, 1.0, n_coefficients - DEGREE + 1)
         self.knots = np.concatenate([np.zeros(DEGREE), interior, np.ones(DEGREE)])
@@ -46,8 +47,11 @@ class SplineLibrary:
         self.order = ORDERS[model]
         self._basis = BSpline(self.knots, np.eye(n_coefficients), DEGREE)
         self._derivative = self._basis.derivative()
-        self._queries, self._durations, self._gram, self._moment = [], [], [], []
-        self._prepared = None
+        self._queries: list[np.ndarray] = []
+        self._durations: list[float] = []
+        self._gram: list[np.ndarray] = []
+        self._moment: list[np.ndarray] = []
+        self._prepared: bool | None = None
 
     def add(self, query: np.ndarray, t: np.ndarray, y: np.ndarray, yd: np.ndarray) -> None:
         """One example: its query point and joint positions and velocities (T, D)."""
@@ -65,6 +69,7 @@ class SplineLibrary:
 
     def _prepare(self) -> None:
         if self._prepared is None:
+            assert self.kernel_width is not None, "kernel_width: set before the first query"
             queries = np.array(self._queries)
             self._support = KernelSupport(queries, np.ones(queries.shape[1]),
                                           self.kernel_width)
@@ -82,6 +87,7 @@ class SplineLibrary:
         coefficients = blend(weights, gram[index], moment[index])
         if coefficients is None:
             coefficients = blend(kernel, gram[index], moment[index])
+            assert coefficients is not None, "non-negative kernel weights: a definite system"
         return coefficients, float(self._duration_map(query[np.newaxis])[0, 0])
 
     def state(self, coefficients: np.ndarray, total: float, t: float

@@ -54,8 +54,8 @@ def release(trajectory, release_time: float) -> tuple[np.ndarray, np.ndarray]:
     for d in range(trajectory.y.shape[1]):
         piece = BPoly.from_derivatives(t[i:i + 2], [ends[0][d], ends[1][d]])
         states.append([piece(release_time), piece.derivative()(release_time)])
-    states = np.array(states)
-    return states[:, 0], states[:, 1]
+    joint = np.array(states)
+    return joint[:, 0], joint[:, 1]
 
 
 def summarize(errors: np.ndarray, inner: np.ndarray) -> dict[str, list[float]]:

@@ -48,7 +48,8 @@ class Clearance:
 
 def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """Vertices (V, 3) and triangles (F, 3) of a Wavefront OBJ file (polygons fanned)."""
-    vertices, faces = [], []
+    vertices: list[list[float]] = []
+    faces: list[list[int]] = []
     for line in path.read_text(encoding="utf-8").splitlines():
         parts = line.split()
         if not parts:

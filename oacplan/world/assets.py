@@ -56,8 +56,9 @@ def _container_pieces(diameter: float, height: float, wall: float, bottom: float
     """(shape kwargs, position, orientation xyzw) for the bottom and each wall segment."""
     radius = diameter / 2.0
     width = 2.0 * radius * math.tan(math.pi / segments)
-    pieces = [(dict(shapeType=pybullet.GEOM_CYLINDER, radius=radius, length=bottom),
-               [0.0, 0.0, bottom / 2.0], [0, 0, 0, 1])]
+    pieces: list[tuple[dict, list[float], list[float]]] = [
+        (dict(shapeType=pybullet.GEOM_CYLINDER, radius=radius, length=bottom),
+         [0.0, 0.0, bottom / 2.0], [0, 0, 0, 1])]
     # The walls end LIFT above the bottom face: standing flat, only the disc touches the
     # table (half the contacts, half the physics' cost); tilted by more than a degree the
     # walls' edges touch too and keep a cylinder-on-cylinder contact from rocking over.

@@ -76,9 +76,9 @@ def from_matrix(rotation) -> np.ndarray:
     else:
         s = 2.0 * np.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
         q = [(m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s]
-    q = np.array(q)
-    q /= np.linalg.norm(q)
-    return q if q[0] >= 0.0 else -q
+    unit = np.array(q)
+    unit /= np.linalg.norm(unit)
+    return unit if unit[0] >= 0.0 else -unit
 
 
 def to_matrix(q) -> np.ndarray:

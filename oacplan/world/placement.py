@@ -165,6 +165,7 @@ def place(spec: ObjectSpec, scene: Scene, below: dict[str, Placed] | None = None
         error.field = f"{field}.kind" if error.field == "kind" else error.field
         raise
     z, support = 0.0, None
+    xy: tuple[float, ...]
     if isinstance(spec.position, str) and spec.position in below:
         under = below[spec.position]
         xy, z, support = under.xy, top_of(under), spec.position

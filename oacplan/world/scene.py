@@ -13,6 +13,7 @@ time step, the same build order and solver settings every time.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -104,7 +105,8 @@ class World:
         Simulated seconds since the start.
     """
 
-    def __init__(self, objects: list[ObjectSpec] = (), scene=DEFAULT_SCENE, gui: bool = False,
+    def __init__(self, objects: Sequence[ObjectSpec] = (), scene=DEFAULT_SCENE,
+                 gui: bool = False,
                  dt: float = 1.0 / 240.0, solver_iterations: int = 20,
                  objects_dir: Path | None = None):
         self.layout = load_layout(scene)
@@ -132,6 +134,7 @@ class World:
                               float(p.spec.yaw), p.z)
             self.bodies[p.spec.name] = body
             if p.particles:
+                assert water is not None, "read when some object holds particles"
                 points = fill_positions(p.spec.name, p.size, p.kind.wall, p.kind.bottom,
                                         p.particles, water.size[0], p.xy,
                                         float(p.spec.yaw)) + [0, 0, p.z]

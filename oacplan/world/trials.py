@@ -41,7 +41,7 @@ from oacplan.world.teacher import APPROACH, SINGLE, Demo, read_csv, read_grid
 PLACE_RADIUS = 0.02   # m: a placed object's bottom centre this near the target (as taught)
 
 
-def follow(world, position, velocity, quaternion, angular_velocity, gripper,
+def follow(world, position, velocity, quaternion, angular_velocity, gripper, *,
            hold: float = 1.0, open_width: float = MAX_OPENING) -> None:
     """Track sampled desired TCP states (one per physics step), then hold the last.
 
@@ -160,7 +160,7 @@ class Generalizers:
     and place), each read when first used: the single one (Pastor) and the grid with
     its LWR library (Ude)."""
 
-    def __init__(self, directory):
+    def __init__(self, directory: str | Path) -> None:
         self.directory = Path(directory)
         self._read: dict[str, tuple[Demo, ExampleLibrary]] = {}
 

@@ -320,7 +320,8 @@ def _init(section: SList, problem: Problem) -> None:
             if value != float(item[2]) or value < 0:
                 raise item[2].mark.error("expected a non-negative whole number as a cost, "
                                          f"found {item[2]}", ":init")
-            problem.functions[(term.predicate, *term.args)] = value
+            key = (term.predicate, *term.args)
+            problem.functions[key] = value
         else:
             problem.init.add(atom(item, ":init", section))
 
