@@ -56,7 +56,7 @@ class DirectEq11:
         group = prepared["clusters"][None]
         index, kernel = group.support.weights(query)
         rows, targets = [], []
-        for k, weight in zip(group.members[index], kernel):
+        for k, weight in zip(group.members[index], kernel, strict=True):
             t, y, yd, ydd = self.raw[k]
             tau = t[-1] - t[0]
             x = phase(t - t[0], tau, self.library.alpha_x)

@@ -201,7 +201,7 @@ def summary(rows, keys: list[str], optimal: bool) -> None:
         for k in keys:
             totals[k][0] += cov[k]
             totals[k][1] += wall[k]
-        both = [(a, b) for (_, a), (_, b) in zip(by["oacplan"], by["fd"])
+        both = [(a, b) for (_, a), (_, b) in zip(by["oacplan"], by["fd"], strict=True)
                 if a.status == b.status == "solved"]
         length = (sum(len(a.plan) for a, _ in both) / sum(len(b.plan) for _, b in both)
                   if both and sum(len(b.plan) for _, b in both) else None)
@@ -209,7 +209,7 @@ def summary(rows, keys: list[str], optimal: bool) -> None:
               + " ".join(f"{wall[k]:>12.2f}s" for k in keys)
               + f" {wall['oacplan'] / wall['fd']:>10.2f} {fmt(length, '.2f'):>9}")
         if optimal:
-            for (_, a), (_, b) in zip(by["oacplan"], by["fd"]):
+            for (_, a), (_, b) in zip(by["oacplan"], by["fd"], strict=True):
                 if a.h_init is not None and b.h_init is not None and a.h_init != b.h_init:
                     print(f"  h(init) differs: oacplan {a.h_init}, fd {b.h_init}")
     print("-" * len(header))

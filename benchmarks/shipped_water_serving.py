@@ -45,7 +45,9 @@ def write_task(n: int, directory: Path) -> Path:
     task = [f"name: water_serving_{n}", "scene: scene.yaml",
             f"library: {ROOT / 'library'}", "objects:",
             "  bottle: {type: bottle, at: home, contains: water}"]
-    task += [f"  {cup}: {{type: cup, at: {spot[0]}}}" for cup, spot in zip(cups, spots)]
+    # the first n of the spots (four are left free)
+    task += [f"  {cup}: {{type: cup, at: {spot[0]}}}"
+             for cup, spot in zip(cups, spots, strict=False)]
     task += ["goal:"] + [f"  - (filled {cup})" for cup in cups]
     task += ["  - (at bottle home)", "  - hand_empty"]
     path = directory / f"water_serving_{n}.yaml"

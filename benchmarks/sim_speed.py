@@ -69,7 +69,7 @@ class PyBulletIK:
         self.world, self.arm = world, arm
         self.lower = list(arm.lower) + [0.0, 0.0]
         self.upper = list(arm.upper) + [0.04, 0.04]
-        self.ranges = [u - l for u, l in zip(self.upper, self.lower)]
+        self.ranges = [u - l for u, l in zip(self.upper, self.lower, strict=True)]
         self.rest = list(HOME) + [0.04, 0.04]
 
     def tick(self, position, orientation, opening, velocity=None, angular_velocity=None):

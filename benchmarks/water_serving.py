@@ -90,11 +90,11 @@ def problem(n: int, layout: str = "free", strips: bool = False) -> str:
     used = [f"used{i}" for i in range(1, (n + 1) // 2 + 1)] if layout == "occupied" else []
     init = ["(handempty)", "(at bottle home)"]
     if layout == "buffered":
-        init += [f"(at {c} {s})" for c, s in zip(cups, spots)]
+        init += [f"(at {c} {s})" for c, s in zip(cups, spots, strict=False)]
         init.append(f"(clear {spots[-1]})")
     else:
         init += [f"(at {c} shelf)" for c in cups]
-        init += [f"(at {u} {s})" for u, s in zip(used, spots)]
+        init += [f"(at {u} {s})" for u, s in zip(used, spots, strict=False)]
         init += [f"(clear {s})" for s in spots[len(used):]]
     if strips:
         places = ["home", "shelf", "tray", *spots]

@@ -129,7 +129,7 @@ class TensorBSpline:
     @coefficients.setter
     def coefficients(self, value: np.ndarray) -> None:
         self._coefficients = np.asarray(value, dtype=float)
-        shape = [len(k) - d - 1 for k, d in zip(self.knots, self.degrees)]
+        shape = [len(k) - d - 1 for k, d in zip(self.knots, self.degrees, strict=True)]
         # Views for evaluation: the coefficients as a tensor, the knots as Python lists.
         self._grid = self._coefficients.reshape(*shape, -1)
         self._knot_lists = [k.tolist() for k in self.knots]
@@ -172,7 +172,7 @@ class TensorBSpline:
                 n_basis = [min(c, max(2, per_dim)) for c in distinct]
         n_basis = [max(int(b), 1) for b in n_basis]
         # Fewer functions than degree + 1 in a dimension: lower the degree there.
-        degrees = [min(k, b - 1) for k, b in zip(degrees, n_basis)]
+        degrees = [min(k, b - 1) for k, b in zip(degrees, n_basis, strict=True)]
         knots = [clamped_knots(points[:, d], n_basis[d], degrees[d]) for d in range(n_dims)]
         spline = cls(knots, degrees, np.zeros((int(np.prod(n_basis)), values.shape[1])))
         design = spline.design_matrix(points)
@@ -183,7 +183,7 @@ class TensorBSpline:
         """Tensor-product basis values, shape (P, n_coefficients), at points (P, n)."""
         points = np.atleast_2d(points)
         design = np.ones((len(points), 1))
-        for d, (knots, degree) in enumerate(zip(self.knots, self.degrees)):
+        for d, (knots, degree) in enumerate(zip(self.knots, self.degrees, strict=True)):
             basis = bspline_basis(points[:, d], knots, degree)
             # Row-wise Kronecker product: C order of the tensor index.
             design = (design[:, :, np.newaxis] * basis[:, np.newaxis, :]).reshape(len(points), -1)
@@ -200,7 +200,7 @@ class TensorBSpline:
         for p, point in enumerate(points.tolist()):
             index = []
             weights = [1.0]
-            for x, knots, degree in zip(point, self._knot_lists, self.degrees):
+            for x, knots, degree in zip(point, self._knot_lists, self.degrees, strict=True):
                 first, values = _span_values(x, knots, degree)
                 index.append(slice(first, first + degree + 1))
                 weights = [w * v for w in weights for v in values]   # C order

@@ -307,22 +307,24 @@ class DMP:
         # NumPy call costs more than its arithmetic (and the numbers are the same).
         stiffness, tau_squared = self.stiffness, tau ** 2
         x_end, targets = float(x[END, 0]), target.tolist()
-        delta = [g - t for g, t in zip(state.goal.tolist(), targets)]
+        delta = [g - t for g, t in zip(state.goal.tolist(), targets, strict=True)]
         if any(delta):
             decay = math.exp(-self.alpha_g * h / tau)
-            goals = [t + e * decay for t, e in zip(targets, delta)]
+            goals = [t + e * decay for t, e in zip(targets, delta, strict=True)]
             spring = [(stiffness * g + drive(self.formulation, f_end, g - y0, x_end,
                                              stiffness)) / tau_squared
-                      for g, y0, f_end in zip(goals, state.start.tolist(), f[END].tolist())]
+                      for g, y0, f_end in zip(goals, state.start.tolist(), f[END].tolist(),
+                                              strict=True)]
             new_goal = np.array(goals)
         else:                   # the goal rests: the drive at the end is b's last row
             new_goal, spring = target, b[END].tolist()
         c_y, c_yd = stiffness / tau_squared, self.damping / tau
-        ydd = [a - c_y * p - c_yd * v for a, p, v in zip(spring, s[0].tolist(), s[1].tolist())]
+        ydd = [a - c_y * p - c_yd * v
+               for a, p, v in zip(spring, s[0].tolist(), s[1].tolist(), strict=True)]
         if isinstance(extra, np.ndarray):
-            ydd = [a + e for a, e in zip(ydd, extra.tolist())]
+            ydd = [a + e for a, e in zip(ydd, extra.tolist(), strict=True)]
         elif extra is not None:
-            ydd = [a + e for a, e in zip(ydd, extra(s[0], s[1]).tolist())]
+            ydd = [a + e for a, e in zip(ydd, extra(s[0], s[1]).tolist(), strict=True)]
         return DMPState(state.t + h, x_end, s[0], s[1], np.array(ydd), state.start,
                         new_goal, target, tau, history, h)
 

@@ -356,7 +356,7 @@ class ExampleLibrary:
             near, dist = group.support.nearest(q, 3)
             names = ", ".join(
                 f"#{k} at {np.round(data['query'][k], 4).tolist()} (distance {d:.4g})"
-                for k, d in zip(group.members[near], dist))
+                for k, d in zip(group.members[near], dist, strict=True))
             raise ValueError(f"query: {np.round(q, 4).tolist()} is outside the kernel support "
                              f"(width {prepared['width']:.4g}) of every example"
                              f"{'' if label is None else f' of cluster {label!r}'}; "

@@ -107,7 +107,7 @@ class KernelSupport:
         if self._tree is not None:
             distance, found = self._tree.query(np.atleast_2d(points) * self._factor, k=2)
             return found[:, 1], distance[:, 1] * self.width
-        index, gap = zip(*(self.nearest(point, 2) for point in np.atleast_2d(points)))
+        index, gap = zip(*(self.nearest(point, 2) for point in np.atleast_2d(points)), strict=True)
         return np.array([i[1] for i in index]), np.array([d[1] for d in gap])
 
     def nearest(self, query: np.ndarray, k: int = 3) -> tuple[np.ndarray, np.ndarray]:

@@ -116,12 +116,12 @@ def rollout(integrator: str, s0: State, h: float, k: float, d: float,
     s = s0
     if integrator == "rk4":
         # The hot loop of a Cartesian rollout: tick() without its dispatch.
-        for b0, bm, b1 in zip(b_start, b_middle, b_end):
+        for b0, bm, b1 in zip(b_start, b_middle, b_end, strict=True):
             s = _rk4(s, h, k, d, bm, b1, derivative(*s, b0, k, d))
             states.append(s)
         return states
     history: tuple[State, ...] = ()
-    for b0, bm, b1 in zip(b_start, b_middle, b_end):
+    for b0, bm, b1 in zip(b_start, b_middle, b_end, strict=True):
         s, history = tick(integrator, s, h, k, d, b0, bm, b1, history)
         states.append(s)
     return states

@@ -110,7 +110,8 @@ def holds(formula: Formula, state: set[Fact], objects_of: ObjectsOf) -> bool:
         return (not holds(formula.condition, state, objects_of)
                 or holds(formula.consequence, state, objects_of))
     test = all if formula.universal else any
-    return test(holds(substitute(formula.body, dict(zip(names, objs))), state, objects_of)
+    return test(holds(substitute(formula.body, dict(zip(names, objs, strict=True))), state,
+                      objects_of)
                 for names, objs in _assignments(formula.parameters, objects_of))
 
 
@@ -133,7 +134,7 @@ def expand(formula: Formula, objects_of: ObjectsOf, positive: bool = True) -> Fo
     if isinstance(formula, (And, Or)):
         parts = tuple(expand(p, objects_of, positive) for p in formula.parts)
         return (And if isinstance(formula, And) == positive else Or)(parts)
-    parts = tuple(expand(substitute(formula.body, dict(zip(names, objs))), objects_of,
+    parts = tuple(expand(substitute(formula.body, dict(zip(names, objs, strict=True))), objects_of,
                          positive)
                   for names, objs in _assignments(formula.parameters, objects_of))
     return (And if formula.universal == positive else Or)(parts)

@@ -148,7 +148,7 @@ def _instantiate_actions(domain: Domain, problem: Problem,
         names = [p.name for p in schema.parameters]
         for args in found[k]:
             pre, neg, add, delete = [_instantiate(part, args) for part in parts]
-            value = dict(zip(names, args))
+            value = dict(zip(names, args, strict=True))
             ground_effects = tuple(
                 GroundEffect(_instantiate(c, args), _instantiate(n, args),
                              _instantiate(a, args), _instantiate(d, args))

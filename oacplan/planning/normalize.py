@@ -89,7 +89,7 @@ def _effects(action: ActionSchema, objects_of) -> tuple[ConditionalEffect, ...]:
         for p in effect.parameters:
             tuples = [t + (o,) for t in tuples for o in objects_of(p.type)]
         for objs in tuples:
-            binding = dict(zip(names, objs))
+            binding = dict(zip(names, objs, strict=True))
             add = tuple(a.substitute(binding) for a in effect.add)
             delete = tuple(a.substitute(binding) for a in effect.delete)
             if effect.condition is None:

@@ -118,7 +118,7 @@ class _Facts:
 def _match(terms: tuple[Term, ...], fact: Fact, binding: list, rule: _Rule) -> list | None:
     """``binding`` extended so that the atom ``terms`` is ``fact``, or None."""
     new = binding
-    for term, obj in zip(terms, fact[1:]):
+    for term, obj in zip(terms, fact[1:], strict=True):
         if isinstance(term, int):
             have = new[term]
             if have is None:

@@ -255,7 +255,7 @@ def validate(domain: Domain, problem: Problem | None = None) -> None:
         if len(atom.args) != predicate.arity:
             raise atom.mark.error(f"{atom} has {len(atom.args)} arguments, predicate "
                                   f"'{predicate.name}' takes {predicate.arity}", what)
-        for arg, param in zip(atom.args, predicate.parameters):
+        for arg, param in zip(atom.args, predicate.parameters, strict=True):
             if is_variable(arg):
                 if variables is None:
                     raise atom.mark.error(f"{atom} has variable {arg} where an object was "

@@ -167,7 +167,7 @@ class Symmetry:
             n_colours = rank + 1
         perm = [0] * len(self.names)
         for cls in self.classes:
-            for target, x in zip(cls, sorted(cls, key=lambda x: (colour[x], x))):
+            for target, x in zip(cls, sorted(cls, key=lambda x: (colour[x], x)), strict=True):
                 perm[x] = target
         return true, perm
 

@@ -57,7 +57,7 @@ def _step(schema: ActionSchema, binding: dict[str, str], state: set[Fact], objec
     for effect in schema.effects:
         names = [p.name for p in effect.parameters]
         for objs in product(*(objects_of(p.type) for p in effect.parameters)):
-            inner = {**binding, **dict(zip(names, objs))}
+            inner = {**binding, **dict(zip(names, objs, strict=True))}
             if effect.condition is None or holds(substitute(effect.condition, inner), state,
                                                  objects_of):
                 add.update(_fact(a, inner) for a in effect.add)
@@ -85,7 +85,7 @@ def validate_plan(domain: Domain, problem: Problem,
         if len(args) != len(schema.parameters):
             raise InvalidPlan(f"{where}: takes {len(schema.parameters)} arguments")
         binding = {}
-        for param, arg in zip(schema.parameters, args):
+        for param, arg in zip(schema.parameters, args, strict=True):
             if arg not in objects or not domain.is_subtype(objects[arg], param.type):
                 raise InvalidPlan(f"{where}: '{arg}' is not an object of type {param.type}")
             binding[param.name] = arg

@@ -52,7 +52,7 @@ def plot_reaching(data: dict, out: Path) -> list[str]:
     joint.set_ylabel("joint angle (deg)")
     paths = [_save(fig, out / "reaching_examples.png")]
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.5))
-    for ax, name in zip(axes, ("constant", "quadratic", "single")):
+    for ax, name in zip(axes, ("constant", "quadratic", "single"), strict=True):
         _error_map(ax, data["queries"], data["errors"][name][:, 0],
                    f"{name}: joint error (eq. 18)", "deg", data["points"])
     paths.append(_save(fig, out / "reaching_errors.png"))
@@ -70,7 +70,7 @@ def plot_throwing(data: dict, out: Path) -> list[str]:
     paths = [_save(fig, out / "throwing_examples.png")]
     errors = data["errors"]["quadratic"]
     fig, axes = plt.subplots(1, 3, figsize=(15, 4))
-    for ax, c, name in zip(axes, (0, 1, 2), ("DMP, ABM", "DMP, Euler", "B-spline")):
+    for ax, c, name in zip(axes, (0, 1, 2), ("DMP, ABM", "DMP, Euler", "B-spline"), strict=True):
         _error_map(ax, data["baskets"], errors[:, c], f"{name}: landing error", "cm",
                    data["points"])
     paths.append(_save(fig, out / "throwing_errors.png"))
@@ -112,7 +112,7 @@ def plot_square(results: dict, out: Path) -> list[str]:
         part = traj.y[bounds[k]:bounds[k + 1] + 1]
         axes[0].plot(part[:, 0], part[:, 1], "b-" if k % 2 == 0 else "r--", lw=1.5)
     axes[0].set_title("(a) switch at 0.8 tau ('schaal')")
-    for ax, formulation in zip(axes[1:3], FORMULATIONS):
+    for ax, formulation in zip(axes[1:3], FORMULATIONS, strict=True):
         for i, fraction in enumerate(FRACTIONS):
             shade = 0.75 * i / (len(FRACTIONS) - 1)
             y = results[formulation, fraction]["trajectory"].y

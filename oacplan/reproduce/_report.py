@@ -41,7 +41,7 @@ class Table:
                                else " [measured (paper)]")]
         for line in [header, *body]:
             lines.append("  ".join(text.ljust(w) if c == 0 else text.rjust(w)
-                                   for c, (text, w) in enumerate(zip(line, widths))))
+                                   for c, (text, w) in enumerate(zip(line, widths, strict=True))))
         return "\n".join(lines)
 
 

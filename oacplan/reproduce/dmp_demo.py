@@ -131,9 +131,9 @@ def _path_figure(plt, paths: dict, title: str, obstacle: np.ndarray | None = Non
     figure, axes = plt.subplots(1, 2, figsize=(10, 4.2))
     for name, y in paths.items():
         style = "k-" if name == "demonstration" else "--" if name == "reproduction" else "-"
-        for axis, (i, j) in zip(axes, [(0, 1), (0, 2)]):
+        for axis, (i, j) in zip(axes, [(0, 1), (0, 2)], strict=True):
             axis.plot(y[:, i], y[:, j], style, label=name, lw=2 if style == "k-" else 1.3)
-    for axis, label in zip(axes, ["y (m)", "z (m)"]):
+    for axis, label in zip(axes, ["y (m)", "z (m)"], strict=True):
         axis.set_xlabel("x (m)")
         axis.set_ylabel(label)
         axis.set_aspect("equal", adjustable="datalim")

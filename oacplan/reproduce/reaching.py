@@ -66,7 +66,8 @@ def grid(corners: tuple[np.ndarray, np.ndarray], spacing: float,
          offset: float = 0.0) -> np.ndarray:
     """Points (P, 2) of a grid with ``spacing`` over the rectangle, shifted by ``offset``
     inwards."""
-    axes = [np.arange(lo + offset, hi - offset + 1e-9, spacing) for lo, hi in zip(*corners)]
+    axes = [np.arange(lo + offset, hi - offset + 1e-9, spacing)
+            for lo, hi in zip(*corners, strict=True)]
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 2)
 
 

@@ -80,7 +80,7 @@ def naive_chain(dmp: DMP, fraction: float, velocity: bool):
             switches.append(done)
             start = piece.y[n]
             start_velocity = piece.yd[n] if velocity else np.zeros(2)
-    y, yd, ydd = (np.concatenate(p) for p in zip(*parts))
+    y, yd, ydd = (np.concatenate(p) for p in zip(*parts, strict=True))
     return y, yd, ydd, switches
 
 

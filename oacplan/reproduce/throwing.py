@@ -82,12 +82,12 @@ def measure(spacing: float = SPACING, test_spacing: float = 0.25,
         library = ExampleLibrary(n_basis=N_BASIS, formulation="ude", model=model)
         splines = [SplineLibrary(N_BASIS, velocities, None, model)
                    for velocities in (False, True)]
-        for p, (t, y, yd, ydd, _) in zip(points, examples):
+        for p, (t, y, yd, ydd, _) in zip(points, examples, strict=True):
             library.add(p, t, y, yd, ydd)
         widths[model] = library.kernel_width
         for spline in splines:
             spline.kernel_width = widths[model]
-            for p, (t, y, yd, ydd, _) in zip(points, examples):
+            for p, (t, y, yd, ydd, _) in zip(points, examples, strict=True):
                 spline.add(p, t, y, yd)
         errors = np.empty((len(baskets), 4))
         for i, basket in enumerate(baskets):

@@ -81,7 +81,7 @@ class Panda:
 
     def reset(self, q, opening: float = MAX_OPENING) -> None:
         """Teleport to joint positions ``q`` and finger ``opening`` (no dynamics)."""
-        for j, value in zip(ARM_JOINTS, q):
+        for j, value in zip(ARM_JOINTS, q, strict=True):
             pybullet.resetJointState(self.body, j, float(value), 0.0, physicsClientId=self.client)
         for j in FINGER_JOINTS:
             pybullet.resetJointState(self.body, j, opening / 2.0, 0.0, physicsClientId=self.client)

@@ -108,7 +108,7 @@ class ArmGeometry:
         states = pybullet.getLinkStates(self.arm.body, self.links,
                                         computeForwardKinematics=True,
                                         physicsClientId=self.arm.client)
-        for link, state in zip(self.links, states):
+        for link, state in zip(self.links, states, strict=True):
             rotation = to_matrix(from_pybullet(state[1]))
             offset, local = self.local[link]
             centre = np.asarray(state[0]) + rotation @ offset

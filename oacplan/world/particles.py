@@ -45,5 +45,5 @@ def count_inside(client: int, container: Body, particles: list[int],
     within = inside(client, container, positions(client, particles))
     if max_speed is None:
         return int(within.sum())
-    return sum(1 for particle, yes in zip(particles, within) if yes and np.linalg.norm(
+    return sum(1 for particle, yes in zip(particles, within, strict=True) if yes and np.linalg.norm(
         pybullet.getBaseVelocity(particle, physicsClientId=client)[0]) <= max_speed)

@@ -182,7 +182,7 @@ class World:
             old_position, old_orientation = pybullet.getBasePositionAndOrientation(
                 body.id, physicsClientId=self.client)
             carried = [p for p, yes in zip(self.particles, self.inside(
-                name, self.particle_positions())) if yes]
+                name, self.particle_positions()), strict=True) if yes]
         pybullet.resetBasePositionAndOrientation(body.id, position.tolist(),
                                                  to_pybullet(orientation),
                                                  physicsClientId=self.client)

@@ -288,7 +288,7 @@ def read_grid(directory, name: str = "grasp_cup") -> list[Demo]:
     grid = GRIDS[name]
     demos = [read_csv(Path(directory) / f"{name}_{i}.csv") for i in range(len(grid))]
     return [Demo(d.name, d.t, d.position, d.orientation, d.gripper, tuple(q))
-            for d, q in zip(demos, grid)]
+            for d, q in zip(demos, grid, strict=True)]
 
 
 def record_library(directory, seed: int = 0) -> list[Demo]:

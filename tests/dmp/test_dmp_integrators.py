@@ -246,7 +246,7 @@ def test_float_quaternion_maps_equal_the_vectorized_ones():
                            np.zeros((1, 3)), 3.1 * np.eye(3)))
     quaternions = quat.exp_rotation(rotations) * rng.choice([-1.0, 1.0], size=(len(rotations), 1))
     others = quat.exp_rotation(rng.normal(size=(len(rotations), 3)))
-    for r, a, b in zip(rotations, quaternions, others):
+    for r, a, b in zip(rotations, quaternions, others, strict=True):
         rt, at, bt = tuple(r.tolist()), tuple(a.tolist()), tuple(b.tolist())
         np.testing.assert_allclose(quat.exp_rotation_tuple(rt), quat.exp_rotation(r),
                                    rtol=0, atol=1e-15)

@@ -95,9 +95,10 @@ def test_large_libraries_search_a_tree_with_the_same_results(monkeypatch):
     scanned = KernelSupport(points, np.array([1.0, 2.0]), 0.2)
     assert with_tree._tree is not None and scanned._tree is None
     for query in rng.uniform(-1, 1, (50, 2)):
-        for a, b in zip(with_tree.weights(query, exclude=3), scanned.weights(query, exclude=3)):
+        for a, b in zip(with_tree.weights(query, exclude=3), scanned.weights(query, exclude=3),
+                        strict=True):
             np.testing.assert_array_equal(a, b)
-        for a, b in zip(with_tree.nearest(query), scanned.nearest(query)):
+        for a, b in zip(with_tree.nearest(query), scanned.nearest(query), strict=True):
             np.testing.assert_array_equal(a, b)
     np.testing.assert_array_equal(with_tree.nearest_other(points[:20])[1],
                                   scanned.nearest_other(points[:20])[1])

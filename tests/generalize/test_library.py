@@ -52,13 +52,13 @@ def test_weights_equal_eq11_solved_from_the_raw_samples(formulation):
                              model="constant")
     goals = reaching.grid((np.array([0.3, -0.2]), np.array([0.5, 0.0])), 0.1)
     demos = [reaching.example(ARM, g) for g in goals]
-    for g, demo in zip(goals, demos):
+    for g, demo in zip(goals, demos, strict=True):
         library.add(g, *demo)
     query = np.array([0.43, -0.08])
     # Ude eq. 11 directly: stack sqrt(K_k) X_k and sqrt(K_k) f_k over the examples.
     centres = basis_centres(20, library.alpha_x)
     rows, targets = [], []
-    for g, (t, y, yd, ydd) in zip(goals, demos):
+    for g, (t, y, yd, ydd) in zip(goals, demos, strict=True):
         kernel = tricube(np.linalg.norm(g - query) / 0.25)
         tau = t[-1]
         x = phase(t, tau, library.alpha_x)

@@ -140,7 +140,7 @@ def test_dnf_of_the_expansion_is_true_exactly_where_the_formula_is(formula):
     disjuncts = dnf(expand(closed, objects_of))
     facts = [(a.predicate, *a.args) for a in ATOMS]
     for bits in itertools.product((False, True), repeat=len(facts)):
-        state = {f for f, b in zip(facts, bits) if b}
+        state = {f for f, b in zip(facts, bits, strict=True) if b}
         by_dnf = any(all((a.predicate, *a.args) in state for a in pos) and
                      not any((a.predicate, *a.args) in state for a in neg)
                      for pos, neg, _, _ in disjuncts)

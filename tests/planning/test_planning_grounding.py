@@ -96,7 +96,7 @@ def brute_force_operators(domain: Domain, problem: Problem) -> set[str]:
         new = set(reached)
         for action in domain.actions:
             for args in tuples[action.name]:
-                binding = dict(zip((p.name for p in action.parameters), args))
+                binding = dict(zip((p.name for p in action.parameters), args, strict=True))
                 if fine(action, binding) and all(sub(a, binding) in reached
                                                  for a in action.precondition):
                     new |= {sub(a, binding) for a in action.add}
@@ -106,7 +106,7 @@ def brute_force_operators(domain: Domain, problem: Problem) -> set[str]:
     applicable = []
     for action in domain.actions:
         for args in tuples[action.name]:
-            binding = dict(zip((p.name for p in action.parameters), args))
+            binding = dict(zip((p.name for p in action.parameters), args, strict=True))
             if fine(action, binding) and all(sub(a, binding) in reached
                                              for a in action.precondition):
                 applicable.append((action, args, binding))

@@ -44,7 +44,7 @@ def test_new_formulation_keeps_the_bump_and_the_accelerations(fig2):
 
 def row(table: dict, label: str) -> dict:
     values = next(r["measured"] for r in table["rows"] if r["label"] == label)
-    return dict(zip(table["columns"], values))
+    return dict(zip(table["columns"], values, strict=True))
 
 
 def test_square_report_and_plot(tmp_path, capsys):

@@ -38,7 +38,7 @@ def test_noise_is_seeded_and_has_the_given_spread(world):
     readings = [Perception(world, 0.004, 0.02, seed=7) for _ in range(2)]
     a = [readings[0].pose("cup") for _ in range(400)]
     b = [readings[1].pose("cup") for _ in range(400)]
-    assert all(np.array_equal(x.position, y.position) for x, y in zip(a, b))
+    assert all(np.array_equal(x.position, y.position) for x, y in zip(a, b, strict=True))
     other = Perception(world, 0.004, 0.02, seed=8).pose("cup")
     assert not np.array_equal(other.position, a[0].position)
     offsets = np.array([x.position for x in a]) - truth.position

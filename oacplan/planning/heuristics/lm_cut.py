@@ -58,7 +58,7 @@ class LmCutHeuristic:
         self.cost.append(0)
         self.users: list[list[int]] = [[] for _ in range(self.n_facts)]
         self.achievers: list[list[int]] = [[] for _ in range(self.n_facts)]
-        for o, (pre, add) in enumerate(zip(self.pre, self.add)):
+        for o, (pre, add) in enumerate(zip(self.pre, self.add, strict=True)):
             for f in pre:
                 self.users[f].append(o)
             for f in add:
