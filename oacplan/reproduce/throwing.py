@@ -54,8 +54,8 @@ def release(trajectory, release_time: float) -> tuple[np.ndarray, np.ndarray]:
     for d in range(trajectory.y.shape[1]):
         piece = BPoly.from_derivatives(t[i:i + 2], [ends[0][d], ends[1][d]])
         states.append([piece(release_time), piece.derivative()(release_time)])
-    states = np.array(states)
-    return states[:, 0], states[:, 1]
+    joint = np.array(states)
+    return joint[:, 0], joint[:, 1]
 
 
 def summarize(errors: np.ndarray, inner: np.ndarray) -> dict[str, list[float]]:
@@ -82,12 +82,12 @@ def measure(spacing: float = SPACING, test_spacing: float = 0.25,
         library = ExampleLibrary(n_basis=N_BASIS, formulation="ude", model=model)
         splines = [SplineLibrary(N_BASIS, velocities, None, model)
                    for velocities in (False, True)]
-        for p, (t, y, yd, ydd, _) in zip(points, examples):
+        for p, (t, y, yd, ydd, _) in zip(points, examples, strict=True):
             library.add(p, t, y, yd, ydd)
         widths[model] = library.kernel_width
         for spline in splines:
             spline.kernel_width = widths[model]
-            for p, (t, y, yd, ydd, _) in zip(points, examples):
+            for p, (t, y, yd, ydd, _) in zip(points, examples, strict=True):
                 spline.add(p, t, y, yd)
         errors = np.empty((len(baskets), 4))
         for i, basket in enumerate(baskets):

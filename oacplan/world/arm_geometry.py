@@ -20,8 +20,8 @@ from pathlib import Path
 
 import fcl
 import numpy as np
-from oacplan.world.bullet import pybullet
 
+from oacplan.world.bullet import pybullet
 from oacplan.world.frames import from_pybullet, to_matrix
 from oacplan.world.geometry import GeometryMirror
 
@@ -48,7 +48,8 @@ class Clearance:
 
 def _read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """Vertices (V, 3) and triangles (F, 3) of a Wavefront OBJ file (polygons fanned)."""
-    vertices, faces = [], []
+    vertices: list[list[float]] = []
+    faces: list[list[int]] = []
     for line in path.read_text(encoding="utf-8").splitlines():
         parts = line.split()
         if not parts:
@@ -138,7 +139,7 @@ class ArmGeometry:
         states = pybullet.getLinkStates(self.arm.body, self.links,
                                         computeForwardKinematics=True,
                                         physicsClientId=self.arm.client)
-        for link, state in zip(self.links, states):
+        for link, state in zip(self.links, states, strict=True):
             rotation = to_matrix(from_pybullet(state[1]))
             offset, local = self.local[link]
             centre = np.asarray(state[0]) + rotation @ offset

@@ -14,11 +14,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
-from oacplan.world.frames import from_axis_angle, to_pybullet
 from oacplan.oac.kinds import Kind
-
+from oacplan.world.bullet import pybullet
+from oacplan.world.frames import from_axis_angle, to_pybullet
 
 LIFT = 0.0005      # m between a container's wall segments and its bottom face
 
@@ -59,8 +58,9 @@ def _container_pieces(diameter: float, height: float, wall: float, bottom: float
     """(shape kwargs, position, orientation xyzw) for the bottom and each wall segment."""
     radius = diameter / 2.0
     width = 2.0 * radius * math.tan(math.pi / segments)
-    pieces = [(dict(shapeType=pybullet.GEOM_CYLINDER, radius=radius, length=bottom),
-               [0.0, 0.0, bottom / 2.0], [0, 0, 0, 1])]
+    pieces: list[tuple[dict, list[float], list[float]]] = [
+        (dict(shapeType=pybullet.GEOM_CYLINDER, radius=radius, length=bottom),
+         [0.0, 0.0, bottom / 2.0], [0, 0, 0, 1])]
     # The walls end LIFT above the bottom face: standing flat, only the disc touches the
     # table (half the contacts, half the physics' cost); tilted by more than a degree the
     # walls' edges touch too and keep a cylinder-on-cylinder contact from rocking over.

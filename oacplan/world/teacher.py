@@ -22,18 +22,18 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from oacplan.world.bullet import pybullet
 
 from oacplan.errors import InputError
 from oacplan.oac.demonstration import COLUMNS, read_demonstration
+from oacplan.world.bullet import pybullet
 from oacplan.world.facts import filled, hand_empty, holding
+from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.particles import count_inside
 from oacplan.world.perception import Perception
 from oacplan.world.scene import World
 from oacplan.world.scripted import Script, Waypoint, grasp, grasp_waypoints, pour_waypoints, run
-from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
 
 RATE = 480                      # Hz, as the Sarcos recordings
 HEADER = ",".join(COLUMNS)     # the format of oacplan.oac.demonstration
@@ -288,7 +288,7 @@ def read_grid(directory, name: str = "grasp_cup") -> list[Demo]:
     grid = GRIDS[name]
     demos = [read_csv(Path(directory) / f"{name}_{i}.csv") for i in range(len(grid))]
     return [Demo(d.name, d.t, d.position, d.orientation, d.gripper, tuple(q))
-            for d, q in zip(demos, grid)]
+            for d, q in zip(demos, grid, strict=True)]
 
 
 def record_library(directory, seed: int = 0) -> list[Demo]:

@@ -30,8 +30,8 @@ import numpy as np
 from oacplan.dmp import CartesianDMP, ExampleLibrary
 from oacplan.world.facts import ON_TABLE, holding, upright
 from oacplan.world.frames import multiply, to_matrix
-from oacplan.world.gripper import MAX_OPENING, grip_command, reach_end
 from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.gripper import MAX_OPENING, grip_command, reach_end
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.perception import Perception
 from oacplan.world.scene import World
@@ -41,7 +41,7 @@ from oacplan.world.teacher import APPROACH, SINGLE, Demo, read_csv, read_grid
 PLACE_RADIUS = 0.02   # m: a placed object's bottom centre this near the target (as taught)
 
 
-def follow(world, position, velocity, quaternion, angular_velocity, gripper,
+def follow(world, position, velocity, quaternion, angular_velocity, gripper, *,
            hold: float = 1.0, open_width: float = MAX_OPENING) -> None:
     """Track sampled desired TCP states (one per physics step), then hold the last.
 
@@ -160,7 +160,7 @@ class Generalizers:
     and place), each read when first used: the single one (Pastor) and the grid with
     its LWR library (Ude)."""
 
-    def __init__(self, directory):
+    def __init__(self, directory: str | Path) -> None:
         self.directory = Path(directory)
         self._read: dict[str, tuple[Demo, ExampleLibrary]] = {}
 

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from dmp_demos import curved_path, rotating_pose, rotation_angle
 
-from oacplan.dmp import DMP, CartesianDMP, CouplingTerm
-from oacplan.dmp import _orientation, _quaternion as quat
+from oacplan.dmp import DMP, CartesianDMP, CouplingTerm, _orientation
+from oacplan.dmp import _quaternion as quat
 from oacplan.dmp._cartesian import _chart_tuple
 from oacplan.dmp._integrators import advance
 from oacplan.dmp._recurrence import linear_recurrence
@@ -246,7 +246,7 @@ def test_float_quaternion_maps_equal_the_vectorized_ones():
                            np.zeros((1, 3)), 3.1 * np.eye(3)))
     quaternions = quat.exp_rotation(rotations) * rng.choice([-1.0, 1.0], size=(len(rotations), 1))
     others = quat.exp_rotation(rng.normal(size=(len(rotations), 3)))
-    for r, a, b in zip(rotations, quaternions, others):
+    for r, a, b in zip(rotations, quaternions, others, strict=True):
         rt, at, bt = tuple(r.tolist()), tuple(a.tolist()), tuple(b.tolist())
         np.testing.assert_allclose(quat.exp_rotation_tuple(rt), quat.exp_rotation(r),
                                    rtol=0, atol=1e-15)
