@@ -39,7 +39,7 @@ def register(subparsers, help: str) -> None:
     parser.add_argument("--perturb", nargs="?", const="push", metavar="KIND",
                         help="a fault per run, seeded: push (the default), move or knock")
     parser.add_argument("--shipped", action="store_true",
-                        help="the five shipped tasks (domains/*.yaml) at each seed instead "
+                        help="the shipped tasks (domains/*.yaml) at each seed instead "
                              "of generated ones")
     parser.add_argument("--randomize", action="store_true",
                         help="jitter the objects' poses within their places (seeded)")
