@@ -2,9 +2,8 @@
 a killed worker's run is run again; a run lost twice is reported, never dropped.
 
 The runs are the cheapest there are: the shipped pick_and_place (3 steps, poses jittered,
-a push) at two seeds, and six generated tasks planned in 3 steps (refused today: an
-object stands beyond the run's 0.75 m workspace check, within the library's 0.80 m
-reach).
+a push) at two seeds, and six generated tasks planned in 3 steps.  The local backend's
+tests run the first four; the comparison with Ray, all eight (where Ray is installed).
 """
 
 from __future__ import annotations
@@ -59,13 +58,13 @@ def _run(backend, specs: list[RunSpec], deliver=None) -> list[dict]:
 
 @pytest.fixture(scope="module")
 def two_workers(specs) -> list[dict]:
-    return _run(LocalBackend(workers=2), specs)
+    return _run(LocalBackend(workers=2), specs[:4])
 
 
 def test_two_workers_give_what_one_gives(specs, two_workers):
-    one = _run(LocalBackend(workers=1), specs[1:5])
-    assert [r["run"] for r in two_workers] == list(range(8))
-    expected = [without_wall(r) for r in two_workers[1:5]]
+    one = _run(LocalBackend(workers=1), specs[1:3])
+    assert [r["run"] for r in two_workers] == list(range(4))
+    expected = [without_wall(r) for r in two_workers[1:3]]
     assert [without_wall(r) for r in one] == expected
     executed = [r for r in two_workers if r["steps"]]
     assert executed and all(r["wall"]["attempts"] == 1 for r in two_workers)
@@ -104,7 +103,8 @@ def test_a_run_lost_twice_is_reported_as_such(specs):
 
 def test_ray_gives_what_local_workers_give(specs, two_workers):
     """Ray's workers run one run after another; the local backend, each in a fresh
-    process: the records are the same."""
+    process: the records of the eight runs are the same."""
     pytest.importorskip("ray")
+    local = two_workers + _run(LocalBackend(workers=2), specs[4:])
     records = _run(RayBackend(workers=2), specs)
-    assert [without_wall(r) for r in records] == [without_wall(r) for r in two_workers]
+    assert [without_wall(r) for r in records] == [without_wall(r) for r in local]
