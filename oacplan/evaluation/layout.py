@@ -18,8 +18,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from oacplan.oac.scene import Scene
 from oacplan.oac.kinds import Kind
+from oacplan.oac.scene import Scene
 
 # m between the footprints of two objects on the table: the open fingers reach 2.3 cm
 # beyond a cup's rim (8 cm opening plus 1 cm fingers round a 5.5 cm cup), so nearer

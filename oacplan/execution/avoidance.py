@@ -24,6 +24,7 @@ from oacplan.dmp import CouplingTerm, ObstacleAvoidance
 from oacplan.execution.parameters import AvoidanceParameters
 from oacplan.world.arm_geometry import Clearance
 
+
 class BoundedAvoidance(CouplingTerm):
     """The sum of eq. 10 terms, its acceleration bounded by ``limit`` (m/s^2).
 

@@ -42,14 +42,15 @@ from oacplan.dmp import CartesianDMP
 from oacplan.execution.behaviours import BEHAVIOURS, Behaviour
 from oacplan.execution.parameters import ExecutionParameters, SpeedLimits
 from oacplan.oac.demonstration import Demonstration
-from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.kinds import read_kind
+from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.movement import Binding, Movement
 from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
 from oacplan.world.grasp import approach_direction, grasp_point
-from oacplan.world.placement import grip_width
 from oacplan.world.gripper import MAX_OPENING, reach_end
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
+from oacplan.world.placement import grip_width
+
 
 def shortest_tau(demo: Demonstration, limits: SpeedLimits = SpeedLimits()) -> float:
     """The shortest duration (s) at which the demonstration's peak speed and turn rate

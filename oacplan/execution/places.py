@@ -27,7 +27,6 @@ from oacplan.world.perception import Perception
 from oacplan.world.scene import Location
 
 
-
 def _movable(task) -> list[str]:
     """The objects the task places somewhere (``at`` in its initial facts)."""
     return sorted({a.args[0] for a in task.problem.init if a.predicate == "at"})

@@ -33,6 +33,7 @@ from oacplan.execution.held import HeldPose
 from oacplan.execution.parameters import PourParameters
 from oacplan.world.frames import error_vector, from_axis_angle, multiply, to_matrix
 
+
 def full_tilt_time(t: np.ndarray, quaternions: np.ndarray,
                    full_tilt: float = PourParameters.full_tilt) -> float:
     """Time (s) of the last sample within ``full_tilt`` (rad) of the demonstration's

@@ -23,8 +23,6 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-
-from oacplan.world.arm_geometry import ArmGeometry
 from oacplan.execution.behaviours import BEHAVIOURS
 from oacplan.execution.binding import Binder, learned_movements
 from oacplan.execution.chains import run_plan
@@ -45,6 +43,7 @@ from oacplan.outputs import check_file
 from oacplan.planning.fact import fact_text
 from oacplan.planning.planner import DEFAULT_PLANNER, NoPlan, plan
 from oacplan.world import ObjectSpec, World
+from oacplan.world.arm_geometry import ArmGeometry
 from oacplan.world.geometry import GeometryMirror
 from oacplan.world.perception import Perception
 from oacplan.world.placement import object_specs

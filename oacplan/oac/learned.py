@@ -34,8 +34,12 @@ from numpy.typing import ArrayLike
 
 from oacplan.dmp import CartesianDMP
 from oacplan.oac import learned_examples
-from oacplan.oac.demonstration import (Demonstration, parse_demonstration,
-                                       read_demonstration, unreadable)
+from oacplan.oac.demonstration import (
+    Demonstration,
+    parse_demonstration,
+    read_demonstration,
+    unreadable,
+)
 from oacplan.oac.learned_examples import LearnedExamples
 from oacplan.oac.movement import Movement
 

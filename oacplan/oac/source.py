@@ -17,7 +17,6 @@ import yaml
 from oacplan.errors import InputError
 from oacplan.planning.schema import Mark
 
-
 MAX_DEPTH = 64      # nesting of lists and mappings; far beyond any file of the formats
 
 

@@ -10,9 +10,9 @@ import textwrap
 
 import pytest
 import yaml
-from authoring_helpers import ROOT
 
 import oacplan.cli
+from authoring_helpers import ROOT
 from oacplan.oac import load_task
 
 TASK = textwrap.dedent("""\

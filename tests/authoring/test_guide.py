@@ -26,9 +26,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import pytest
-from authoring_helpers import ROOT
 
 import oacplan.cli
+from authoring_helpers import ROOT
 
 GUIDE = ROOT / "docs" / "guide.md"
 

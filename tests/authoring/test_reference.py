@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pytest
 import yaml
-from authoring_helpers import ROOT, copy_tree, load
 
+from authoring_helpers import ROOT, copy_tree, load
 from oacplan.errors import InputError
 from oacplan.oac.keys import FORMATS, NO_DEFAULT, SECTIONS
 from oacplan.oac.keys.generate import generated
@@ -96,7 +96,6 @@ def _edited(tree: Path, section: str, change) -> tuple[str, Path]:
 def _loaded(fmt: str, path: Path):
     """The loaded object of a file (what :data:`DEFAULTS` reads)."""
     from authoring_helpers import shipped_vocabulary
-
     from oacplan.oac import load_library, load_task
     from oacplan.oac.kinds import read_kind
     from oacplan.oac.primitive import read_primitive

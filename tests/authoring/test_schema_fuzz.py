@@ -23,10 +23,10 @@ from pathlib import Path
 
 import pytest
 import yaml
-from authoring_helpers import ROOT, SHIPPED, copy_tree, loader_error, schema_errors
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+from authoring_helpers import ROOT, SHIPPED, copy_tree, loader_error, schema_errors
 from oacplan.oac.keys import SECTIONS
 
 pytest.importorskip("jsonschema")

@@ -7,9 +7,9 @@ from __future__ import annotations
 import json
 
 import pytest
-from authoring_helpers import ROOT, SHIPPED, schema_errors
 
 import oacplan.cli
+from authoring_helpers import ROOT, SHIPPED, schema_errors
 
 jsonschema = pytest.importorskip("jsonschema")
 

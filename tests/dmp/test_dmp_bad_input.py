@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from dmp_demos import curved_path, rotating_pose
 
+from dmp_demos import curved_path, rotating_pose
 from oacplan.dmp import DMP, CartesianDMP, ObstacleAvoidance
 
 T = np.linspace(0.0, 1.0, 101)

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from dmp_demos import rotating_pose, rotation_angle
 
+from dmp_demos import rotating_pose, rotation_angle
 from oacplan.dmp import CartesianDMP
 from oacplan.dmp import _quaternion as quat
 

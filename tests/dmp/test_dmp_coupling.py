@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 import pytest
-from dmp_demos import minimum_jerk, rotating_pose
 
+from dmp_demos import minimum_jerk, rotating_pose
 from oacplan.dmp import DMP, CartesianDMP, CouplingTerm, ObstacleAvoidance
 
 OBSTACLE = np.array([0.5, 0.0, 0.0])

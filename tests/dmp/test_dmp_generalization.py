@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from dmp_demos import curved_path, minimum_jerk
 
+from dmp_demos import curved_path, minimum_jerk
 from oacplan.dmp import DMP
 
 T = np.linspace(0.0, 1.0, 1001)

@@ -8,8 +8,8 @@ import math
 
 import numpy as np
 import pytest
-from dmp_demos import curved_path, rotating_pose, rotation_angle
 
+from dmp_demos import curved_path, rotating_pose, rotation_angle
 from oacplan.dmp import DMP, CartesianDMP, CouplingTerm, _orientation
 from oacplan.dmp import _quaternion as quat
 from oacplan.dmp._cartesian import _chart_tuple

@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 import pytest
-from dmp_demos import curved_path, rotating_pose
 
+from dmp_demos import curved_path, rotating_pose
 from oacplan.dmp import DMP, CartesianDMP
 
 T = np.linspace(0.0, 1.0, 501)

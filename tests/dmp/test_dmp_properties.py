@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import numpy as np
-from dmp_demos import rotation_angle
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from dmp_demos import rotation_angle
 from oacplan.dmp import DMP, CartesianDMP
 from oacplan.dmp import _quaternion as quat
 

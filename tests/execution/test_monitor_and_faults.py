@@ -13,8 +13,8 @@ from oacplan.errors import InputError
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.parameters import AvoidanceParameters
 from oacplan.execution.perturb import Fault
-from oacplan.oac import load_task
 from oacplan.execution.simulation import read_simulation
+from oacplan.oac import load_task
 
 
 @pytest.mark.sim

@@ -3,9 +3,9 @@ away after the movement started, past the ball, checked in the simulator."""
 
 from __future__ import annotations
 
-import pytest
-
 from pathlib import Path
+
+import pytest
 
 from oacplan.execution import RunOptions, run_task
 

@@ -7,11 +7,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from execution_tasks import ROOT
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.parameters import FaultParameters
 from oacplan.execution.perturb import Fault
-
-from execution_tasks import ROOT
 
 pytestmark = pytest.mark.sim
 

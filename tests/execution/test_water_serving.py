@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-import pytest
-
 import numpy as np
+import pytest
 
 from execution_tasks import ROOT, write_task
 from oacplan.execution import RunOptions, run_task

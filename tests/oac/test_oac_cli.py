@@ -5,10 +5,9 @@ from __future__ import annotations
 import pytest
 
 import oacplan.cli
+from oac_helpers import DOMAINS
 from oacplan.oac import load_task
 from oacplan.planning.pddl import domain_text, problem_text, read
-
-from oac_helpers import DOMAINS
 
 
 @pytest.fixture

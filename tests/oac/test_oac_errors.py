@@ -9,10 +9,9 @@ from __future__ import annotations
 import pytest
 import yaml
 
+from oac_helpers import BASE_TASK, where
 from oacplan.errors import InputError
 from oacplan.oac import load_library, load_task
-
-from oac_helpers import BASE_TASK, where
 
 
 def failure(path, loader=load_task) -> InputError:

@@ -5,12 +5,11 @@ from __future__ import annotations
 import pytest
 import yaml
 
+from oac_helpers import BASE_TASK
 from oacplan.errors import InputError
 from oacplan.oac import load_task
 from oacplan.oac.facts import parse_condition
 from oacplan.oac.source import YNode
-
-from oac_helpers import BASE_TASK
 
 
 def parse(text: str, negation=True, equality=True):

@@ -7,14 +7,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from oac_helpers import LIBRARY, where
 from oacplan.cli import main
 from oacplan.dmp import CartesianDMP
 from oacplan.errors import InputError
 from oacplan.oac import load_library
 from oacplan.oac.demonstration import read_demonstration
 from oacplan.oac.learn import learn_library, learn_movement
-
-from oac_helpers import LIBRARY, where
 
 RELEASE_DMP = "  dmp: ../dmps/release.npz\n"
 

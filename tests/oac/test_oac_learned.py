@@ -12,14 +12,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from oac_helpers import LIBRARY, where
 from oacplan.dmp import CartesianDMP
 from oacplan.errors import InputError
 from oacplan.oac import learned_examples, load_library
 from oacplan.oac.demonstration import read_demonstration
 from oacplan.oac.learn import learn_examples, learn_movement
 from oacplan.oac.learned import LearnedMovement
-
-from oac_helpers import LIBRARY, where
 from test_oac_learn import snapshot
 
 GRASP_HEIGHT = 0.045      # m: the teacher grasps a cup at half its 9 cm height

@@ -12,11 +12,10 @@ from __future__ import annotations
 
 import pytest
 
+from oac_helpers import DOMAINS
 from oacplan.oac import load_task
 from oacplan.planning.pddl import domain_text, problem_text
 from oacplan.planning.planner import plan
-
-from oac_helpers import DOMAINS
 
 OPTIMAL = {"water_serving": 6, "pick_and_place": 3, "clear_coaster": 6, "serve_far": 12,
            "swap_coasters": 9}

@@ -6,13 +6,12 @@ import shutil
 
 import pytest
 
+from oac_helpers import DOMAINS, LIBRARY, SCENE, where
 from oacplan.errors import InputError
 from oacplan.oac import load_library, load_task
 from oacplan.planning.pddl import domain_text, problem_text
 from oacplan.planning.schema import Atom, validate
 from oacplan.world.teacher import BOTTLE_GRID, GRID
-
-from oac_helpers import DOMAINS, LIBRARY, SCENE, where
 
 TASKS = sorted(DOMAINS.glob("*.yaml"))
 

@@ -11,13 +11,13 @@ import itertools
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from planning_paths import ROOT
 
 from oacplan.planning.formula import And, Imply, Not, Or, Quantified, dnf, expand, holds
 from oacplan.planning.pddl import read, requirement_warning
 from oacplan.planning.planner import plan
 from oacplan.planning.schema import Atom, Parameter
 from oacplan.planning.validation import validate_plan
+from planning_paths import ROOT
 
 ADL = ROOT / "tests" / "data" / "adl"
 # task -> the feature it exercises

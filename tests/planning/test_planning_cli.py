@@ -7,6 +7,7 @@ import json
 from pathlib import Path
 
 import pytest
+
 from planning_paths import IPC, ROOT
 from test_planning_unsolvable import KEYS
 

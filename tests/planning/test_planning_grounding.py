@@ -7,8 +7,6 @@ import itertools
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from planning_paths import IPC
-from test_planning_pddl import DOMAIN, PROBLEM
 
 from oacplan.planning.grounding import ground, objects_by_type
 from oacplan.planning.pddl import parse_domain, parse_problem, read
@@ -21,6 +19,8 @@ from oacplan.planning.schema import (
     Predicate,
     Problem,
 )
+from planning_paths import IPC
+from test_planning_pddl import DOMAIN, PROBLEM
 
 REFRESH = """(define (domain r) (:requirements :strips)
   (:predicates (p ?x) (q ?x))

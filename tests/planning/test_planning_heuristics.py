@@ -9,7 +9,6 @@ from __future__ import annotations
 import random
 
 import pytest
-from planning_paths import IPC
 
 from oacplan.planning.grounding import ground
 from oacplan.planning.heuristics import (
@@ -20,6 +19,7 @@ from oacplan.planning.heuristics import (
 )
 from oacplan.planning.pddl import read
 from oacplan.planning.search import breadth_first
+from planning_paths import IPC
 
 
 def test_without_the_c_extension_the_planner_finds_the_same_optimal_cost(monkeypatch):

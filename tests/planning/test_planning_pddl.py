@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-from planning_paths import IPC
 
 from benchmarks import water_serving
 from oacplan.errors import InputError
@@ -14,6 +13,7 @@ from oacplan.planning.pddl import (
     problem_text,
     read,
 )
+from planning_paths import IPC
 
 DOMAIN = """(define (domain d)
   (:requirements :strips :typing :negative-preconditions :equality)

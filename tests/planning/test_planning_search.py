@@ -8,7 +8,6 @@ import math
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from planning_paths import IPC
 
 from oacplan.planning.grounding import ground
 from oacplan.planning.heuristics import FFHeuristic, HMaxHeuristic, LmCutHeuristic
@@ -17,6 +16,7 @@ from oacplan.planning.planner import PLANNERS, NoPlan, plan
 from oacplan.planning.schema import ActionSchema, Atom, Domain, Predicate, Problem
 from oacplan.planning.search import astar, breadth_first
 from oacplan.planning.task import members
+from planning_paths import IPC
 
 pyperplan = pytest.importorskip("pyperplan", reason="pyperplan is in the bench extra")
 from pyperplan.search import astar_search

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 import pytest
 from hypothesis import given, settings
-from planning_paths import IPC
-from test_planning_grounding import lifted_tasks
 
 from benchmarks import water_serving
 from oacplan.planning.grounding import ground
 from oacplan.planning.pddl import parse_domain, parse_problem, read
 from oacplan.planning.planner import NoPlan, plan
 from oacplan.planning.symmetry import Symmetry, interchangeable_objects
+from planning_paths import IPC
+from test_planning_grounding import lifted_tasks
 
 
 def water(n: int, layout: str = "free"):

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from chains import DT, TAU, cartesian_primitive, jump, rotation_between, smooth_floor
 
+from chains import DT, TAU, cartesian_primitive, jump, rotation_between, smooth_floor
 from oacplan.dmp import Sequencer
 from oacplan.dmp import _quaternion as quat
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from chains import CORNERS, DT, TAU, jump, primitive, smooth_floor
 
+from chains import CORNERS, DT, TAU, jump, primitive, smooth_floor
 from oacplan.dmp import DMP, CouplingTerm, Sequencer
 
 

@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import pytest
-from chains import cartesian_primitive, primitive
 
+from chains import cartesian_primitive, primitive
 from oacplan.dmp import DMP, Sequencer
 
 

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from chains import CORNERS, DT, TAU, hand_made_chain, jump, primitive, smooth_floor
 
+from chains import CORNERS, DT, TAU, hand_made_chain, jump, primitive, smooth_floor
 from oacplan.dmp import Sequencer
 from oacplan.dmp._handover import RELAX
 from oacplan.reproduce._minimum_jerk import minimum_jerk

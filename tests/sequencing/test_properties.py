@@ -4,10 +4,10 @@ reach their last goal."""
 from __future__ import annotations
 
 import numpy as np
-from chains import DT, jump, primitive, smooth_floor
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from chains import DT, jump, primitive, smooth_floor
 from oacplan.dmp import Sequencer
 
 PRIMITIVES = {name: primitive(name) for name in ("pastor", "ude")}

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from chains import CORNERS, DT, TAU, primitive
 
+from chains import CORNERS, DT, TAU, primitive
 from oacplan.dmp import Sequencer
 
 FRACTIONS = (0.9, 0.8, 0.7, 0.6, 0.5)

@@ -7,9 +7,9 @@ import json
 
 import numpy as np
 import pytest
-from recordings import by_time, logged_records, read_recording, stores, time_range
 
 from oacplan.cli import main
+from recordings import by_time, logged_records, read_recording, stores, time_range
 
 pytest.importorskip("rerun")
 

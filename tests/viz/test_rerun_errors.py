@@ -8,9 +8,9 @@ import sys
 from pathlib import Path
 
 import pytest
-from recordings import write_task
 
 from oacplan.cli import main
+from recordings import write_task
 
 
 @pytest.fixture

@@ -6,12 +6,12 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from recordings import ROOT, by_time, logged_records, read_recording, time_range, write_task
 
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.logfile import read_log
 from oacplan.execution.perturb import Fault
 from oacplan.world.frames import to_matrix
+from recordings import ROOT, by_time, logged_records, read_recording, time_range, write_task
 
 pytest.importorskip("rerun")
 pytestmark = pytest.mark.sim
