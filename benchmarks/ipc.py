@@ -30,7 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks import planning_peers
+from benchmarks import planning_peers  # noqa: E402 (run as a script: the root is put on sys.path first)
 
 IPC = ROOT / "tests" / "data" / "ipc"
 

@@ -34,7 +34,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from benchmarks import planning_peers, shipped_water_serving, water_serving
+# run as a script: the root is put on sys.path first
+from benchmarks import planning_peers, shipped_water_serving, water_serving  # noqa: E402
 
 IPC = ROOT / "tests" / "data" / "ipc"
 IPC_TASKS = {"gripper": ["task01", "task03", "task05", "task10", "task20"],

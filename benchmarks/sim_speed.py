@@ -69,7 +69,7 @@ class PyBulletIK:
         self.world, self.arm = world, arm
         self.lower = list(arm.lower) + [0.0, 0.0]
         self.upper = list(arm.upper) + [0.04, 0.04]
-        self.ranges = [u - l for u, l in zip(self.upper, self.lower, strict=True)]
+        self.ranges = [hi - lo for hi, lo in zip(self.upper, self.lower, strict=True)]
         self.rest = list(HOME) + [0.04, 0.04]
 
     def tick(self, position, orientation, opening, velocity=None, angular_velocity=None):
@@ -211,7 +211,7 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args()
 
-    print("1. grasp-lift-pour, real-time factor (best of %d)" % args.repeat)
+    print(f"1. grasp-lift-pour, real-time factor (best of {args.repeat})")
     print(f"   {'water':>8} {'sim s':>7} {'wall s':>7} {'RTF':>6} {'target':>7} {'in cup':>8}")
     for particles, target in ((0, 10.0), (args.particles, 4.0)):
         runs = [grasp_lift_pour(particles) for _ in range(args.repeat)]
@@ -220,7 +220,7 @@ def main() -> None:
         print(f"   {particles:>8} {sim:7.2f} {wall:7.2f} {sim / wall:6.1f} {target:6.0f}x "
               f"{share:>8}")
 
-    print("\n2. cost of one tick (us, best of %d)" % args.repeat)
+    print(f"\n2. cost of one tick (us, best of {args.repeat})")
     c = tick_costs(args.repeat)
     ours = c["dmp"] + c["ik"]
     print(f"   DMP step (oacplan.dmp CartesianDMP.step)        {c['dmp']:7.1f}")

@@ -12,6 +12,7 @@ CSVs 1,000, saved DMPs 400, PDDL 1,600, run logs 400; and every command's bad fl
 from __future__ import annotations
 
 import io
+import json
 import re
 import shutil
 import zipfile
@@ -35,7 +36,8 @@ from oacplan.planning.pddl import read as read_pddl
 ROOT = Path(__file__).resolve().parents[1]
 YAML = sorted([*(f"domains/{p.name}" for p in (ROOT / "domains").glob("*.yaml")),
                "library/library.yaml",
-               *(f"library/primitives/{p.name}" for p in (ROOT / "library/primitives").glob("*.yaml")),
+               *(f"library/primitives/{p.name}"
+                 for p in (ROOT / "library/primitives").glob("*.yaml")),
                "sim/scenes/table.yaml",
                *(f"sim/objects/{p.name}" for p in (ROOT / "sim/objects").glob("*.yaml"))])
 TASKS = [f for f in YAML if f.startswith("domains/")]
@@ -266,13 +268,23 @@ def test_mutated_pddl_is_read_or_refused_on_one_line(ipc_tree, case):
                     lambda: read_pddl(ipc_tree / domain, ipc_tree / problem))
 
 
-LOG = """{"record": "start", "time": 0.0, "wall": 0.0, "task": "t.yaml"}
-{"record": "plan", "time": 0.25, "wall": 0.1, "steps": ["(grasp_cup cup spot_a)"], "cost": 1, "planner": "gbfs-ff", "expanded": 2}
-{"record": "step_start", "time": 0.25, "wall": 0.2, "step": 0, "start": {"position": [0.3, 0.0, 0.4]}, "obstacles": []}
-{"record": "step_end", "time": 4.0, "wall": 1.0, "step": 0, "action": "grasp_cup", "arguments": ["cup", "spot_a"], "outcome": "ok", "tracking_error": {"rms": 0.001, "max": 0.002}, "min_clearance": null, "tau": 3.7, "duration": 3.7, "path": [[0.5, 0.3, 0.0, 0.4]], "clearance": [], "goal_error": {"position_mm": 0.1, "angle_deg": 0.2}}
-{"record": "check", "time": 4.5, "wall": 1.1, "step": 0, "ok": true, "facts": [{"fact": "(holding cup)", "expected": true, "observed": true}]}
-{"record": "done", "time": 4.5, "wall": 1.2, "success": true, "reason": "", "goal": {"(holding cup)": true}, "replans": 0, "interrupted": false}
-"""
+# a short run's log: one JSON record a line
+LOG = "".join(json.dumps(record) + "\n" for record in [
+    {"record": "start", "time": 0.0, "wall": 0.0, "task": "t.yaml"},
+    {"record": "plan", "time": 0.25, "wall": 0.1, "steps": ["(grasp_cup cup spot_a)"], "cost": 1,
+     "planner": "gbfs-ff", "expanded": 2},
+    {"record": "step_start", "time": 0.25, "wall": 0.2, "step": 0,
+     "start": {"position": [0.3, 0.0, 0.4]}, "obstacles": []},
+    {"record": "step_end", "time": 4.0, "wall": 1.0, "step": 0, "action": "grasp_cup",
+     "arguments": ["cup", "spot_a"], "outcome": "ok",
+     "tracking_error": {"rms": 0.001, "max": 0.002}, "min_clearance": None, "tau": 3.7,
+     "duration": 3.7, "path": [[0.5, 0.3, 0.0, 0.4]], "clearance": [],
+     "goal_error": {"position_mm": 0.1, "angle_deg": 0.2}},
+    {"record": "check", "time": 4.5, "wall": 1.1, "step": 0, "ok": True,
+     "facts": [{"fact": "(holding cup)", "expected": True, "observed": True}]},
+    {"record": "done", "time": 4.5, "wall": 1.2, "success": True, "reason": "",
+     "goal": {"(holding cup)": True}, "replans": 0, "interrupted": False},
+])
 
 
 @settings(BATTERY, max_examples=400)
@@ -298,7 +310,8 @@ BAD_ARGUMENTS = [
     ["run", "{task}", "--video", "{dir}/v.avi"], ["run", "{dir}/missing.yaml"],
     ["plan"], ["plan", "{task}", "--max-expansions", "0"], ["plan", "{task}", "--max-time", "-3"],
     ["plan", "{task}", "--max-time", "nan"], ["plan", "--pddl", "{task}"],
-    ["plan", "{task}", "--pddl", "a", "b"], ["pddl", "{task}"], ["pddl", "{task}", "--out", "{task}"],
+    ["plan", "{task}", "--pddl", "a", "b"], ["pddl", "{task}"],
+    ["pddl", "{task}", "--out", "{task}"],
     ["show"], ["show", "{task}"], ["show", "{dir}/missing.jsonl"],
     ["learn"], ["learn", "--n-basis", "0", "--all"], ["learn", "{dir}/x.csv", "--name", "pour"],
     ["reproduce"], ["reproduce", "nothing"], ["demo", "--out", "{task}"], ["nonsense"],

@@ -70,8 +70,8 @@ def _table(plan) -> str:
         rows.append((str(number), step.action, " ".join(step.args), " ".join(relies),
                      " ".join(fact_text(f) for f in step.adds)))
     widths = [max(len(row[k]) for row in rows) for k in range(4)]
-    lines = ["  ".join(cell.ljust(w) for cell, w in zip(row[:4], widths)) + "  " + row[4]
-             for row in rows]
+    lines = ["  ".join(cell.ljust(w) for cell, w in zip(row[:4], widths, strict=True))
+             + "  " + row[4] for row in rows]
     lines.append(f"cost {plan.cost}, {len(plan.steps)} steps, planner {plan.planner}"
                  f"{' (optimal)' if plan.optimal else ''}, {plan.expanded} states "
                  f"expanded, {plan.time_s:.3f} s")

@@ -97,10 +97,10 @@ def _coaster(cups: list[str], placements: list[Placement], rng) -> tuple[list[st
     chosen = _pick(rng, cups, count)
     targets = [coasters[int(k)] for k in rng.permutation(len(coasters))[:count]]
     where = {p.name: p.at for p in placements}
-    if all(where[c] == t for c, t in zip(chosen, targets)):
+    if all(where[c] == t for c, t in zip(chosen, targets, strict=True)):
         return None                  # already so: nothing to do
-    facts = [f"(at {c} {t})" for c, t in zip(chosen, targets)]
-    return facts, "put " + _listed([f"{c} on {t}" for c, t in zip(chosen, targets)])
+    facts = [f"(at {c} {t})" for c, t in zip(chosen, targets, strict=True)]
+    return facts, "put " + _listed([f"{c} on {t}" for c, t in zip(chosen, targets, strict=True)])
 
 
 def _open_spots(placements: list[Placement], spots: list[str]) -> list[str]:
@@ -124,8 +124,8 @@ def _clear(served: list[str], placements: list[Placement], spots: list[str],
     for cup in served:
         options = [s for s in supports if s not in (where[cup], bottle.at, *moves)]
         moves.append(options[int(rng.integers(len(options)))])
-    return ([f"(at {c} {d})" for c, d in zip(served, moves)],
-            "then clear " + _listed([f"{c} to {d}" for c, d in zip(served, moves)]))
+    return ([f"(at {c} {d})" for c, d in zip(served, moves, strict=True)],
+            "then clear " + _listed([f"{c} to {d}" for c, d in zip(served, moves, strict=True)]))
 
 
 def draw_goal(rule: str, placements: list[Placement], spots: list[str],

@@ -38,7 +38,7 @@ def _table(rows: list[tuple[str, ...]], left: tuple[int, ...] = (0,)) -> list[st
     """Columns of text, numbers right-aligned, the columns in ``left`` left-aligned."""
     widths = [max(len(row[k]) for row in rows) for k in range(len(rows[0]))]
     return ["  ".join(cell.ljust(w) if k in left else cell.rjust(w)
-                      for k, (cell, w) in enumerate(zip(row, widths))).rstrip()
+                      for k, (cell, w) in enumerate(zip(row, widths, strict=True))).rstrip()
             for row in rows]
 
 

@@ -7,7 +7,8 @@ pair of points ``a`` on the arm (the hand, or the wrist and forearm, or the held
 and ``o`` on the obstacle.  The term acts on the DMP's position ``y`` (the TCP), so the
 obstacle is presented to it as seen from the arm's nearest point:
 
-.. math:: o_\\mathrm{eff} = y + (o - a), \\qquad \\lVert o_\\mathrm{eff} - y\\rVert = d_\\mathrm{FCL}
+.. math:: o_\\mathrm{eff} = y + (o - a), \\qquad
+          \\lVert o_\\mathrm{eff} - y\\rVert = d_\\mathrm{FCL}
 
 and :class:`oacplan.dmp.ObstacleAvoidance` (eq. 10 with its distance falloff) is evaluated
 at that point: the arm part moves with the hand, so turning the hand's velocity away

@@ -194,7 +194,7 @@ class Binder:
     # -- goals ----------------------------------------------------------------------
 
     def _parameters(self, variant, args) -> dict[str, str]:
-        return {"?" + name: arg for name, arg in zip(variant.parameters, args)}
+        return {"?" + name: arg for name, arg in zip(variant.parameters, args, strict=True)}
 
     def point(self, binding: Binding, values: dict[str, str], orientation: np.ndarray,
               carried: str | None, start: Goal, demo: Demonstration) -> np.ndarray:

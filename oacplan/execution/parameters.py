@@ -111,7 +111,8 @@ class FaultParameters:
 
 @dataclass(frozen=True)
 class FeasibilityParameters:
-    """The geometric check of a bound chain before it runs (:mod:`oacplan.execution.feasibility`)."""
+    """The geometric check of a bound chain before it runs
+    (:mod:`oacplan.execution.feasibility`)."""
 
     # m: predicted clearance under which a step is infeasible: the arm lags its
     # reference by up to 5 mm and the obstacle coupling steers a hand that passes

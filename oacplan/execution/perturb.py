@@ -90,7 +90,8 @@ class Perturber:
         """Not held, and the arm at least ``hand_clearance`` away (a person does not take
         a cup from between opening fingers)."""
         world = self.world
-        return not holding(world, name) and not world.arm_within(name, self.parameters.hand_clearance)
+        return not holding(world, name) and \
+            not world.arm_within(name, self.parameters.hand_clearance)
 
     def _free_offset(self, name: str, offset: np.ndarray) -> np.ndarray | None:
         """The drawn offset, or it turned by 45 degree steps, that sets ``name`` down on

@@ -15,9 +15,9 @@ seconds since the run started, and ``"wall"``, seconds of wall time):
 ``replan``      ``reason``, the new initial facts, ``count``
 ``done``        ``success``, ``reason``, the goal facts' values, ``interrupted``
 
-Wall-clock fields (``wall``, the planner's ``time_s``, ``done``'s ``timing``) are the only ones that differ
-between two runs of the same task and seed on one machine; on another machine the
-simulated figures agree within the rounding of its floating-point arithmetic.
+Wall-clock fields (``wall``, the planner's ``time_s``, ``done``'s ``timing``) are the only
+ones that differ between two runs of the same task and seed on one machine; on another
+machine the simulated figures agree within the rounding of its floating-point arithmetic.
 
 Each record is written whole (:func:`oacplan.execution.interrupts.deferred`): a stopped
 run's log is valid JSON Lines to its last line.

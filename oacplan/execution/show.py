@@ -2,8 +2,8 @@
 
 ``table(records)`` is what ``oacplan show LOG`` prints; ``plot(records, directory)``
 draws the end-effector path (top view and side view) with the obstacles (as perceived
-when each step started) and the switching points between steps, and the clearance to the nearest obstacle over
-time (``path.png``, ``clearance.png``).
+when each step started) and the switching points between steps, and the clearance to the
+nearest obstacle over time (``path.png``, ``clearance.png``).
 """
 
 from __future__ import annotations
@@ -51,7 +51,7 @@ def table(records: list[dict]) -> str:
                                          f"{1e3 * g['clearance']:.0f} mm from "
                                          f"{g['obstacle']} ({g['part']})", len(rows[0])))
     widths = [max(len(row[k]) for row in rows) for k in range(len(rows[0]))]
-    lines += ["  ".join(cell.ljust(w) for cell, w in zip(row, widths)).rstrip()
+    lines += ["  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip()
               for row in rows]
     done = [r for r in records if r["record"] == "done"]
     if done:

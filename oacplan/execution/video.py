@@ -1,8 +1,9 @@
 """Video of a run: an offscreen camera rendered every few ticks, written as GIF or MP4.
 
-The world draws each frame without a window (:meth:`oacplan.world.World.render`).  ``.gif`` is written with
-Pillow (matplotlib's dependency); ``.mp4`` with matplotlib's ffmpeg writer when ffmpeg
-is installed (an :class:`InputError` otherwise, before the run starts).
+The world draws each frame without a window (:meth:`oacplan.world.World.render`).
+``.gif`` is written with Pillow (matplotlib's dependency); ``.mp4`` with matplotlib's
+ffmpeg writer when ffmpeg is installed (an :class:`InputError` otherwise, before the run
+starts).
 """
 
 from __future__ import annotations

@@ -121,7 +121,7 @@ def _checked_rows(text: str, path: Path) -> np.ndarray:
         raise InputError(f"expected at least {MIN_SAMPLES} samples, got {len(rows)}",
                          file=str(path), line=len(lines) + 1 if lines else 1)
     data = np.array([values for values, _ in rows])
-    for (values, where), previous in zip(rows[1:], data[:-1, 0]):
+    for (values, where), previous in zip(rows[1:], data[:-1, 0], strict=True):
         if values[0] <= previous:
             raise InputError(f"expected t > {previous:g} (strictly increasing times), got "
                              f"{values[0]:g}", file=str(path), line=where[0][0],
@@ -144,7 +144,7 @@ def _row(line: str, path: Path, number: int) -> tuple[list[float], list[tuple[in
                          f"({','.join(COLUMNS)}), got {len(cells)}", file=str(path),
                          line=number, column=1)
     values = []
-    for cell, column, name, limit in zip(cells, starts, COLUMNS, LIMITS):
+    for cell, column, name, limit in zip(cells, starts, COLUMNS, LIMITS, strict=True):
         try:
             value = float(cell)
         except ValueError:

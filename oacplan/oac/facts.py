@@ -1,4 +1,5 @@
-"""The fact syntax of OAC files: ``(at ?obj ?place)``, ``hand_empty``, ``(not ...)``, ``(!= ?a ?b)``.
+"""The fact syntax of OAC files: ``(at ?obj ?place)``, ``hand_empty``, ``(not ...)``,
+``(!= ?a ?b)``.
 
 A fact is written as one YAML string in PDDL's prefix notation::
 

@@ -127,7 +127,8 @@ def learn_examples(library: str | Path, name: str, variant: str | None = None,
         raise node.error("this movement is not generalized from examples (demos:): learn "
                          "its demonstration with DEMO.csv --name")
     sources = [read_bytes(e.file) for e in movement.examples]
-    demos = [parse_demonstration(e.file, data) for e, data in zip(movement.examples, sources)]
+    demos = [parse_demonstration(e.file, data)
+             for e, data in zip(movement.examples, sources, strict=True)]
     try:
         learned = learned_examples.learn(
             movement, demos, [learned_examples.file_digest(d) for d in sources], n_basis)

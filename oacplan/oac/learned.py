@@ -199,7 +199,7 @@ def _changes(movement: Movement, saved: LearnedExamples, digests: list[str]) -> 
     if len(saved.file_digests) != len(digests):
         return (f"{name} was learned from {len(saved.file_digests)} examples, the movement "
                 f"has {len(digests)}")
-    for example, old, new in zip(movement.examples, saved.file_digests, digests):
+    for example, old, new in zip(movement.examples, saved.file_digests, digests, strict=True):
         if old != new:
             return f"{example.file.name} changed since {name} was learned"
     return f"the query points or the learning settings changed since {name} was learned"

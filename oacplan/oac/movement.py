@@ -16,7 +16,8 @@ number rather than in the middle of a run.  Format::
                                      #   ``oacplan learn --all``)
       goal:
         position: pose(?obj).grasp_point   # pose(?x).ATTR | relative | [x, y, z]
-        orientation: approach              # approach | demo | start | pose(?x).orientation | [w, x, y, z]
+        orientation: approach              # approach | demo | start |
+                                           #   pose(?x).orientation | [w, x, y, z]
         gripper: width(?obj)               # width(?x) | open | closed | start | number (m)
       duration: 2.0                  # tau (s); binding runs it slower where the arm
                                      # could not follow (execution.binding.shortest_tau)

@@ -15,9 +15,9 @@ either ``at`` (a location of the scene or an object playing the place role, e.g.
 coaster) or ``position`` ([x, y] of the centre of its bottom, m, base frame): an object
 whose position lies within a location's radius is at that location (the nearest, if
 radii overlap); otherwise an object a primitive can take from where it stands (a cup)
-is at a place of its own, ``NAME_stands``, and any other (a ball) at no named place.  The rest (``yaw``, ``size``,
-``colour``, ``mass``, ``contains``, ``particles``) is kept for the simulation;
-``contains`` also makes ``(filled OBJ)`` true.
+is at a place of its own, ``NAME_stands``, and any other (a ball) at no named place.
+The rest (``yaw``, ``size``, ``colour``, ``mass``, ``contains``, ``particles``) is kept
+for the simulation; ``contains`` also makes ``(filled OBJ)`` true.
 """
 
 from __future__ import annotations

@@ -106,9 +106,9 @@ def read_primitive(path: Path, vocabulary: Vocabulary, named_by: YNode | None = 
                 raise condition.error_at(index, f"expected a variable ?name, got '{arg}' "
                                                 "(a primitive names no objects)")
             if arg[1:] not in parameters:
+                named = ", ".join("?" + p for p in parameters) or "none"
                 raise condition.error_at(index, f"{arg} is not bound: it is not a parameter "
-                                                f"(parameters: "
-                                                f"{', '.join('?' + p for p in parameters) or 'none'})")
+                                                f"(parameters: {named})")
 
     default = read_movement(entries["movement"], parameter_nodes) \
         if "movement" in entries else None
@@ -203,7 +203,8 @@ def _check_atom(condition: Condition, types: dict[str, str], vocabulary: Vocabul
                              *(f"?{p.name[1:]}" for p in predicate.parameters))) + ")"
         raise condition.error_at(0, f"{condition} has {len(condition.args)} argument(s), "
                                     f"expected {predicate.arity}: {expected}")
-    for index, (arg, param) in enumerate(zip(condition.args, predicate.parameters), start=1):
+    pairs = zip(condition.args, predicate.parameters, strict=True)
+    for index, (arg, param) in enumerate(pairs, start=1):
         arg_type = types[arg]
         fits = vocabulary.is_subtype(arg_type, param.type) or (
             not effect and vocabulary.is_subtype(param.type, arg_type))

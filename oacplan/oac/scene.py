@@ -25,7 +25,7 @@ from pathlib import Path
 
 from oacplan.oac.keys.scene import LOCATION, ROBOT, SCENE, TABLE
 from oacplan.oac.source import YNode, read_yaml, resolve
-from oacplan.planning.schema import Mark
+from oacplan.planning.schema import NOWHERE, Mark
 
 KEYS = SCENE.names
 DEFAULT_OBJECTS = SCENE.default("objects")
@@ -106,7 +106,7 @@ def read_scene(path: Path, named_by: YNode | None = None) -> Scene:
 STANDS = "_stands"      # suffix of the place where an object stands at no named one
 
 
-def own_place(name: str, x: float, y: float, scene: Scene, mark: Mark = Mark()) -> Location:
+def own_place(name: str, x: float, y: float, scene: Scene, mark: Mark = NOWHERE) -> Location:
     """The place of object ``name`` standing at (x, y), where no named place is: a
     location ``NAME_stands`` there, as large as the scene's smallest, so the planner can
     take the object from where it stands (Pastor's cups stood wherever a person put them)."""

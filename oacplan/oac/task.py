@@ -173,8 +173,8 @@ def _check_ground(condition: Condition, vocabulary: Vocabulary, typed: dict[str,
     if len(condition.args) != predicate.arity:
         raise condition.error_at(0, f"{condition} has {len(condition.args)} argument(s), "
                                     f"predicate '{predicate.name}' takes {predicate.arity}")
-    for index, (arg, wanted) in enumerate(zip(condition.args,
-                                              vocabulary.signatures[predicate.name]), start=1):
+    pairs = zip(condition.args, vocabulary.signatures[predicate.name], strict=True)
+    for index, (arg, wanted) in enumerate(pairs, start=1):
         if is_variable(arg):
             raise condition.error_at(index, f"expected an object name, got the variable {arg}")
         if arg not in typed:
@@ -191,7 +191,7 @@ def _check_derived(atom: Atom, source: str, vocabulary: Vocabulary, typed: dict[
                    fields: dict[str, dict[str, YNode]], objects_node: YNode) -> None:
     """A derived fact about an object whose type the predicate does not take is the
     object's fault (a ball that ``contains`` water): report it at the object."""
-    for arg, wanted in zip(atom.args, vocabulary.signatures[atom.predicate]):
+    for arg, wanted in zip(atom.args, vocabulary.signatures[atom.predicate], strict=True):
         if not vocabulary.fits(typed[arg], wanted):
             culprit = source or arg
             node = fields.get(culprit, {})

@@ -87,7 +87,7 @@ def measure(spacing: float = SPACING, test_spacing: float = 0.25,
         widths[model] = library.kernel_width
         for spline in splines:
             spline.kernel_width = widths[model]
-            for p, (t, y, yd, ydd, _) in zip(points, examples, strict=True):
+            for p, (t, y, yd, _, _) in zip(points, examples, strict=True):
                 spline.add(p, t, y, yd)
         errors = np.empty((len(baskets), 4))
         for i, basket in enumerate(baskets):

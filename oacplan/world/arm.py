@@ -133,7 +133,8 @@ class Panda:
             physicsClientId=self.client)
         return np.vstack([np.asarray(linear)[:, :7], np.asarray(angular)[:, :7]])
 
-    def command(self, q_ref, qd_ref, opening: float, gains: tuple[float, float] = (0.3, 1.0)) -> None:
+    def command(self, q_ref, qd_ref, opening: float,
+                gains: tuple[float, float] = (0.3, 1.0)) -> None:
         """Send PD targets: joint positions and velocities, and the finger opening.
 
         The fingers are driven to ``opening / 2`` each with at most :data:`FINGER_FORCE`; a

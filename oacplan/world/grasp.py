@@ -8,7 +8,8 @@ direction, and the hand points along it.
 The hand frame (the Panda's TCP): z along the approach, y the fingers' closing axis.
 For a side grasp of an upright object the fingers must close horizontally, so
 
-.. math:: z = \\hat d, \\qquad y = \\pm \\frac{e_z \\times \\hat d}{\\lVert e_z \\times \\hat d\\rVert},
+.. math:: z = \\hat d, \\qquad
+          y = \\pm \\frac{e_z \\times \\hat d}{\\lVert e_z \\times \\hat d\\rVert},
           \\qquad x = y \\times z
 
 with the sign chosen so the hand's back (x) points down, the posture the Panda's wrist

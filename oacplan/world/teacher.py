@@ -231,7 +231,8 @@ class Teacher:
                                          tilt=POUR_TILT)
             p, q = world.arm.tcp_pose()
             run(world, Script(p, q, 0.0, [carry]))
-            down = grasp_point(world.bodies["bottle"], [bottle[0], bottle[1], 0.0]) + [0, 0, PLACE_GAP]
+            down = grasp_point(world.bodies["bottle"], [bottle[0], bottle[1], 0.0]) + \
+                [0, 0, PLACE_GAP]
             waypoints = self._vary([Waypoint(down + [0.0, 0.0, 0.12], orientation, 0.0, 1.5),
                                     Waypoint(down, orientation, 0.0, 1.0)])
             demo = self._record(world, waypoints, name)

@@ -55,7 +55,8 @@ def test_a_drawn_move_during_the_reach_is_followed_by_the_grasp():
     result = run_task(ROOT / "domains/pick_and_place.yaml", RunOptions(seed=10, perturb="move"))
     fault = next(r for r in result.records if r["record"] == "perturb")
     assert fault["fault"] == "move" and fault["target"] == "red_cup" and fault["step"] == 0
-    assert np.hypot(*fault["offset"]) == pytest.approx(FaultParameters().move_distance, abs=1e-5)   # logged rounded
+    # logged rounded
+    assert np.hypot(*fault["offset"]) == pytest.approx(FaultParameters().move_distance, abs=1e-5)
     start = next(r for r in result.records
                  if r["record"] == "step_start" and r["primitive"] == "grasp")
     end = next(r for r in result.records

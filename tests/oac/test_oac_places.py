@@ -72,8 +72,8 @@ def test_parking_places_are_free_reachable_and_on_the_table(workspace):
         assert (place.name,) in facts(task, "clear") and (place.name,) in facts(task, "reachable")
     again = load_task(workspace.write("again.yaml", TASK.format(position="[0.62, -0.13]",
                                                                 goal="(filled cup1)")))
-    assert {n: l.position for n, l in again.scene.locations.items() if n in parking} == \
-        {n: l.position for n, l in parking.items()}
+    assert {n: loc.position for n, loc in again.scene.locations.items() if n in parking} == \
+        {n: loc.position for n, loc in parking.items()}
     none = load_task(workspace.write("none.yaml", "parking: 0\n" + TASK.format(
         position="[0.62, -0.13]", goal="(filled cup1)")))
     assert not any(n.startswith("park_") for n in none.scene.locations)

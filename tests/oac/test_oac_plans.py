@@ -30,8 +30,8 @@ def replay(task, steps):
     check_physics(task, state, places)
     for name, args in steps:
         schema = schemas[name]
-        binding = dict(zip((p.name for p in schema.parameters), args))
-        for p, arg in zip(schema.parameters, args):
+        binding = dict(zip((p.name for p in schema.parameters), args, strict=True))
+        for p, arg in zip(schema.parameters, args, strict=True):
             assert task.domain.is_subtype(task.problem.objects[arg], p.type)
         assert {a.substitute(binding) for a in schema.precondition} <= state, (name, args)
         assert not {a.substitute(binding) for a in schema.negative_precondition} & state

@@ -87,7 +87,9 @@ def brute_force_operators(domain: Domain, problem: Problem) -> set[str]:
         return Atom(atom.predicate, tuple(binding.get(x, x) for x in atom.args))
 
     def fine(action, binding):
-        value = lambda t: binding.get(t, t)
+        def value(term):
+            return binding.get(term, term)
+
         return all(value(a) != value(b) for a, b in action.inequalities) and \
             all(value(a) == value(b) for a, b in action.equalities)
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from itertools import accumulate
+
 import pytest
 
 from benchmarks import water_serving
@@ -163,11 +165,8 @@ def test_a_goal_nested_beyond_any_domain_is_refused_where_it_deepens():
         + ")" * depth + "))"
     with pytest.raises(InputError) as caught:
         parse_problem(text, parse_domain(DOMAIN), "deep.pddl")
-    level, offset = 0, 0          # the first '(' at which 100 are open
-    for offset, char in enumerate(text):
-        level += (char == "(") - (char == ")")
-        if level > 100:
-            break
+    levels = accumulate((char == "(") - (char == ")") for char in text)
+    offset = next(k for k, level in enumerate(levels) if level > 100)   # the 101st open '('
     line = text.count("\n", 0, offset) + 1
     column = offset - text.rfind("\n", 0, offset)
     assert (caught.value.line, caught.value.column) == (line, column)

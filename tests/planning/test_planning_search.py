@@ -18,10 +18,15 @@ from oacplan.planning.search import astar, breadth_first
 from oacplan.planning.task import members
 from planning_paths import IPC
 
+# both need pyperplan, so they are imported after the skip when it is missing
 pyperplan = pytest.importorskip("pyperplan", reason="pyperplan is in the bench extra")
-from pyperplan.search import astar_search
+from pyperplan.search import astar_search  # noqa: E402
 
-from benchmarks.planning_peers import from_pyperplan, pyperplan_search, pyperplan_task
+from benchmarks.planning_peers import (  # noqa: E402
+    from_pyperplan,
+    pyperplan_search,
+    pyperplan_task,
+)
 
 # Tasks pyperplan's A* + LM-cut solves in well under 2 s each.
 SMALL = [("gripper", "task01"), ("blocks", "task04"), ("blocks", "task05"),

@@ -24,7 +24,8 @@ def test_initial_state_is_exactly_the_placed_facts():
 
 
 def test_a_fallen_or_moved_cup_is_no_longer_at_its_spot():
-    with World([ObjectSpec("cup", "cup", "spot_a"), ObjectSpec("coaster", "coaster", "spot_b")]) as world:
+    specs = [ObjectSpec("cup", "cup", "spot_a"), ObjectSpec("coaster", "coaster", "spot_b")]
+    with World(specs) as world:
         body = world.bodies["cup"].id
         assert at(world, "cup", "spot_a") and not at(world, "cup", "spot_b")
         pybullet.resetBasePositionAndOrientation(             # knocked over, same place

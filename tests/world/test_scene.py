@@ -14,7 +14,8 @@ pytestmark = pytest.mark.sim
 
 
 def test_objects_stand_where_the_spec_says():
-    specs = [ObjectSpec("bottle", "bottle", "home"), ObjectSpec("cup1", "cup", (0.45, 0.05), yaw=0.3),
+    specs = [ObjectSpec("bottle", "bottle", "home"),
+             ObjectSpec("cup1", "cup", (0.45, 0.05), yaw=0.3),
              ObjectSpec("coaster", "coaster", "spot_d"), ObjectSpec("ball", "ball", "spot_c"),
              ObjectSpec("box", "box", "spot_f")]
     with World(specs) as world:
@@ -38,7 +39,7 @@ def test_objects_stand_where_the_spec_says():
 
 def run_and_read(specs):
     with World(specs) as world:
-        for k in range(240):
+        for _ in range(240):
             world.controller.tick([0.45, 0.1, 0.3], [0, 1, 0, 0], 0.02)
             world.step()
         return world.arm.joint_state()[0], [
@@ -66,7 +67,8 @@ def no_simulator(monkeypatch):
     (ObjectSpec("c", "cup", (1.5, 0.0)), "objects.c.position", "off the table"),
     (ObjectSpec("c", "cup", (0.1, 0.05)), "objects.c.position", "would stand in the robot"),
     (ObjectSpec("c", "cup", "spot_z"), "objects.c.position", "unknown location 'spot_z'"),
-    (ObjectSpec("c", "cup", "home", size=(0.09, 0.1)), "objects.c.size", "does not fit the gripper"),
+    (ObjectSpec("c", "cup", "home", size=(0.09, 0.1)), "objects.c.size",
+     "does not fit the gripper"),
     (ObjectSpec("b", "box", "home", size=(0.1, 0.09, 0.05)), "objects.b.size", "does not fit"),
     (ObjectSpec("c", "cup", "home", size=(0.05,)), "objects.c.size", "list of 2 numbers"),
     (ObjectSpec("c", "cup", "home", mass=-1.0), "objects.c.mass", "mass >= 0"),

@@ -193,8 +193,8 @@ def _types(section: SList) -> dict[str, str | None]:
             continue
         if parent not in types:
             # Fast Downward silently invents such a type; a typo should not pass.
-            raise getattr(parent, "mark", name.mark).error(f"parent type '{parent}' of '{name}' is not declared "
-                                  f"in :types", ":types")
+            raise getattr(parent, "mark", name.mark).error(
+                f"parent type '{parent}' of '{name}' is not declared in :types", ":types")
         if name == ROOT_TYPE:
             raise name.mark.error("type 'object' cannot have a parent", ":types")
         types[str(name)] = str(parent)

@@ -4,8 +4,9 @@ The open list is ordered by ``(f, h, -insertion counter)``: lowest ``f = g + h``
 to the lower ``h`` (nearer the goal), then last in first out: among states of equal f
 and h the search goes deeper first, which on the plateaus of f that an admissible
 heuristic leaves finds the goal sooner (Asai & Fukunaga 2016, "Tiebreaking strategies
-for A* search").  Nothing depends on hash seeds.  A state reached again more cheaply is re-opened, so the
-first goal expanded is optimal for any admissible heuristic, consistent or not.
+for A* search").  Nothing depends on hash seeds.  A state reached again more cheaply is
+re-opened, so the first goal expanded is optimal for any admissible heuristic, consistent
+or not.
 
 With ``canonical`` (see :mod:`oacplan.planning.symmetry`) every successor is replaced by
 the representative of its symmetry orbit before duplicate detection; the returned plan

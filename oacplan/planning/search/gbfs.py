@@ -10,7 +10,8 @@ preferred operator (one of the relaxed plan's operators applicable in the state,
 and each time ``h`` improves the preferred queue gets 1000 extra turns (FD's boost).
 Ties in the parent's ``h`` go to the operator adding more open goal facts, then first in
 first out: on a plateau the successor that achieves a goal (pour into a cup) is
-evaluated before its siblings that only move (carry the bottle on).  Neither variant is optimal; the plan is what it finds first.
+evaluated before its siblings that only move (carry the bottle on).  Neither variant is
+optimal; the plan is what it finds first.
 """
 
 from __future__ import annotations
