@@ -63,7 +63,7 @@ def run(args) -> int:
                          field="--perturb")
 
     interactive = sys.stderr.isatty()
-    shown = []
+    shown: list[tuple[int, str]] = []
 
     def progress(step: int, action: str, t: float) -> None:
         # On a terminal one line rewritten in place; in a log file one line per step.

@@ -113,6 +113,13 @@ class SequenceState:
     t: float
     switch_times: tuple[float, ...] = ()
 
+    @property
+    def cartesian(self) -> CartesianState:
+        """:attr:`state` of a chain of :class:`CartesianDMP` s."""
+        if not isinstance(self.state, CartesianState):
+            raise TypeError("the chain's segments are joint DMPs, not Cartesian ones")
+        return self.state
+
 
 @dataclass(frozen=True)
 class SequenceRollout:

@@ -40,7 +40,7 @@ class BoundedAvoidance(CouplingTerm):
         self.terms, self.bound, self.scale = terms, limit * tau ** 2, scale
 
     def __call__(self, y: np.ndarray, v: np.ndarray) -> np.ndarray:
-        p = self.scale * sum(term(y, v) for term in self.terms)
+        p = self.scale * sum((term(y, v) for term in self.terms), np.zeros(len(y)))
         norm = float(np.linalg.norm(p))
         return p if norm <= self.bound else p * (self.bound / norm)
 

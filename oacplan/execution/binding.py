@@ -186,6 +186,8 @@ class Binder:
         learned = self._learned[movement_key(movement)]
         if learned.query_size is None:
             return learned.dmp(), learned.reference()
+        if movement.query is None:          # read_movement requires one with demos
+            raise ValueError("a movement learned from examples has no query")
         query = self.point(movement.query, values, np.array([1.0, 0, 0, 0]), None, None, None)
         if learned.covers(query):
             return learned.dmp(query), learned.nearest(query)[1]
@@ -197,15 +199,21 @@ class Binder:
         return {"?" + name: arg for name, arg in zip(variant.parameters, args, strict=True)}
 
     def point(self, binding: Binding, values: dict[str, str], orientation: np.ndarray,
-              carried: str | None, start: Goal, demo: Demonstration) -> np.ndarray:
-        """The bound point of a position binding, from the perceived world now."""
+              carried: str | None, start: Goal | None,
+              demo: Demonstration | None) -> np.ndarray:
+        """The bound point of a position binding, from the perceived world now
+        (``start`` and ``demo``, the step's, are read by ``relative`` alone)."""
         if binding.kind == "value":
             return np.asarray(binding.value, dtype=float)
         if binding.kind == "keyword":
+            if start is None or demo is None:
+                raise ValueError("relative: the step's start and demonstration are needed")
             # relative: the demonstrated displacement, in the hand's frame (backing out of
             # a grasp is along the hand's approach, whichever way the hand points now)
             turn = to_matrix(start.quaternion) @ to_matrix(demo.orientation[0]).T
             return start.position + turn @ (demo.position[-1] - demo.position[0])
+        if binding.variable is None:
+            raise ValueError(f"a {binding.kind} binding without a parameter")
         name = values[binding.variable]
         attribute = binding.attribute
         if name in self.world.layout.locations:
@@ -220,7 +228,7 @@ class Binder:
             pose_position = pose.position
         if attribute == "position":
             return pose_position.copy()
-        if attribute == "grasp_point":
+        if attribute == "grasp_point" and body is not None:     # a location has none
             return grasp_point(body, pose_position)
         if attribute == "top":
             top = pose_position.copy()
@@ -335,9 +343,10 @@ class Binder:
             kind = read_kind(body.kind, self.world.layout.objects_dir)
             return float(demo.gripper[-1] + grip_width(body.shape, body.size)
                          - grip_width(kind.shape, kind.size))
-        if binding.kind == "value":
-            return float(binding.value)
-        return {"open": MAX_OPENING, "closed": 0.0}.get(binding.value, current)
+        value = binding.value
+        if binding.kind == "value" and isinstance(value, float):     # a width (m)
+            return value
+        return {"open": MAX_OPENING, "closed": 0.0}.get(str(value), current)  # a keyword
 
 
 def _rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:

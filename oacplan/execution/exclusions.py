@@ -69,7 +69,7 @@ def excluding(domain: Domain, problem: Problem,
                                    Atom("at", (obstacle.name, place.name)))))
         for e in mine:
             init.add(Atom(excluded, e.args))
-            if e.place is not None:
+            if e.obstacle is not None and e.place is not None:   # a place has an obstacle
                 init.add(Atom(excluded_while, (*e.args, e.obstacle, e.place)))
     assert all(e.action in schemas for e in exclusions), "an exclusion names no schema"
     return (replace(domain, predicates=predicates, actions=actions),

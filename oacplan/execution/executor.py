@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from oacplan.dmp import Sequencer
+from oacplan.dmp import Sequencer, SequenceState
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.binding import BoundStep, Goal
 from oacplan.execution.parameters import ChainParameters, ExecutionParameters
@@ -98,10 +98,11 @@ class _Chain:
     """The state of one chain while it runs: the sequencer, the active step and its
     record, the effects still to be checked."""
 
-    def __init__(self, steps: list[BoundStep], plan_steps):
+    def __init__(self, steps: list[BoundStep], plan_steps, sequencer: Sequencer,
+                 state: SequenceState):
         self.steps, self.plan_steps = steps, plan_steps
-        self.sequencer = Sequencer()
-        self.state = None
+        self.sequencer = sequencer
+        self.state = state
         self.outcome = ChainOutcome([])
         self.pending: list[tuple[int, float]] = []       # (chain position, deadline)
         self.clearances: list = []
@@ -165,22 +166,21 @@ class Executor:
             if failure is not None:
                 return failure
             if chain.state.index + 1 == len(steps) and \
-                    chain.state.state.linear.phase <= self.parameters.chain.end_phase:
+                    chain.state.cartesian.linear.phase <= self.parameters.chain.end_phase:
                 break
         return self._finish(chain)
 
     def _start(self, steps: list[BoundStep], plan_steps) -> _Chain:
         """The chain's sequencer, from the arm's state now, with its first step begun."""
-        chain = _Chain(steps, plan_steps)
         steps[0].behaviour.begin(self, steps[0], None)
-        chain.sequencer = sequence(steps, self.parameters.chain)
+        sequencer = sequence(steps, self.parameters.chain)
         arm = self.world.arm.state()
-        chain.state = chain.sequencer.initial_state(
+        chain = _Chain(steps, plan_steps, sequencer, sequencer.initial_state(
             start_position=arm.position, start_quaternion=arm.orientation,
             start_gripper=[arm.opening], start_velocity=arm.linear_velocity,
-            start_angular_velocity=arm.angular_velocity)
+            start_angular_velocity=arm.angular_velocity))
         chain.outcome.records.append(StepRecord(steps[0].index, self.world.time))
-        self._log_start(steps[0], chain.state.state)
+        self._log_start(steps[0], chain.state.cartesian)
         self.motions.start()
         chain.clearances = self._clearances(steps[0])
         chain.next_check = self.world.time
@@ -189,14 +189,14 @@ class Executor:
     def _tick(self, chain: _Chain) -> ChainOutcome | None:
         """One control tick; the outcome when the chain fails in it."""
         world = self.world
-        k, bound, cs = chain.state.index, chain.active, chain.state.state
+        k, bound, cs = chain.state.index, chain.active, chain.state.cartesian
         measured = world.arm.state()
         held = bound.behaviour.holds(cs.linear.phase, world.dt)
         if not held:
             self._advance(chain, k, measured)
         if chain.state.index != k:
             self._switch(chain, k)
-        bound, cs = chain.active, chain.state.state
+        bound, cs = chain.active, chain.state.cartesian
         # held: the phase waits, the hand stays where the movement is (at rest there)
         velocity = (np.zeros(3), np.zeros(3)) if held else (cs.velocity, cs.angular_velocity)
         position, quaternion = bound.behaviour.command(cs.position, cs.quaternion)
@@ -214,7 +214,7 @@ class Executor:
     def _advance(self, chain: _Chain, k: int, measured) -> None:
         """The sequencer's step: goal from perception now, obstacle coupling, phase
         stopping on the measured hand."""
-        bound, cs = chain.steps[k], chain.state.state
+        bound, cs = chain.steps[k], chain.state.cartesian
         behaviour = bound.behaviour
         goal = self.binder.goal_position(bound)
         terms = coupling_terms(chain.clearances, cs.position, bound.tau, cs.linear.phase,
@@ -238,7 +238,7 @@ class Executor:
         self._end(done, record)
         chain.pending.append((k, world.time + self.parameters.chain.grace))
         chain.outcome.completed.append(k)
-        bound, hand = chain.active, chain.state.state
+        bound, hand = chain.active, chain.state.cartesian
         bound.behaviour.begin(self, bound, Goal(hand.position.copy(), hand.quaternion.copy(),
                                                 float(hand.gripper[0])))
         chain.outcome.records.append(StepRecord(bound.index, world.time))

@@ -97,7 +97,7 @@ class FeasibilityCheck:
         limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
         clearances = self._sweep(steps[0], held, prediction.steps[0])
         for _ in range(limit):
-            k, cs = state.index, state.state
+            k, cs = state.index, state.cartesian
             bound = steps[k]
             # the obstacle coupling acts as it will when the step runs (Pastor eq. 10)
             terms = coupling_terms(clearances, cs.position, bound.tau, cs.linear.phase,
@@ -106,7 +106,7 @@ class FeasibilityCheck:
             state = sequencer.step(state, self.dt, coupling=terms or None)
             if state.index != k:
                 held = self._hand_over(steps[state.index], held)
-            cs = state.state
+            cs = state.cartesian
             twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                         float(cs.gripper[0]))
             clearances = self._sweep(steps[state.index], held, prediction.steps[state.index])

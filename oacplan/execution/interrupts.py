@@ -76,7 +76,7 @@ def deferred() -> Iterator[None]:
         if _PENDING:
             signum = _PENDING[0]
             _PENDING.clear()
-            handler = previous[signum]
+            handler = previous[signal.Signals(signum)]
             if callable(handler):
                 handler(signum, None)
             elif handler == signal.SIG_DFL:

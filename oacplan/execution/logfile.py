@@ -144,9 +144,9 @@ def read_log_file(path) -> Log:
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as error:
-        line = data.count(b"\n", 0, error.start) + 1
+        at = data.count(b"\n", 0, error.start) + 1
         raise InputError("expected a run log (JSON Lines, UTF-8 text), got binary data",
-                         file=str(path), line=line) from None
+                         file=str(path), line=at) from None
     lines = text.split("\n")
     records: list[dict] = []
     for number, line in enumerate(lines, 1):

@@ -17,6 +17,7 @@ bookkeeping facts only while they are still consistent with what is observed (a
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 from oacplan.planning.fact import Fact, fact_text
@@ -123,7 +124,7 @@ class Monitor:
         return set(observed) | self.static | kept
 
     def replan_problem(self, state: set[Fact], places: dict[str, str] | None = None,
-                       static: set[Fact] = frozenset()) -> Problem:
+                       static: Iterable[Fact] = frozenset()) -> Problem:
         """The task's problem with ``state`` as the initial facts; ``places`` are new
         objects (name -> type, :mod:`.places`) and ``static`` their static facts."""
         p = self.problem

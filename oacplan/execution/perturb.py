@@ -43,12 +43,13 @@ class Perturber:
     """Applies faults as the executor ticks."""
 
     def __init__(self, world, seed: int, faults=(), random: str | None = None, log=None,
-                 reach: tuple[float, float] = (0.0, float("inf")),
+                 reach: tuple[float, float] | None = None,
                  parameters: FaultParameters = FaultParameters()):
         self.world = world
         self.log = log
         self.parameters = parameters
-        self.reach = reach          # where a moved object may be set down (the library's)
+        # where a moved object may be set down: the library's arm reach, if it gives one
+        self.reach = (0.0, float("inf")) if reach is None else reach
         self.faults = list(faults)
         self.rng = np.random.default_rng([seed, 7])
         if random is not None and random not in KINDS:
@@ -119,9 +120,10 @@ class Perturber:
                           if b.shape == "container" and self._clear_of_hand(n))
             if not free:
                 return False
-            fault = replace(fault, target=free[int(self.rng.integers(0, len(free)))])
+            drawn = free[int(self.rng.integers(0, len(free)))]
+            fault = replace(fault, target=drawn)
             if fault.kind == "move":
-                offset = self._free_offset(fault.target, np.asarray(fault.offset))
+                offset = self._free_offset(drawn, np.asarray(fault.offset))
                 if offset is None:
                     return False
                 fault = replace(fault, offset=tuple(offset))
@@ -132,8 +134,11 @@ class Perturber:
             self.pushing = (world.time + self.parameters.push_time,
                             self.parameters.push_force * np.asarray(fault.direction, dtype=float))
             return True
-        body = world.bodies[fault.target]
-        pose = Perception(world).true_pose(fault.target)
+        target = fault.target
+        if target is None:          # a move or knock without one has drawn it above
+            raise ValueError(f"fault.kind: expected push, move or knock, got {fault.kind!r}")
+        body = world.bodies[target]
+        pose = Perception(world).true_pose(target)
         if fault.kind == "move":
             position = pose.position + [fault.offset[0], fault.offset[1], body.com_height]
             orientation = pose.orientation
@@ -143,5 +148,5 @@ class Perturber:
         else:
             raise ValueError(f"fault.kind: expected push, move or knock, got {fault.kind!r}")
         # the water inside goes with its container (the particles are bodies of their own)
-        world.move_object(fault.target, position, orientation, water=True)
+        world.move_object(target, position, orientation, water=True)
         return True

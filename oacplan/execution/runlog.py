@@ -65,7 +65,8 @@ class RunLog:
         Simulated time now (s).
     """
 
-    def __init__(self, path=None, clock=lambda: 0.0):
+    def __init__(self, path: str | os.PathLike[str] | None = None,
+                 clock: Callable[[], float] = lambda: 0.0) -> None:
         self.path = None if path is None else Path(path)
         self.clock = clock
         self.records: list[dict] = []
@@ -85,16 +86,17 @@ class RunLog:
         entry = {"record": record, "time": round(float(self.clock()), 6),
                  "wall": round(time.perf_counter() - self._start, 3), **_plain(fields)}
         self.records.append(entry)
-        if self._fd is not None:
+        fd = self._fd
+        if fd is not None:
             line = memoryview((json.dumps(entry, sort_keys=False) + "\n").encode("utf-8"))
             with deferred():
                 try:
                     while line:
-                        line = line[os.write(self._fd, line):]
+                        line = line[os.write(fd, line):]
                 except OSError as error:
-                    self._abandon()
+                    self._abandon(fd)
                     raise OutputError(self.path, error) from None
-                self._size = os.lseek(self._fd, 0, os.SEEK_CUR)
+                self._size = os.lseek(fd, 0, os.SEEK_CUR)
         for listener in self.listeners:
             listener(entry)
         return entry
@@ -106,9 +108,10 @@ class RunLog:
             listener(entry)
         self.listeners.append(listener)
 
-    def _abandon(self) -> None:
-        """Cut a half-written record off and stop writing (what is written stays)."""
-        fd, self._fd = self._fd, None
+    def _abandon(self, fd: int) -> None:
+        """Cut a half-written record off the file ``fd`` and stop writing (what is
+        written stays)."""
+        self._fd = None
         try:
             os.ftruncate(fd, self._size)
         except OSError:

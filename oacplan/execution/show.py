@@ -16,8 +16,8 @@ from oacplan.outputs import OutputError, write_whole
 def table(records: list[dict]) -> str:
     """The plans, the steps with their outcome, checks, replans and the result."""
     lines = []
-    rows = [("#", "t (s)", "step", "outcome", "goal err (mm/deg)", "track rms/max (mm)",
-             "clearance (mm)", "tau", "dur (s)")]
+    rows: list[tuple[str, ...]] = [("#", "t (s)", "step", "outcome", "goal err (mm/deg)",
+                                    "track rms/max (mm)", "clearance (mm)", "tau", "dur (s)")]
     for r in records:
         kind = r["record"]
         if kind == "plan":
@@ -118,9 +118,9 @@ def plot(records: list[dict], directory) -> list[Path]:
     _save(figure, files[0])
     figure, axis = plt.subplots(figsize=(8, 4))
     for r in steps:
-        c = np.array(r["clearance"]) if r["clearance"] else np.zeros((0, 2))
-        if len(c):
-            axis.plot(c[:, 0], 1e3 * c[:, 1], label=r["action"])
+        curve = np.array(r["clearance"]) if r["clearance"] else np.zeros((0, 2))
+        if len(curve):
+            axis.plot(curve[:, 0], 1e3 * curve[:, 1], label=r["action"])
     axis.axhline(0.0, color="r", linewidth=0.8)
     axis.set(xlabel="t (s)", ylabel="clearance (mm)",
              title="nearest obstacle (" + ", ".join(sorted(obstacles)) + ")")

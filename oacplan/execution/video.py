@@ -69,7 +69,7 @@ class VideoRecorder:
         import matplotlib.animation as animation
         import matplotlib.pyplot as plt
         figure = plt.figure(figsize=(SIZE[0] / 100, SIZE[1] / 100), dpi=100)
-        axis = figure.add_axes([0, 0, 1, 1])
+        axis = figure.add_axes((0, 0, 1, 1))
         axis.axis("off")
         image = axis.imshow(self.frames[0])
         writer = animation.FFMpegWriter(fps=self.fps)

@@ -65,16 +65,22 @@ def derive_facts(vocabulary: Vocabulary, geometry: Geometry, scene: Scene,
             if "contains" in obj.properties:
                 facts[Atom("filled", (obj.name,))] = obj.name
     if "reachable" in declared:
+        if geometry.arm_reach is None:          # the library's loader requires it then
+            raise ValueError("(reachable ?p) is derived from geometry.arm_reach: none given")
         low, high = geometry.arm_reach
         for place, (x, y) in places_for("reachable", 0, vocabulary, scene, objects).items():
             if low <= math.hypot(x, y) <= high:
                 facts[Atom("reachable", (place,))] = ""
     if "pour_reach" in declared:
+        reach = geometry.pour_reach
+        if reach is None:                       # the library's loader requires it then
+            raise ValueError("(pour_reach ?a ?b) is derived from geometry.pour_reach: none "
+                             "given")
         sources = places_for("pour_reach", 0, vocabulary, scene, objects)
         targets = places_for("pour_reach", 1, vocabulary, scene, objects)
         for a, pa in sources.items():
             for b, pb in targets.items():
-                if math.dist(pa, pb) <= geometry.pour_reach:
+                if math.dist(pa, pb) <= reach:
                     facts[Atom("pour_reach", (a, b))] = ""
     facts.update(role_facts(vocabulary, scene, objects))
     return facts

@@ -104,6 +104,7 @@ def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary, place_role: 
         if name in standing:
             return standing[name]
         fields = fields_of[name]
+        result: tuple[str | None, tuple[float, float]]
         if "at" in fields:
             place = fields["at"].name("a place name")
             if not is_place(place):
@@ -117,9 +118,9 @@ def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary, place_role: 
             result = (place, (float(xy[0]), float(xy[1])))
         else:
             x, y = fields["position"].numbers((2,), "coordinates [x, y] (m)")
-            near = sorted((math.hypot(x - loc.position[0], y - loc.position[1]), loc.name)
-                          for loc in scene.locations.values())
-            near = [n for d, n in near if d <= scene.locations[n].radius]
+            distances = sorted((math.hypot(x - loc.position[0], y - loc.position[1]), loc.name)
+                               for loc in scene.locations.values())
+            near = [n for d, n in distances if d <= scene.locations[n].radius]
             if near or not movable(types[name]):
                 result = (near[0] if near else None, (x, y))
             else:
@@ -144,7 +145,7 @@ def read_objects(node: YNode, scene: Scene, vocabulary: Vocabulary, place_role: 
                 raise where.error(f"'{place}' is already taken by '{taken[place]}': one "
                                   "object stands at a place")
             taken[place] = name
-        properties = {}
+        properties: dict[str, object] = {}
         for key in ("size", "colour", "mass", "contains", "particles"):
             if key in fields:
                 properties[key] = _property(key, fields[key])
@@ -190,7 +191,8 @@ def check_placements(objects: dict[str, TaskObject], fields: dict[str, dict[str,
             raise node.error(error.message) from None
         key = parts[2] if len(parts) > 2 else None
         own = fields[name]
-        where = own.get(key) or (own.get("at") if key == "position" else None) or \
+        where = (None if key is None else own.get(key)) or \
+            (own.get("at") if key == "position" else None) or \
             (own.get("type") if key == "kind" else None)
         if where is None:
             where = own.get("at") or own.get("position") or own["type"]

@@ -175,10 +175,13 @@ def _schema(schema_name: str, parameters: dict[str, str], nodes: dict[str, YNode
     params = tuple(Parameter(var, types[var], nodes[var[1:]].mark) for var in types)
     positive = [Atom(t, ("?" + var,), nodes[var].mark)
                 for var, t in parameters.items() if t in vocabulary.roles]
-    negative, equalities, inequalities = [], [], []
+    negative: list[Atom] = []
+    equalities: list[tuple[str, str]] = []
+    inequalities: list[tuple[str, str]] = []
     for condition in pre:
         if condition.is_equality:
-            (equalities if condition.positive else inequalities).append(condition.args)
+            first, second = condition.args          # parse_condition takes two terms
+            (equalities if condition.positive else inequalities).append((first, second))
             continue
         _check_atom(condition, types, vocabulary, schema_name, effect=False)
         (positive if condition.positive else negative).append(condition.atom)

@@ -96,8 +96,9 @@ def read_scene(path: Path, named_by: YNode | None = None) -> Scene:
         if not table.holds(position[0], position[1]):
             raise fields["position"].error(f"({position[0]}, {position[1]}) is off the "
                                            "table")
-        locations[name] = Location(name, (*position[:2], position[2] if len(position) > 2
-                                          else 0.0), radius, spec.key.mark)
+        height = position[2] if len(position) > 2 else 0.0
+        locations[name] = Location(name, (position[0], position[1], height), radius,
+                                   spec.key.mark)
     if not locations:
         raise entries["locations"].error("expected at least one location")
     return Scene(path, dict(sorted(locations.items())), table, objects_dir, base_radius)

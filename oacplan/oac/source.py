@@ -142,13 +142,20 @@ class YNode:
     what was expected.
     """
 
-    __slots__ = ("node", "file", "field", "key")
+    __slots__ = ("node", "file", "field", "_key")
 
     def __init__(self, node: yaml.Node, file: str, field: str, key: YNode | None = None):
         self.node = node
         self.file = file
         self.field = field
-        self.key = key          # the key node when this is a mapping value
+        self._key = key
+
+    @property
+    def key(self) -> YNode:
+        """The key node of a mapping value (each value :meth:`mapping` gives has one)."""
+        if self._key is None:
+            raise AttributeError(f"{self.field or 'the document'} is not a mapping value")
+        return self._key
 
     # -- position -----------------------------------------------------------------
     @property
@@ -158,10 +165,10 @@ class YNode:
 
     def error(self, message: str, offset: int | None = None) -> InputError:
         """An error at this node, or ``offset`` characters into a scalar's text."""
-        mark = self.mark
+        m = self.node.start_mark
         shift = 0 if offset is None else offset + (1 if self.quoted else 0)
-        return InputError(message, file=self.file, line=mark.line,
-                          column=mark.column + shift, field=self.field or None)
+        return InputError(message, file=self.file, line=m.line + 1,
+                          column=m.column + 1 + shift, field=self.field or None)
 
     @property
     def quoted(self) -> bool:

@@ -124,7 +124,8 @@ def load_task(path: str | Path) -> Task:
             _check_ground(condition, vocabulary, typed)
             init.add(condition.atom)
 
-    goal, negative_goal = [], []
+    goal: list[Atom] = []
+    negative_goal: list[Atom] = []
     goal_items = [] if entries["goal"].is_null() else entries["goal"].sequence()
     if not goal_items:
         raise entries["goal"].error("expected a list of at least one goal fact")

@@ -37,10 +37,11 @@ class Vocabulary:
 
     def ancestors(self, type_name: str) -> list[str]:
         """``type_name`` and its ancestors up to ``object``."""
-        chain = []
-        while type_name is not None:
-            chain.append(type_name)
-            type_name = self.types[type_name]
+        chain: list[str] = []
+        name: str | None = type_name
+        while name is not None:
+            chain.append(name)
+            name = self.types[name]
         return chain
 
     def is_subtype(self, child: str, ancestor: str) -> bool:
@@ -86,10 +87,11 @@ def read_vocabulary(types: YNode | None, roles: YNode | None,
     vocabulary = Vocabulary()
     if types is not None:
         entries = types.mapping()
-        for name, parent in entries.items():
+        for name, parent_node in entries.items():
             if name == ROOT_TYPE:
-                raise parent.key.error(f"'{ROOT_TYPE}' is the root type and has no parent")
-            parent.key.name("a type name")
+                raise parent_node.key.error(f"'{ROOT_TYPE}' is the root type and has no "
+                                            "parent")
+            parent_node.key.name("a type name")
         for name, parent_node in entries.items():
             parent = parent_node.name("a parent type name")
             if parent != ROOT_TYPE and parent not in entries:
@@ -98,13 +100,13 @@ def read_vocabulary(types: YNode | None, roles: YNode | None,
             vocabulary.types[name] = parent
         for name, parent_node in entries.items():
             seen = [name]
-            parent = vocabulary.types[name]
-            while parent is not None:
-                if parent in seen:
+            ancestor = vocabulary.types[name]
+            while ancestor is not None:
+                if ancestor in seen:
                     raise parent_node.error("the parent types form a cycle: "
-                                            + " > ".join([*seen, parent]))
-                seen.append(parent)
-                parent = vocabulary.types[parent]
+                                            + " > ".join([*seen, ancestor]))
+                seen.append(ancestor)
+                ancestor = vocabulary.types[ancestor]
     if roles is not None:
         for name, members_node in roles.mapping().items():
             members_node.key.name("a role name")
