@@ -7,7 +7,8 @@ pair of points ``a`` on the arm (the hand, or the wrist and forearm, or the held
 and ``o`` on the obstacle.  The term acts on the DMP's position ``y`` (the TCP), so the
 obstacle is presented to it as seen from the arm's nearest point:
 
-.. math:: o_\\mathrm{eff} = y + (o - a), \\qquad \\lVert o_\\mathrm{eff} - y\\rVert = d_\\mathrm{FCL}
+.. math:: o_\\mathrm{eff} = y + (o - a), \\qquad
+          \\lVert o_\\mathrm{eff} - y\\rVert = d_\\mathrm{FCL}
 
 and :class:`oacplan.dmp.ObstacleAvoidance` (eq. 10 with its distance falloff) is evaluated
 at that point: the arm part moves with the hand, so turning the hand's velocity away
@@ -24,6 +25,7 @@ from oacplan.dmp import CouplingTerm, ObstacleAvoidance
 from oacplan.execution.parameters import AvoidanceParameters
 from oacplan.world.arm_geometry import Clearance
 
+
 class BoundedAvoidance(CouplingTerm):
     """The sum of eq. 10 terms, its acceleration bounded by ``limit`` (m/s^2).
 
@@ -38,7 +40,7 @@ class BoundedAvoidance(CouplingTerm):
         self.terms, self.bound, self.scale = terms, limit * tau ** 2, scale
 
     def __call__(self, y: np.ndarray, v: np.ndarray) -> np.ndarray:
-        p = self.scale * sum(term(y, v) for term in self.terms)
+        p = self.scale * sum((term(y, v) for term in self.terms), np.zeros(len(y)))
         norm = float(np.linalg.norm(p))
         return p if norm <= self.bound else p * (self.bound / norm)
 

@@ -42,14 +42,15 @@ from oacplan.dmp import CartesianDMP
 from oacplan.execution.behaviours import BEHAVIOURS, Behaviour
 from oacplan.execution.parameters import ExecutionParameters, SpeedLimits
 from oacplan.oac.demonstration import Demonstration
-from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.kinds import read_kind
+from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.movement import Binding, Movement
 from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
 from oacplan.world.grasp import approach_direction, grasp_point
-from oacplan.world.placement import grip_width
 from oacplan.world.gripper import MAX_OPENING, reach_end
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
+from oacplan.world.placement import grip_width
+
 
 def shortest_tau(demo: Demonstration, limits: SpeedLimits = SpeedLimits()) -> float:
     """The shortest duration (s) at which the demonstration's peak speed and turn rate
@@ -185,6 +186,8 @@ class Binder:
         learned = self._learned[movement_key(movement)]
         if learned.query_size is None:
             return learned.dmp(), learned.reference()
+        if movement.query is None:          # read_movement requires one with demos
+            raise ValueError("a movement learned from examples has no query")
         query = self.point(movement.query, values, np.array([1.0, 0, 0, 0]), None, None, None)
         if learned.covers(query):
             return learned.dmp(query), learned.nearest(query)[1]
@@ -193,18 +196,24 @@ class Binder:
     # -- goals ----------------------------------------------------------------------
 
     def _parameters(self, variant, args) -> dict[str, str]:
-        return {"?" + name: arg for name, arg in zip(variant.parameters, args)}
+        return {"?" + name: arg for name, arg in zip(variant.parameters, args, strict=True)}
 
     def point(self, binding: Binding, values: dict[str, str], orientation: np.ndarray,
-              carried: str | None, start: Goal, demo: Demonstration) -> np.ndarray:
-        """The bound point of a position binding, from the perceived world now."""
+              carried: str | None, start: Goal | None,
+              demo: Demonstration | None) -> np.ndarray:
+        """The bound point of a position binding, from the perceived world now
+        (``start`` and ``demo``, the step's, are read by ``relative`` alone)."""
         if binding.kind == "value":
             return np.asarray(binding.value, dtype=float)
         if binding.kind == "keyword":
+            if start is None or demo is None:
+                raise ValueError("relative: the step's start and demonstration are needed")
             # relative: the demonstrated displacement, in the hand's frame (backing out of
             # a grasp is along the hand's approach, whichever way the hand points now)
             turn = to_matrix(start.quaternion) @ to_matrix(demo.orientation[0]).T
             return start.position + turn @ (demo.position[-1] - demo.position[0])
+        if binding.variable is None:
+            raise ValueError(f"a {binding.kind} binding without a parameter")
         name = values[binding.variable]
         attribute = binding.attribute
         if name in self.world.layout.locations:
@@ -219,7 +228,7 @@ class Binder:
             pose_position = pose.position
         if attribute == "position":
             return pose_position.copy()
-        if attribute == "grasp_point":
+        if attribute == "grasp_point" and body is not None:     # a location has none
             return grasp_point(body, pose_position)
         if attribute == "top":
             top = pose_position.copy()
@@ -334,9 +343,10 @@ class Binder:
             kind = read_kind(body.kind, self.world.layout.objects_dir)
             return float(demo.gripper[-1] + grip_width(body.shape, body.size)
                          - grip_width(kind.shape, kind.size))
-        if binding.kind == "value":
-            return float(binding.value)
-        return {"open": MAX_OPENING, "closed": 0.0}.get(binding.value, current)
+        value = binding.value
+        if binding.kind == "value" and isinstance(value, float):     # a width (m)
+            return value
+        return {"open": MAX_OPENING, "closed": 0.0}.get(str(value), current)  # a keyword
 
 
 def _rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:

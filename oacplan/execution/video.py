@@ -1,8 +1,9 @@
 """Video of a run: an offscreen camera rendered every few ticks, written as GIF or MP4.
 
-The world draws each frame without a window (:meth:`oacplan.world.World.render`).  ``.gif`` is written with
-Pillow (matplotlib's dependency); ``.mp4`` with matplotlib's ffmpeg writer when ffmpeg
-is installed (an :class:`InputError` otherwise, before the run starts).
+The world draws each frame without a window (:meth:`oacplan.world.World.render`).
+``.gif`` is written with Pillow (matplotlib's dependency); ``.mp4`` with matplotlib's
+ffmpeg writer when ffmpeg is installed (an :class:`InputError` otherwise, before the run
+starts).
 """
 
 from __future__ import annotations
@@ -68,7 +69,7 @@ class VideoRecorder:
         import matplotlib.animation as animation
         import matplotlib.pyplot as plt
         figure = plt.figure(figsize=(SIZE[0] / 100, SIZE[1] / 100), dpi=100)
-        axis = figure.add_axes([0, 0, 1, 1])
+        axis = figure.add_axes((0, 0, 1, 1))
         axis.axis("off")
         image = axis.imshow(self.frames[0])
         writer = animation.FFMpegWriter(fps=self.fps)

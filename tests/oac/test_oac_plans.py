@@ -12,11 +12,10 @@ from __future__ import annotations
 
 import pytest
 
+from oac_helpers import DOMAINS
 from oacplan.oac import load_task
 from oacplan.planning.pddl import domain_text, problem_text
 from oacplan.planning.planner import plan
-
-from oac_helpers import DOMAINS
 
 OPTIMAL = {"water_serving": 6, "pick_and_place": 3, "clear_coaster": 6, "serve_far": 12,
            "swap_coasters": 9}
@@ -31,8 +30,8 @@ def replay(task, steps):
     check_physics(task, state, places)
     for name, args in steps:
         schema = schemas[name]
-        binding = dict(zip((p.name for p in schema.parameters), args))
-        for p, arg in zip(schema.parameters, args):
+        binding = dict(zip((p.name for p in schema.parameters), args, strict=True))
+        for p, arg in zip(schema.parameters, args, strict=True):
             assert task.domain.is_subtype(task.problem.objects[arg], p.type)
         assert {a.substitute(binding) for a in schema.precondition} <= state, (name, args)
         assert not {a.substitute(binding) for a in schema.negative_precondition} & state

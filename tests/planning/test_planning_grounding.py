@@ -7,8 +7,6 @@ import itertools
 
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from planning_paths import IPC
-from test_planning_pddl import DOMAIN, PROBLEM
 
 from oacplan.planning.grounding import ground, objects_by_type
 from oacplan.planning.pddl import parse_domain, parse_problem, read
@@ -21,6 +19,8 @@ from oacplan.planning.schema import (
     Predicate,
     Problem,
 )
+from planning_paths import IPC
+from test_planning_pddl import DOMAIN, PROBLEM
 
 REFRESH = """(define (domain r) (:requirements :strips)
   (:predicates (p ?x) (q ?x))
@@ -87,7 +87,9 @@ def brute_force_operators(domain: Domain, problem: Problem) -> set[str]:
         return Atom(atom.predicate, tuple(binding.get(x, x) for x in atom.args))
 
     def fine(action, binding):
-        value = lambda t: binding.get(t, t)
+        def value(term):
+            return binding.get(term, term)
+
         return all(value(a) != value(b) for a, b in action.inequalities) and \
             all(value(a) == value(b) for a, b in action.equalities)
 
