@@ -62,6 +62,17 @@ def check_folder(path, field: str, create: bool = True) -> Path:
     return folder
 
 
+def make_folder(path) -> Path:
+    """Create the (checked) folder ``path`` and its parents; a failure is an
+    :class:`OutputError`."""
+    folder = Path(path)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise OutputError(folder, error) from None
+    return folder
+
+
 def check_file(path, field: str, inputs: Iterable[Path] = (),
                suffixes: tuple[str, ...] = ()) -> Path:
     """A file a command will write: in an existing writable folder, a name the file

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from oacplan.outputs import OutputError, write_whole
+from oacplan.outputs import make_folder, write_whole
 
 
 def table(records: list[dict]) -> str:
@@ -79,11 +79,7 @@ def plot(records: list[dict], directory) -> list[Path]:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    directory = Path(directory)
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise OutputError(directory, error) from None
+    directory = make_folder(directory)
     files = [directory / "path.png", directory / "clearance.png"]
     steps = [r for r in records if r["record"] == "step_end" and r["path"]]
     starts = [r for r in records if r["record"] == "step_start"]

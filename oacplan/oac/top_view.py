@@ -16,7 +16,7 @@ from typing import Any
 
 from oacplan.oac.description import places
 from oacplan.oac.task import Task
-from oacplan.outputs import OutputError, write_whole
+from oacplan.outputs import make_folder, write_whole
 
 FILE = "top_view.png"
 
@@ -79,11 +79,7 @@ def write_top_view(task: Task, folder: str | Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    folder = Path(folder)
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise OutputError(folder, error) from None
+    folder = make_folder(folder)
     figure, axes = plt.subplots(figsize=(7, 7))
     try:
         draw(task, axes)

@@ -11,20 +11,10 @@ import sys
 from pathlib import Path
 
 import pytest
+from cli_checks import listing, one_error_line
 
 from oacplan.cli import main
 from oacplan.execution.logfile import read_log
-
-
-def listing(folder: Path) -> dict[str, bytes]:
-    return {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()}
-
-
-def one_error_line(capsys) -> str:
-    captured = capsys.readouterr()
-    lines = captured.err.strip().splitlines()
-    assert len(lines) == 1, captured.err
-    return lines[0]
 
 
 @pytest.mark.parametrize("log, expected", [

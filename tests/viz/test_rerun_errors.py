@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from cli_checks import listing, one_error_line
 
 from oacplan.cli import main
 from recordings import write_task
@@ -24,17 +25,6 @@ def log(tmp_path) -> Path:
     path = tmp_path / "run.jsonl"
     path.write_text('{"record": "start", "time": 0.0}\n', encoding="utf-8")
     return path
-
-
-def listing(folder: Path) -> dict[str, bytes]:
-    return {p.name: p.read_bytes() for p in folder.iterdir() if p.is_file()}
-
-
-def one_error_line(capsys) -> str:
-    captured = capsys.readouterr()
-    lines = captured.err.strip().splitlines()
-    assert len(lines) == 1, captured.err
-    return lines[0]
 
 
 @pytest.fixture
