@@ -30,6 +30,8 @@ CLASSES = {
     "pour short": "a pour left too little water in the cup",
     "release failed": "the hand did not let go of the object",
     "goal undone": "every step checked out, but the goal did not hold at the end",
+    "predicted blocked": "the geometric check predicted a contact on the way the planner "
+                         "found last (the geometric replans ran out)",
     "check failed": "a step's effects did not hold (no more specific class)",
     "exception": "the run raised an error (a bug)",
     "worker lost": "the worker process died, twice (crash, kill, lost node)",
@@ -84,6 +86,16 @@ def _check_event(check: dict, step: dict, movable: list[str],
     return Event(kinds.get(primitive, "check failed"), detail)
 
 
+def _unchecked_kind(why: str) -> str:
+    """The class of a failure that no check, collision or time-out stands for, from its
+    reason (:func:`oacplan.execution.chains.run_plan` words a predicted block)."""
+    if "goal does not hold" in why:
+        return "goal undone"
+    if ": predicted to pass " in why and why.endswith(": not run"):
+        return "predicted blocked"
+    return "check failed"
+
+
 def failure_events(records: list[dict], movable: list[str]) -> list[Event]:
     """Every failure of a run, in order, from its log ``records``; ``movable`` names
     the objects the task places (cups, bottles), to tell what lies on its side."""
@@ -94,8 +106,7 @@ def failure_events(records: list[dict], movable: list[str]) -> list[Event]:
     def settle(state: set[tuple[str, ...]] | None, why: str) -> None:
         nonlocal pending
         if pending is None:
-            events.append(Event("goal undone", why) if "goal does not hold" in why
-                          else Event("check failed", why))
+            events.append(Event(_unchecked_kind(why), why))
         elif isinstance(pending, dict):
             events.append(_check_event(pending, steps[pending["step"]], movable, state))
         else:

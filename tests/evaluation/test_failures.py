@@ -90,6 +90,15 @@ def test_a_goal_that_fails_after_every_check_passed_was_undone():
     assert kinds(records) == ["goal undone"]
 
 
+def test_a_step_predicted_to_collide_until_the_replans_ran_out_is_predicted_blocked():
+    why = ("step 2 (place_cup cup1 spot_a spot_b): predicted to pass -3 mm from cup2 (its "
+           "link6): not run")
+    records = [PLAN, GRASP, _check(0, ("(holding cup1)", True, True)),
+               {**_replan("(holding cup1)"), "reason": why},
+               _done(False, f"gave up after 8 replans: {why}")]
+    assert kinds(records) == ["predicted blocked", "predicted blocked"]
+
+
 def test_no_plan_at_the_start():
     assert kinds([_done(False, "no plan: unsolvable: (filled cup1)")]) == ["no plan"]
 
