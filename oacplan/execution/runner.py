@@ -42,6 +42,7 @@ from oacplan.oac.diagnosis import out_of_reach
 from oacplan.outputs import check_file
 from oacplan.planning.fact import fact_text
 from oacplan.planning.planner import DEFAULT_PLANNER, NoPlan, plan
+from oacplan.planning.schema import Problem
 from oacplan.world import ObjectSpec, World
 from oacplan.world.arm_geometry import ArmGeometry
 from oacplan.world.geometry import GeometryMirror
@@ -292,11 +293,7 @@ def _plan_and_execute(run: _Run) -> RunResult:
             result = plan(*excluding(task.domain, problem, run.exclusions), options.planner)
         except NoPlan as failure:
             timing["planning"] += time.perf_counter() - clock
-            reason = f"no plan: {failure.message}"
-            reason += "".join(f"; {hint}" for hint in out_of_reach(task))
-            if run.replans:
-                reason += "".join(f"; {where}" for where in
-                                  stranded(run.world, task, monitor.expected))
+            reason = _no_plan_reason(run, failure)
             break
         timing["planning"] += time.perf_counter() - clock
         result.steps = [original_step(s) for s in result.steps]
@@ -319,33 +316,54 @@ def _plan_and_execute(run: _Run) -> RunResult:
             break
         why = outcome.reason or ("the goal does not hold: " + ", ".join(
             f for f, v in values.items() if not v))
-        # a step the geometry ruled out cost no execution: those replans have their own
-        # (larger) budget, the others the user's --max-replans
-        geometric = outcome.infeasible is not None
-        spent, budget = (run.replans_geometric, options.parameters.feasibility.max_replans) \
-            if geometric else (run.replans - run.replans_geometric, options.max_replans)
-        if spent >= budget:
+        if _budget_spent(run, outcome.infeasible is not None):
             reason = f"gave up after {run.replans} replans: {why}"
             break
-        run.replans += 1
-        run.replans_geometric += geometric
-        failed_in = frozenset(monitor.expected)
-        # Back off to the start posture: the movements were taught from there, and
-        # a hand stuck at an obstacle must leave it before anything else.
-        run.executor.back_off(*home)
-        state = monitor.world_state()
-        static, places = stand_in_places(run.world, task, state)
-        if places:          # observed again: the new places' at and clear
-            state = monitor.world_state()
-        problem = monitor.replan_problem(state, places, static)
-        state = monitor.expected
-        run.exclusions = _exclusions(run, result.steps, outcome, failed_in, state, why)
-        log.write("replan", count=run.replans, reason=why,
-                  init=sorted(fact_text(f) for f in state),
-                  excluded=[e.to_json() for e in run.exclusions])
+        problem = _replan(run, result.steps, outcome, why, home)
     values = monitor.goal_values()
     log.write("done", success=success, reason=reason, goal=values, replans=run.replans,
               interrupted=False, timing=timing)
     return RunResult(success, reason, values, run.replans, total_steps, timing["planning"],
                      timing["binding"], timing["execution"], run.world.time,
                      list(log.records))
+
+
+def _no_plan_reason(run: _Run, failure: NoPlan) -> str:
+    """Why there is no plan, with what stands out of reach or at no place."""
+    reason = f"no plan: {failure.message}"
+    reason += "".join(f"; {hint}" for hint in out_of_reach(run.task))
+    if run.replans:
+        reason += "".join(f"; {where}" for where in
+                          stranded(run.world, run.task, run.monitor.expected))
+    return reason
+
+
+def _budget_spent(run: _Run, geometric: bool) -> bool:
+    """Whether the replans of this kind are used up: a step the geometry ruled out cost
+    no execution, so those replans have their own (larger) budget, the others the
+    user's ``--max-replans``."""
+    if geometric:
+        return run.replans_geometric >= run.options.parameters.feasibility.max_replans
+    return run.replans - run.replans_geometric >= run.options.max_replans
+
+
+def _replan(run: _Run, steps, outcome, why: str, home) -> Problem:
+    """Count and log a replan; the problem from the world's state now."""
+    monitor = run.monitor
+    run.replans += 1
+    run.replans_geometric += outcome.infeasible is not None
+    failed_in = frozenset(monitor.expected)
+    # Back off to the start posture: the movements were taught from there, and
+    # a hand stuck at an obstacle must leave it before anything else.
+    run.executor.back_off(*home)
+    state = monitor.world_state()
+    static, places = stand_in_places(run.world, run.task, state)
+    if places:          # observed again: the new places' at and clear
+        state = monitor.world_state()
+    problem = monitor.replan_problem(state, places, static)
+    state = monitor.expected
+    run.exclusions = _exclusions(run, steps, outcome, failed_in, state, why)
+    run.log.write("replan", count=run.replans, reason=why,
+                  init=sorted(fact_text(f) for f in state),
+                  excluded=[e.to_json() for e in run.exclusions])
+    return problem
