@@ -97,6 +97,11 @@ class Behaviour:
         """How near (m) an obstacle must be to couple into the movement."""
         return self.parameters.avoidance.influence
 
+    @property
+    def clearance_margin(self) -> float:
+        """The predicted clearance (m) under which the step may not run."""
+        return self.parameters.feasibility.margin
+
     def goal_quaternion(self, bound):
         """The goal orientation to follow this tick (None: the sequencer's)."""
         return None
@@ -179,6 +184,10 @@ class Grasp(Behaviour):
     @property
     def influence(self) -> float:
         return self.parameters.avoidance.grasp_influence
+
+    @property
+    def clearance_margin(self) -> float:
+        return self.parameters.feasibility.grasp_margin
 
     def __init__(self, parameters: ExecutionParameters):
         super().__init__(parameters)

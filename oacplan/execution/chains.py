@@ -5,8 +5,9 @@ would start far below its taught start (:func:`far_below_taught_start`, a grasp 
 release near the table): the chain ends before it, the hand goes to the start posture
 the movements were taught from, and the rest is bound from there.  Before a chain runs,
 its geometry is predicted (:mod:`.feasibility`): a step predicted to pass an obstacle
-closer than the margin is not run -- the steps before it are, and the chain outcome
-names it, so the runner can exclude it and replan.
+closer than the margin is not run -- the steps before it are, up to the last one after
+which the hand is empty, and the chain outcome names it, so the runner can exclude it
+and replan.
 """
 
 from __future__ import annotations
@@ -57,8 +58,10 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
         timing["binding"] += time.perf_counter() - clock
         blocked = _predicted_block(run, chain, timing)
         if blocked is not None:
-            chain = chain[:blocked.step - first]
+            chain = chain[:_empty_handed(steps[first:blocked.step], run.monitor.expected)]
         if chain:
+            run.bound_where = {name: tuple(run.perception.pose(name).position[:2])
+                               for name in run.world.bodies}
             clock = time.perf_counter()
             outcome = run.executor.run(chain, steps[first:first + len(chain)])
             timing["execution"] += time.perf_counter() - clock
@@ -80,6 +83,25 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
         if first < len(steps):
             run.executor.go_to(*home)
     return done
+
+
+def _empty_handed(prefix, expected: set) -> int:
+    """How many steps of ``prefix`` (the steps before a blocked one) to run: up to the
+    last point where the hand is empty, so that the replan starts where any step can
+    follow (a cup set down but still held can only be released, and that release may be
+    the blocked step); all of them where the hand is not empty before the first."""
+    holding = any(f[0] == "holding" for f in expected)
+    if holding:
+        return len(prefix)
+    last = 0
+    for k, step in enumerate(prefix, 1):
+        if any(d[0] == "holding" for d in step.deletes):
+            holding = False
+        if any(a[0] == "holding" for a in step.adds):
+            holding = True
+        if not holding:
+            last = k
+    return last
 
 
 def _predicted_block(run, chain: list, timing: dict):

@@ -15,6 +15,7 @@ exclusions; a plan's copies are named back to their schema (:func:`original_step
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 from oacplan.planning.schema import ROOT_TYPE, Atom, Domain, Parameter, Predicate, Problem
@@ -36,6 +37,23 @@ class Exclusion:
     def to_json(self) -> dict:
         return {"action": self.action, "arguments": list(self.args), "reason": self.reason,
                 "while": None if self.place is None else f"(at {self.obstacle} {self.place})"}
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """A ground action that failed: the state it was tried in and where its objects
+    stood (x, y in m) when it was bound."""
+
+    state: frozenset
+    where: dict
+
+    def repeated_by(self, state: frozenset, where: dict, tolerance: float) -> bool:
+        """Whether trying it again now would be the same attempt: the same state, and
+        each of its objects within ``tolerance`` of where it stood (an object nudged
+        further by the failed attempt gives another binding, worth one more try)."""
+        return state == self.state and all(
+            name in where and math.dist(xy, where[name]) <= tolerance
+            for name, xy in self.where.items())
 
 
 def excluding(domain: Domain, problem: Problem,

@@ -39,26 +39,29 @@ class StepGeometry:
     obstacle, by which part of the arm (``link5``, ``hand``, a carried object)."""
 
     step: int
+    margin: float = 0.0             # m: the step's own (its behaviour's)
     clearance: float = float("inf")
     obstacle: str | None = None
     part: str | None = None
 
     def to_json(self) -> dict:
         return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
-                "clearance": None if not np.isfinite(self.clearance) else self.clearance}
+                "clearance": None if not np.isfinite(self.clearance) else self.clearance,
+                "margin": self.margin}
 
 
 @dataclass
 class Prediction:
-    """The predicted geometry of a chain, step by step, against a margin."""
+    """The predicted geometry of a chain, step by step, each against its margin
+    (``margin``: the one of steps that do not close the fingers)."""
 
     steps: list[StepGeometry] = field(default_factory=list)
     margin: float = 0.0
 
     @property
     def infeasible(self) -> StepGeometry | None:
-        """The first step whose clearance is under the margin, or None."""
-        return next((s for s in self.steps if s.clearance < self.margin), None)
+        """The first step whose clearance is under its margin, or None."""
+        return next((s for s in self.steps if s.clearance < s.margin), None)
 
 
 class FeasibilityCheck:
@@ -93,7 +96,8 @@ class FeasibilityCheck:
                                         start_quaternion=arm.orientation,
                                         start_gripper=[arm.opening])
         held = self._attached(steps[0].carried) if steps[0].carried else {}
-        prediction = Prediction([StepGeometry(b.index) for b in steps], p.feasibility.margin)
+        prediction = Prediction([StepGeometry(b.index, b.behaviour.clearance_margin)
+                                 for b in steps], p.feasibility.margin)
         limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
         clearances = self._sweep(steps[0], held, prediction.steps[0])
         for _ in range(limit):

@@ -115,9 +115,11 @@ class FeasibilityParameters:
     (:mod:`oacplan.execution.feasibility`)."""
 
     # m: predicted clearance under which a step is infeasible: the arm lags its
-    # reference by up to 5 mm and the obstacle coupling steers a hand that passes
-    # closer than its influence off the target it was bound to
-    margin: float = 0.012
+    # reference by up to 5 mm
+    margin: float = 0.005
+    # m: the same for a step that closes the fingers on an object: there the coupling
+    # also steers a hand that passes closer than its influence off the grasp point
+    grasp_margin: float = 0.012
     # physics ticks per step of the kinematic rollout: 30 Hz, at which the IK's
     # feedback (40/s, 1.3 per step) still converges and the hand moves at most 5 cm per
     # step, 1-2 cm near its goals, where obstacles are passed closely

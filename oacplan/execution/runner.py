@@ -26,7 +26,7 @@ from pathlib import Path
 from oacplan.execution.behaviours import BEHAVIOURS
 from oacplan.execution.binding import Binder, learned_movements
 from oacplan.execution.chains import run_plan
-from oacplan.execution.exclusions import Exclusion, excluding, original_step
+from oacplan.execution.exclusions import Attempt, Exclusion, excluding, original_step
 from oacplan.execution.executor import Executor
 from oacplan.execution.feasibility import FeasibilityCheck
 from oacplan.execution.interrupts import deferred, signal_number
@@ -202,9 +202,11 @@ class _Run:
         self.feasibility = FeasibilityCheck(world, options.parameters, options.avoid) \
             if options.feasibility else None
         self.exclusions: list[Exclusion] = []
-        # ground action -> the world state it failed in (a step is not run again as it
-        # failed: not in the same state)
-        self.failures: dict[tuple[str, tuple[str, ...]], frozenset] = {}
+        # ground action -> how it failed (a step is not run again as it failed: not in
+        # the same state with its objects where they stood)
+        self.failures: dict[tuple[str, tuple[str, ...]], Attempt] = {}
+        # where each object stood when the running chain was bound
+        self.bound_where: dict[str, tuple[float, ...]] = {}
 
     def close(self) -> None:
         if self.feasibility is not None:
@@ -264,8 +266,11 @@ def _exclusions(run: _Run, steps, outcome, failed_in: frozenset, state: set,
     from now."""
     if outcome.failed is not None and outcome.infeasible is None:
         step = steps[outcome.failed]
-        run.failures[(step.action, tuple(step.args))] = failed_in
+        run.failures[(step.action, tuple(step.args))] = Attempt(
+            failed_in, {a: run.bound_where[a] for a in step.args if a in run.bound_where})
     now = frozenset(state)
+    where = {name: tuple(run.perception.pose(name).position[:2]) for name in run.world.bodies}
+    tolerance = run.options.parameters.chain.grasp_tolerance
     # an obstacle's exclusion holds until it stands somewhere else (not while in the hand)
     kept = [e for e in run.exclusions if e.place is None
             or not any(f[0] == "at" and f[1] == e.obstacle and f[2] != e.place for f in state)]
@@ -273,8 +278,9 @@ def _exclusions(run: _Run, steps, outcome, failed_in: frozenset, state: set,
         step, blocked = steps[outcome.failed], outcome.infeasible
         place = next((f[2] for f in state if f[0] == "at" and f[1] == blocked.obstacle), None)
         kept.append(Exclusion(step.action, tuple(step.args), why, blocked.obstacle, place))
-    for (action, args), before in run.failures.items():
-        if before == now and not any(e.action == action and e.args == args for e in kept):
+    for (action, args), attempt in run.failures.items():
+        if attempt.repeated_by(now, where, tolerance) and \
+                not any(e.action == action and e.args == args for e in kept):
             kept.append(Exclusion(action, args, "it failed in this state before"))
     return kept
 

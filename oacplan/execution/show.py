@@ -46,7 +46,7 @@ def table(records: list[dict]) -> str:
             rows.append(_note(r, f"perturb: {r['fault']}", len(rows[0])))
         elif kind == "feasibility":
             for g in r["steps"]:
-                if g["clearance"] is not None and g["clearance"] < r["margin"]:
+                if g["clearance"] is not None and g["clearance"] < g.get("margin", r["margin"]):
                     rows.append(_note(r, f"predicted: step {g['step'] + 1} passes "
                                          f"{1e3 * g['clearance']:.0f} mm from "
                                          f"{g['obstacle']} ({g['part']})", len(rows[0])))

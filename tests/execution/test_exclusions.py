@@ -1,0 +1,55 @@
+"""Ground actions ruled out for the planner: an exclusion holds, one made while an
+obstacle stands at a place lapses when the obstacle has left it, and a failed step is
+the same attempt only in the same state with its objects where they stood."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from oacplan.execution.exclusions import Attempt, Exclusion, excluding, original_step
+from oacplan.oac import load_task
+from oacplan.planning.planner import NoPlan, plan
+from oacplan.planning.schema import Atom
+
+TASK = Path(__file__).resolve().parents[2] / "domains" / "pick_and_place.yaml"
+GRASP = ("grasp_cup", ("red_cup", "spot_e"))
+
+
+@pytest.fixture(scope="module")
+def task():
+    return load_task(TASK)
+
+
+def test_without_exclusions_the_task_is_its_own(task):
+    assert excluding(task.domain, task.problem, []) == (task.domain, task.problem)
+
+
+def test_an_exclusion_holds_and_the_only_way_is_gone(task):
+    domain, problem = excluding(task.domain, task.problem,
+                                [Exclusion(*GRASP, "it failed in this state before")])
+    with pytest.raises(NoPlan):
+        plan(domain, problem)
+
+
+def test_an_exclusion_while_an_obstacle_stands_lapses_when_it_has_left(task):
+    blocked = Exclusion(*GRASP, "predicted to pass", "green_coaster", "spot_b")
+    domain, problem = excluding(task.domain, task.problem, [blocked])
+    with pytest.raises(NoPlan):            # the coaster is at spot_b and cannot leave it
+        plan(domain, problem)
+    moved = replace(problem, init={a for a in problem.init
+                                   if a != Atom("at", ("green_coaster", "spot_b"))})
+    steps = [original_step(s) for s in plan(domain, moved).steps]
+    assert (steps[0].action, steps[0].args) == GRASP      # the copy, named back
+
+
+def test_a_failed_attempt_repeats_only_with_its_objects_where_they_stood():
+    state = frozenset({("hand_empty",), ("at", "cup", "spot_a")})
+    attempt = Attempt(state, {"cup": (0.50, 0.00)})
+    here = {"cup": (0.503, 0.002), "ball": (0.6, 0.1)}
+    assert attempt.repeated_by(state, here, tolerance=0.005)
+    nudged = {**here, "cup": (0.51, 0.00)}                 # 1 cm: another binding
+    assert not attempt.repeated_by(state, nudged, tolerance=0.005)
+    assert not attempt.repeated_by(state - {("hand_empty",)}, here, tolerance=0.005)
