@@ -21,9 +21,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -66,17 +64,11 @@ def run_oacplan(domain: str, problem: str, planner: str, limit: float) -> Outcom
                    "--planner", planner, "--json"]
     else:
         command = [sys.executable, __file__, "--child", planner, domain, problem]
-    start = time.perf_counter()
-    try:
-        done = subprocess.run(command, capture_output=True, text=True, timeout=limit,
-                              check=False)
-    except subprocess.TimeoutExpired:
+    result, wall, code, last = planning_peers.run_json_child(command, limit)
+    if code is None:
         return Outcome("timeout", limit)
-    wall = time.perf_counter() - start
-    if done.returncode != 0:
-        last = (done.stderr.strip().splitlines() or ["?"])[-1]
-        return Outcome("no plan" if done.returncode == 1 else f"error: {last[:70]}", wall)
-    result = json.loads(done.stdout.strip().splitlines()[-1])
+    if code != 0:
+        return Outcome("no plan" if code == 1 else f"error: {last[:70]}", wall)
     return Outcome("solved", wall, result["plan"], result["cost"], result.get("h_init"))
 
 
@@ -98,18 +90,12 @@ def child(planner: str, domain: str, problem: str) -> None:
 def run_pyperplan(domain: str, problem: str, config: str, limit: float) -> Outcome:
     code = ("import json, sys; from benchmarks import planning_peers as p; "
             "r = p.pyperplan_plan(*sys.argv[1:]); print(json.dumps(r))")
-    start = time.perf_counter()
-    try:
-        done = subprocess.run([sys.executable, "-c", code, domain, problem, config],
-                              capture_output=True, text=True, timeout=limit, cwd=ROOT,
-                              check=False)
-    except subprocess.TimeoutExpired:
+    result, wall, exit_code, last = planning_peers.run_json_child(
+        [sys.executable, "-c", code, domain, problem, config], limit, cwd=ROOT)
+    if exit_code is None:
         return Outcome("timeout", limit)
-    wall = time.perf_counter() - start
-    if done.returncode != 0:
-        last = (done.stderr.strip().splitlines() or ["?"])[-1]
+    if exit_code != 0:
         return Outcome(f"error: {last[:70]}", wall)
-    result = json.loads(done.stdout.strip().splitlines()[-1])
     if result["plan"] is None:
         return Outcome("no plan", wall)
     return Outcome("solved", wall, result["plan"], len(result["plan"]), result["h_init"])

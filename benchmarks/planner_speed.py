@@ -90,17 +90,11 @@ def once(planner: str, domain: str, problem: str, limit: float) -> dict:
         return {"length": length, "expanded": expanded, "time": None, "wall": wall,
                 "status": status}
     command = [sys.executable, __file__, "--child", planner, domain, problem]
-    start = time.perf_counter()
-    try:
-        done = subprocess.run(command, capture_output=True, text=True, timeout=limit,
-                              check=False)
-    except subprocess.TimeoutExpired:
+    result, wall, code, last = planning_peers.run_json_child(command, limit)
+    if code is None:
         return {"status": "timeout", "wall": limit}
-    wall = time.perf_counter() - start
-    if done.returncode != 0:
-        last = (done.stderr.strip().splitlines() or ["?"])[-1]
+    if code != 0:
         return {"status": "error: " + last[:60], "wall": wall}
-    result = json.loads(done.stdout.strip().splitlines()[-1])
     result.update(wall=wall, status="solved" if result["length"] is not None else "no plan")
     return result
 

@@ -9,6 +9,7 @@ planning tests (``tests/planning``) cross-check against them.
 from __future__ import annotations
 
 import importlib.util
+import json
 import re
 import subprocess
 import sys
@@ -30,6 +31,23 @@ FD_SEARCHES = {
     # evaluates the initial state only (no plan has cost below 1): its h(init)
     "fd LM-cut h(init)": ([], ["--search", "astar(lmcut(), bound=1)"]),
 }
+
+
+def run_json_child(command: list[str], limit: float, cwd=None):
+    """Run a planner's child process with a time limit; its last stdout line is JSON.
+
+    Returns (result or None, wall s, exit code or None after a time-out, stderr's last
+    line)."""
+    start = time.perf_counter()
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=limit,
+                              cwd=cwd, check=False)
+    except subprocess.TimeoutExpired:
+        return None, limit, None, ""
+    wall = time.perf_counter() - start
+    if done.returncode != 0:
+        return None, wall, done.returncode, (done.stderr.strip().splitlines() or ["?"])[-1]
+    return json.loads(done.stdout.strip().splitlines()[-1]), wall, 0, ""
 
 
 def fast_downward_driver() -> Path | None:
