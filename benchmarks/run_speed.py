@@ -82,12 +82,13 @@ def child(task: str, seed: int, randomize: bool, perturb: str | None) -> None:
 
 def physics_only(task: str, seed: int, randomize: bool, calls: int, simulate) -> float:
     """Wall seconds of ``calls`` bare ``stepSimulation`` calls on the task's world."""
-    from oacplan.execution.runner import object_specs
     from oacplan.oac import load_task
     from oacplan.world import World
+    from oacplan.world.placement import object_specs
 
     loaded = load_task(task)
-    world = World(object_specs(loaded, randomize, seed), scene=loaded.scene.file)
+    world = World(object_specs(loaded.objects, loaded.scene, randomize, seed),
+                  scene=loaded.scene.file)
     try:
         start = time.perf_counter()
         for _ in range(calls):

@@ -40,7 +40,6 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.linalg.lapack import dposv
 
 from ._learning import REGULARIZATION
 
@@ -101,8 +100,8 @@ def equivalent_kernel(kernel: np.ndarray, offsets: np.ndarray, order: int) -> np
                                + SLOPE_FLOOR * moments[0, 0])
     unit = np.zeros(len(moments))
     unit[0] = moments[0, 0]          # scaled so that l has the magnitude of K
-    _, solution, info = dposv(moments, unit, overwrite_a=True, overwrite_b=True)
-    return kz @ solution if info == 0 else kernel
+    solution = solve_positive_definite(moments, unit)
+    return kernel if solution is None else kz @ solution
 
 
 def pack(gram: np.ndarray) -> np.ndarray:
@@ -139,10 +138,23 @@ def blend(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray) -> np.ndarr
     # The same relative ridge as learning one demonstration (._learning).
     diagonal = lhs.ravel()[::n_basis + 1]               # a view: updated in place
     diagonal += REGULARIZATION * max(diagonal.sum() / n_basis, np.finfo(float).tiny)
-    # LAPACK reads only one triangle (the other is left uninitialized): the C-order upper
-    # triangle is the lower one of the Fortran-order transpose, passed without a copy.
-    _, solution, info = dposv(lhs.T, rhs, lower=1, overwrite_a=True, overwrite_b=True)
-    return solution if info == 0 else None
+    # The Cholesky factorization reads one triangle (the other is left uninitialized):
+    # the upper one of lhs is the lower one of its transpose, a view.
+    return solve_positive_definite(lhs.T, rhs)
+
+
+def solve_positive_definite(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray | None:
+    """``matrix^-1 rhs`` through the Cholesky factor ``L`` of ``matrix`` (its lower
+    triangle and diagonal are read); None when ``matrix`` is not positive definite.
+
+    numpy's LAPACK, not scipy's: scipy.linalg takes longer to import than a run takes to
+    start without it.
+    """
+    try:
+        lower = np.linalg.cholesky(matrix)
+    except np.linalg.LinAlgError:
+        return None
+    return np.linalg.solve(lower.T, np.linalg.solve(lower, rhs))
 
 
 def residual(weights: np.ndarray, gram: np.ndarray, moment: np.ndarray,

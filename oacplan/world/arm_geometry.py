@@ -131,7 +131,9 @@ class ArmGeometry:
             # getLinkState reports first).
             self.local[link] = (np.asarray(shape[5]), to_matrix(from_pybullet(shape[6])))
             self.radius[link] = float(np.max(np.linalg.norm(vertices, axis=1)))
-        self.centres: dict[int, np.ndarray] = {}
+        self.centres = np.zeros((len(self.links), 3))      # collision frames, world
+        self.sizes = np.array([self.radius[k] for k in self.links])
+        self.parts = [(self.names[k], self.objects[k]) for k in self.links]
         self.update()
 
     def update(self) -> None:
@@ -139,12 +141,12 @@ class ArmGeometry:
         states = pybullet.getLinkStates(self.arm.body, self.links,
                                         computeForwardKinematics=True,
                                         physicsClientId=self.arm.client)
-        for link, state in zip(self.links, states, strict=True):
+        for i, (link, state) in enumerate(zip(self.links, states, strict=True)):
             rotation = to_matrix(from_pybullet(state[1]))
             offset, local = self.local[link]
             centre = np.asarray(state[0]) + rotation @ offset
             self.objects[link].setTransform(fcl.Transform(rotation @ local, centre))
-            self.centres[link] = centre
+            self.centres[i] = centre
 
     def clearances(self, mirror: GeometryMirror, obstacles, held=(),
                    within: float = 0.25) -> list[Clearance]:
@@ -154,12 +156,12 @@ class ArmGeometry:
         ``within``; the exact FCL distance is computed for the rest.  ``held`` names
         objects in the hand: they count as parts of the arm.
         """
-        parts = [(self.names[k], self.objects[k]) for k in self.links]
-        parts += [(h, mirror.objects[h]) for h in held]
-        where = np.array([self.centres[k] for k in self.links]
-                         + [mirror.objects[h].getTranslation() for h in held])
-        size = np.array([self.radius[k] for k in self.links]
-                        + [mirror.bodies[h].radius + mirror.bodies[h].height for h in held])
+        parts, where, size = self.parts, self.centres, self.sizes
+        if held:
+            parts = parts + [(h, mirror.objects[h]) for h in held]
+            where = np.vstack([where] + [mirror.objects[h].getTranslation() for h in held])
+            size = np.concatenate([size, [mirror.bodies[h].radius + mirror.bodies[h].height
+                                          for h in held]])
         result = []
         for name in obstacles:
             target = mirror.objects[name]

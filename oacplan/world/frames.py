@@ -7,6 +7,8 @@ orientation read back through :func:`from_pybullet`, so nothing else needs to kn
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 
@@ -83,7 +85,10 @@ def from_matrix(rotation) -> np.ndarray:
 
 def to_matrix(q) -> np.ndarray:
     """Unit quaternion ``(w, x, y, z)`` -> rotation matrix (3, 3)."""
-    w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
+    # Python floats: the same IEEE operations as numpy scalars at half the cost (a tick
+    # converts every link and object); the norm is np.linalg.norm's sqrt(q . q).
+    q = np.asarray(q, dtype=float)
+    w, x, y, z = (q / math.sqrt(q.dot(q))).tolist()
     return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
                      [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])

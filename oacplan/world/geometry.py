@@ -56,6 +56,7 @@ class GeometryMirror:
         self.perception = perception
         self.bodies = perception.world.bodies
         self.objects = {name: fcl.CollisionObject(shape_of(b)) for name, b in self.bodies.items()}
+        self._set: dict[str, tuple[float, ...]] = {}
         self.update()
 
     def update(self) -> None:
@@ -65,6 +66,11 @@ class GeometryMirror:
 
     def set_pose(self, name: str, pose: Pose) -> None:
         """Put object ``name`` at ``pose`` (its bottom-centre frame)."""
+        # An object at rest (PyBullet puts resting bodies to sleep) keeps its transform.
+        key = (*pose.position.tolist(), *pose.orientation.tolist())
+        if self._set.get(name) == key:
+            return
+        self._set[name] = key
         rotation = to_matrix(pose.orientation)
         centre = pose.position + rotation[:, 2] * (self.bodies[name].height / 2.0)
         self.objects[name].setTransform(fcl.Transform(rotation, centre))
