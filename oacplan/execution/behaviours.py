@@ -29,9 +29,10 @@ from dataclasses import replace
 
 import numpy as np
 
+from oacplan.execution.arrival import goal_offset_at
 from oacplan.execution.held import HeldPose
 from oacplan.execution.parameters import ExecutionParameters
-from oacplan.execution.pouring import PourFeedback, full_tilt_time, pour_goal_offset
+from oacplan.execution.pouring import PourFeedback, full_tilt_time
 from oacplan.world.gripper import CLOSING, MAX_OPENING, grip_command, reach_end
 
 
@@ -47,6 +48,9 @@ class Behaviour:
     name = "move"
     changes_gripper = False     # the fingers open or close: the step before stops first
     comes_to_rest = False       # the movement ends at rest, not handed over in flight
+    # its movement may be turned about the vertical through its goal (another approach:
+    # the goal does not depend on where the hand comes from)
+    turnable = False
 
     def __init__(self, parameters: ExecutionParameters):
         self.parameters = parameters
@@ -78,6 +82,11 @@ class Behaviour:
 
     def goal_correction(self, dmp, demo, start_position, goal_position):
         """An offset added to the bound goal, or None."""
+        return None
+
+    def turned_correction(self, dmp, demo, start_position, goal_position):
+        """An offset added to the bound goal of a turned movement (:attr:`turnable`), or
+        None."""
         return None
 
     # -- running ---------------------------------------------------------------------
@@ -164,6 +173,7 @@ class Grasp(Behaviour):
     """Close the fingers on the step's object (``gripper: width(?obj)``)."""
 
     name = "grasp"
+    turnable = True
     changes_gripper = True
 
     @classmethod
@@ -180,6 +190,14 @@ class Grasp(Behaviour):
 
     def carried(self, holding: str | None) -> str | None:
         return None
+
+    def turned_correction(self, dmp, demo, start_position, goal_position):
+        # Turned, the movement starts from a side it was not taught from: eq. 6's start
+        # term has not faded when the fingers close, and would close them off the grasp
+        # point (20-30 mm at 20 degrees); the goal is set so the hand is there then.
+        taught = demo.t[self.goal_anchor(demo)] - demo.t[0]
+        return goal_offset_at(dmp, dmp.tau * taught / (demo.t[-1] - demo.t[0]),
+                              start_position, goal_position)
 
     @property
     def influence(self) -> float:
@@ -237,6 +255,7 @@ class Place(Behaviour):
     """Set the carried object down at a place (``position: pose(?place).top``)."""
 
     name = "place"
+    turnable = True
 
     @classmethod
     def check(cls, movement) -> str | None:
@@ -279,7 +298,7 @@ class Pour(Behaviour):
         return set(args) - {values[movement.goal["position"].variable]}
 
     def goal_correction(self, dmp, demo, start_position, goal_position):
-        return pour_goal_offset(dmp, full_tilt_time(demo.t, demo.orientation),
+        return goal_offset_at(dmp, full_tilt_time(demo.t, demo.orientation),
                                 start_position, goal_position)
 
     def begin(self, executor, bound, start) -> None:
@@ -288,7 +307,7 @@ class Pour(Behaviour):
             # where it really starts
             point = executor.binder.goal_position(bound) - bound.offset
             hold = full_tilt_time(bound.demo.t, bound.demo.orientation)
-            bound.offset = pour_goal_offset(bound.dmp, hold, start.position, point)
+            bound.offset = goal_offset_at(bound.dmp, hold, start.position, point)
         super().begin(executor, bound, start)
         if bound.carried is not None:
             receptacle = executor.binder.argument(bound, bound.movement.goal["position"].variable)

@@ -111,6 +111,9 @@ class BoundStep:
     stop : bool
         Whether the movement comes to rest at the end (the next one opens or closes
         the gripper, it comes to rest itself, or it is the last one).
+    turn : float
+        The taught movement turned by this angle (degrees) about the vertical: an
+        approach of its own, tried when the taught one is blocked (:mod:`.chains`).
     """
 
     index: int
@@ -129,6 +132,7 @@ class BoundStep:
     carried: str | None = None
     follows_hand: bool = False
     stop: bool = False
+    turn: float = 0.0
 
     def describe(self) -> str:
         return "(" + " ".join((self.action, *self.args)) + ")"
@@ -261,17 +265,25 @@ class Binder:
         return point + bound.offset
 
     def bind(self, index: int, action: str, args: tuple[str, ...], start: Goal,
-             holding: str | None) -> BoundStep:
-        """Bind plan step ``index`` starting from ``start`` with ``holding`` in the hand."""
+             holding: str | None, turn: float = 0.0) -> BoundStep:
+        """Bind plan step ``index`` starting from ``start`` with ``holding`` in the hand;
+        the movement turned by ``turn`` degrees about the vertical (a behaviour that
+        may not be turned ignores it)."""
         variant = self.task.variant(action)
         movement = variant.movement
         values = self._parameters(variant, args)
         dmp, demo = self.learn(movement, values)
+        behaviour = BEHAVIOURS[variant.behaviour](self.parameters)
+        offset = demo.position[-1] - demo.position[behaviour.goal_anchor(demo)]
+        turn = turn if behaviour.turnable else 0.0
         if movement.goal["position"].kind == "keyword":
             # relative: the taught movement in the hand's frame, turned to the hand now
             dmp = _turned(dmp, to_matrix(start.quaternion) @ to_matrix(demo.orientation[0]).T)
-        behaviour = BEHAVIOURS[variant.behaviour](self.parameters)
-        offset = demo.position[-1] - demo.position[behaviour.goal_anchor(demo)]
+        elif turn:
+            # Another approach to the same goal: the forcing terms, and what the taught
+            # movement did after its goal point (a grasp's lift), turned about the vertical.
+            vertical = to_matrix(from_axis_angle([0.0, 0.0, 1.0], np.radians(turn)))
+            dmp, offset = _turned(dmp, vertical), vertical @ offset
         carried = behaviour.carried(holding)
         gripper_binding = movement.goal.get("gripper", Binding("keyword", value="start"))
         gripper = self._gripper(gripper_binding, values, start.gripper, demo)
@@ -284,7 +296,8 @@ class Binder:
         position = self.point(movement.goal["position"], values,
                               quaternion if quaternion is not None else start.quaternion,
                               carried, start, demo) + offset
-        correction = behaviour.goal_correction(dmp, demo, start.position, position)
+        correction = (behaviour.turned_correction if turn else behaviour.goal_correction)(
+            dmp, demo, start.position, position)
         if correction is not None:
             offset, position = offset + correction, position + correction
         if quaternion is None:     # approach: Pastor IV-B
@@ -295,7 +308,7 @@ class Binder:
             orientation_binding.value == "start"
         return BoundStep(index, action, tuple(args), variant.primitive, movement, dmp, demo,
                          tau, Goal(position, quaternion, gripper), start, offset, behaviour,
-                         obstacles, carried, follows_hand)
+                         obstacles, carried, follows_hand, turn=turn)
 
     def approach(self, dmp: CartesianDMP, demo: Demonstration, start: Goal, goal: np.ndarray,
                  tau: float) -> np.ndarray:

@@ -18,16 +18,19 @@ from oacplan.execution.binding import Binder, Goal
 from oacplan.execution.executor import ChainOutcome
 
 
-def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0) -> list:
+def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0,
+              turns: dict[int, float] | None = None) -> list:
     """Bind every plan step: the first from the robot now, the rest from their
     predecessor's goal; ``expected`` is the planner's state before the first step,
-    ``first`` the first step's index in the plan."""
+    ``first`` the first step's index in the plan, ``turns`` the steps (by plan index)
+    bound with another approach (:meth:`Binder.bind`'s ``turn``)."""
+    turns = turns or {}
     arm = world.arm.state()
     start = Goal(arm.position, arm.orientation, arm.opening)
     holding = next((f[1] for f in expected if f[0] == "holding"), None)
     bound = []
     for index, step in enumerate(steps, first):
-        b = binder.bind(index, step.action, step.args, start, holding)
+        b = binder.bind(index, step.action, step.args, start, holding, turns.get(index, 0.0))
         bound.append(b)
         start = b.goal
         if any(d[0] == "holding" for d in step.deletes):
@@ -57,6 +60,9 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
         chain = bound[:end]
         timing["binding"] += time.perf_counter() - clock
         blocked = _predicted_block(run, chain, timing)
+        if blocked is not None:
+            chain, blocked = _other_approaches(run, steps[first:first + end], first, chain,
+                                               blocked, timing)
         if blocked is not None:
             chain = chain[:_empty_handed(steps[first:blocked.step], run.monitor.expected)]
         if chain:
@@ -104,13 +110,55 @@ def _empty_handed(prefix, expected: set) -> int:
     return last
 
 
+def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict):
+    """``chain`` with other approaches for its blocked steps, and its first step still
+    blocked (or None).
+
+    A blocked step whose movement may be turned (a grasp, a place) is bound again turned
+    by each of the parameters' ``turns``, the steps after it bound from its new goal.
+    Of the turns with which the twin follows it (lag within ``turn_lag``) and it clears
+    its margin, the one that gets the chain farthest is kept, and of those the one with
+    the most clearance (a grasp passing closer than the coupling's influence is steered
+    off its grasp point); then the next blocked step is tried likewise.
+    """
+    p = run.options.parameters.feasibility
+    turns: dict[int, float] = {}
+    while blocked is not None and blocked.step not in turns and \
+            chain[blocked.step - first].behaviour.turnable:
+        best = None
+        for angle in p.turns:
+            trial = {**turns, blocked.step: angle}
+            clock = time.perf_counter()
+            candidate = bind_plan(run.binder, run.world, steps, run.monitor.expected, first,
+                                  trial)
+            timing["binding"] += time.perf_counter() - clock
+            prediction = _prediction(run, candidate, timing, trial)
+            step = prediction.steps[blocked.step - first]
+            now = prediction.infeasible
+            reach = now.step if now is not None else first + len(steps)
+            if step.clearance >= step.margin and step.lag <= p.turn_lag and \
+                    reach > blocked.step and \
+                    (best is None or (reach, step.clearance) > best[0]):
+                best = ((reach, step.clearance), trial, candidate, now)
+        if best is None:
+            break
+        _, turns, chain, blocked = best
+    return chain, blocked
+
+
 def _predicted_block(run, chain: list, timing: dict):
     """The first step of ``chain`` predicted to be infeasible (logged), or None."""
     if run.feasibility is None:
         return None
+    return _prediction(run, chain, timing).infeasible
+
+
+def _prediction(run, chain: list, timing: dict, turns: dict[int, float] | None = None):
+    """The chain's predicted geometry, logged (with the turned steps' angles)."""
     clock = time.perf_counter()
     prediction = run.feasibility.predict(chain)
     timing["feasibility"] = timing.get("feasibility", 0.0) + time.perf_counter() - clock
     run.log.write("feasibility", margin=prediction.margin,
-                  steps=[g.to_json() for g in prediction.steps])
-    return prediction.infeasible
+                  steps=[g.to_json() for g in prediction.steps],
+                  **({"turns": {str(k): v for k, v in turns.items()}} if turns else {}))
+    return prediction

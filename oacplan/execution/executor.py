@@ -349,7 +349,8 @@ class Executor:
                        obstacle_poses={n: {"position": self.perception.pose(n).position,
                                            "radius": self.world.bodies[n].radius,
                                            "height": self.world.bodies[n].height}
-                                       for n in bound.obstacles})
+                                       for n in bound.obstacles},
+                       **({"turn": bound.turn} if bound.turn else {}))
 
     def _end(self, bound: BoundStep, record: StepRecord) -> None:
         error = bound.behaviour.goal_error(self, bound)

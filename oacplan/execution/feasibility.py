@@ -36,18 +36,20 @@ from oacplan.world.perception import Perception, Pose
 @dataclass
 class StepGeometry:
     """The predicted nearest approach of one step's sweep: clearance (m), to which
-    obstacle, by which part of the arm (``link5``, ``hand``, a carried object)."""
+    obstacle, by which part of the arm (``link5``, ``hand``, a carried object); and
+    ``lag``, the largest distance (m) by which the twin's hand trailed the movement."""
 
     step: int
     margin: float = 0.0             # m: the step's own (its behaviour's)
     clearance: float = float("inf")
     obstacle: str | None = None
     part: str | None = None
+    lag: float = 0.0
 
     def to_json(self) -> dict:
         return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
                 "clearance": None if not np.isfinite(self.clearance) else self.clearance,
-                "margin": self.margin}
+                "margin": self.margin, "lag": self.lag}
 
 
 @dataclass
@@ -85,7 +87,8 @@ class FeasibilityCheck:
         self.twin.close()
 
     def predict(self, steps: list[BoundStep]) -> Prediction:
-        """Roll ``steps`` out from the arm's state now and sweep them."""
+        """Roll ``steps`` out from the arm's state now and sweep them, up to the end of
+        the first step under its margin (the steps after it keep no clearance)."""
         p = self.parameters
         world, twin = self.world, self.twin
         self.mirror.update()
@@ -109,11 +112,15 @@ class FeasibilityCheck:
                 if self.avoid else []
             state = sequencer.step(state, self.dt, coupling=terms or None)
             if state.index != k:
+                if prediction.steps[k].clearance < prediction.steps[k].margin:
+                    break       # the chain stops there: what follows is not swept
                 held = self._hand_over(steps[state.index], held)
             cs = state.cartesian
             twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                         float(cs.gripper[0]))
-            clearances = self._sweep(steps[state.index], held, prediction.steps[state.index])
+            record = prediction.steps[state.index]
+            record.lag = max(record.lag, float(np.linalg.norm(twin.tcp_pose()[0] - cs.position)))
+            clearances = self._sweep(steps[state.index], held, record)
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
                 break
         return prediction

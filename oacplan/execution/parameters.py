@@ -127,6 +127,16 @@ class FeasibilityParameters:
     # replans for steps the check ruled out, before the run gives up: each costs a plan
     # and a rollout, no execution; a blocker moved out of the way takes one or two
     max_replans: int = 8
+    # degrees: the other approaches tried, in order, for a grasp or place the check rules
+    # out, its movement turned about the vertical through its goal.  A neighbour blocks
+    # the taught approach when it stands within the hand's half width (~10 cm) of its
+    # line; the wrist passes 15-20 cm from the goal, which 20 degrees moves 5-7 cm aside
+    # and 40 degrees 10-14 cm
+    turns: tuple[float, ...] = (20.0, -20.0, 40.0, -40.0)
+    # m: the twin's largest lag behind a turned movement for it to count: the arm follows
+    # the taught approaches within 1-2 cm at the rollout's 30 Hz; more, a joint is at
+    # its limit and the hand would not reach its goal
+    turn_lag: float = 0.02
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ the movement goes on and tilts back, quickly at first.  When the stream stalls t
 tilts the pourer further; a pour that has not delivered after ``max_hold`` seconds (an
 empty bottle) lets the movement go on, and its effect check fails
 (:class:`~oacplan.execution.parameters.PourParameters`).  Where the hand holds the
-pourer at the tilt is set by the goal (:func:`pour_goal_offset`).
+pourer at the tilt is set by the goal (:func:`oacplan.execution.arrival.goal_offset_at`).
 
 The movement is the hand's, taught with the pourer upright in it; a pourer that sits
 turned or shifted in the hand pours early, late or beside the cup.  So the hand's
@@ -46,38 +46,6 @@ def full_tilt_time(t: np.ndarray, quaternions: np.ndarray,
     if turn.max() <= np.pi / 2.0:
         raise ValueError("quaternions: the pour never tilts past level")
     return float(np.asarray(t)[np.flatnonzero(turn >= turn.max() - full_tilt)[-1]])
-
-
-def pour_goal_offset(dmp, hold_time: float, start, pour_point, dt: float = 0.01) -> np.ndarray:
-    r"""Offset of the goal from the pour point that puts the hand at the taught hold pose.
-
-    A pour must hold the pourer over the cup at the *tilt* -- three quarters of the way
-    through its movement -- not only at its end.  Pastor's transformation system
-    (eq. 6: ``τ v̇ = K (g - x) - D v - K (g - x_0) s + K f(s)``) is linear in start and
-    goal, and shifting both by the same vector translates the whole path, so at time
-    ``t_h`` of a movement from ``x_0`` to ``g``
-
-    .. math:: y(t_h) = Y_h + \Delta x_0 + B(t_h)\,(\Delta g - \Delta x_0),
-
-    with ``Y_h`` the reproduction at ``t_h``, ``Δ`` the shifts from the demonstration's
-    start ``X_0`` and goal ``G`` and ``B(t_h)`` the response at ``t_h`` to a unit goal
-    shift (below 1: the ``K (g - x_0) s`` term has not faded yet).
-    Asking ``y(t_h) = P + (Y_h - G)`` -- the taught hold pose relative to the pour
-    point ``P`` -- gives the goal
-
-    .. math:: g = G + \Delta x_0 + (P - G - \Delta x_0) / B(t_h)
-
-    returned as ``g - P`` (kept as the step's offset while perception moves ``P``).
-    """
-    start, pour_point = np.asarray(start, dtype=float), np.asarray(pour_point, dtype=float)
-    taught = dmp.rollout(dt=dt)
-    k = min(int(round(hold_time / dt)), len(taught.t) - 1)
-    taught_goal = dmp.linear.goal[:3]
-    unit = dmp.rollout(dt=dt, goal_position=taught_goal + [1.0, 0.0, 0.0])
-    response = float(unit.position[k, 0] - taught.position[k, 0])
-    shift = start - taught.position[0]
-    goal = taught_goal + shift + (pour_point - taught_goal - shift) / response
-    return goal - pour_point
 
 
 class PourFeedback:

@@ -12,8 +12,9 @@ import pytest
 
 from execution_tasks import ROOT
 from oacplan.dmp import CartesianDMP
+from oacplan.execution.arrival import goal_offset_at
 from oacplan.execution.parameters import PourParameters
-from oacplan.execution.pouring import PourFeedback, full_tilt_time, pour_goal_offset
+from oacplan.execution.pouring import PourFeedback, full_tilt_time
 from oacplan.world import ObjectSpec, World
 from oacplan.world.frames import from_pybullet, to_matrix
 from oacplan.world.teacher import POUR_DURATIONS, POUR_TILT, POUR_WAIT, read_csv
@@ -62,11 +63,11 @@ def test_the_corrected_goal_puts_the_hand_at_the_taught_hold_pose(pour, start_sh
     # plain goal: off at the tilt by B's shortfall times the shift difference
     plain = dmp.rollout(dt=DT, start_position=start, goal_position=pour_point)
     assert np.linalg.norm(plain.position[k] - wanted) > 0.005
-    offset = pour_goal_offset(dmp, demo.t[0] + k * DT, start, pour_point, dt=DT)
+    offset = goal_offset_at(dmp, demo.t[0] + k * DT, start, pour_point, dt=DT)
     corrected = dmp.rollout(dt=DT, start_position=start, goal_position=pour_point + offset)
     np.testing.assert_allclose(corrected.position[k], wanted, atol=1e-9)
     # where start and goal move together the path only translates: no correction
-    same = pour_goal_offset(dmp, k * DT, taught.position[0] + cup_shift, pour_point, dt=DT)
+    same = goal_offset_at(dmp, k * DT, taught.position[0] + cup_shift, pour_point, dt=DT)
     np.testing.assert_allclose(same, 0.0, atol=1e-9)
 
 
