@@ -1,0 +1,78 @@
+"""Other approaches: a grasp whose taught approach is blocked is bound turned about the
+vertical through its goal, and the turned movement still closes on the grasp point."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from execution_tasks import ROOT, write_task
+from oacplan.execution import RunOptions, run_task
+from oacplan.execution.chains import bind_plan
+from oacplan.execution.runlog import RunLog
+from oacplan.execution.runner import _Run, prepare
+from oacplan.planning.planner import plan
+from oacplan.world import World
+from oacplan.world.frames import to_matrix
+from oacplan.world.gripper import reach_end
+
+pytestmark = pytest.mark.sim
+
+# cup2 stands 18 cm beside cup1 on the side the taught grasp comes in from (+y): the
+# taught approach runs the hand through it; turned 40 degrees it passes 3 cm clear
+BESIDE = ("  coaster: {type: coaster, at: spot_e}\n  cup1: {type: cup, at: spot_a}\n"
+          "  cup2: {type: cup, position: [0.56, 0.18]}\n")
+GOAL = "  - (at cup1 coaster)\n  - hand_empty\n"
+
+
+def _heading(quaternion) -> float:
+    """The horizontal direction (degrees) of the hand's approach axis (its z)."""
+    z = to_matrix(quaternion)[:, 2]
+    return float(np.degrees(np.arctan2(z[1], z[0])))
+
+
+def test_a_turned_grasp_comes_in_turned_and_closes_on_the_grasp_point():
+    prepared = prepare(ROOT / "domains/pick_and_place.yaml", RunOptions(seed=0))
+    with World(prepared.objects, scene=prepared.task.scene) as world:
+        run = _Run(prepared, world, RunLog(None))
+        steps = plan(prepared.task.domain, prepared.task.problem).steps
+        grasps = {turn: bind_plan(run.binder, world, steps, run.monitor.expected, 0,
+                                  {0: turn})[0] for turn in (0.0, 30.0, -30.0)}
+        run.close()
+    taught = grasps[0.0]
+    assert taught.turn == 0.0 and str(steps[0]).startswith("(grasp_cup")
+    for turn, bound in grasps.items():
+        # Pastor IV-B: the approach is the propagated movement's.  Its forcing terms
+        # turn by the whole angle, its start does not (the hand is where it is): eq. 6's
+        # start term, not faded at the end of the reach, keeps a quarter of the way in
+        turned = (_heading(bound.goal.quaternion) - _heading(taught.goal.quaternion)
+                  + 180.0) % 360.0 - 180.0
+        assert 0.6 * abs(turn) <= turned * np.sign(turn) <= abs(turn) + 0.5
+        # the fingers start to close at the grasp point (eq. 6's linearity, arrival.py)
+        rollout = bound.dmp.rollout(dt=0.002, start_position=bound.start.position,
+                                    start_quaternion=bound.start.quaternion,
+                                    start_gripper=[bound.start.gripper],
+                                    goal_position=bound.goal.position, tau=bound.tau)
+        demo = bound.demo
+        closing = (demo.t[reach_end(demo.gripper) - 1] - demo.t[0]) / (demo.t[-1] - demo.t[0])
+        k = int(round(closing * bound.tau / 0.002))
+        point = bound.goal.position - bound.offset
+        assert np.linalg.norm(rollout.position[k] - point) < 0.001
+        # and then lifts the cup as taught (15 cm)
+        assert rollout.position[-1][2] - point[2] == pytest.approx(
+            taught.offset[2], abs=0.005)
+
+
+def test_a_blocked_grasp_runs_turned_and_the_simulator_agrees(tmp_path):
+    task = write_task(tmp_path, "beside", BESIDE, GOAL)
+    result = run_task(task, RunOptions(seed=0))
+    assert result.success and result.replans == 0, result.reason
+    start = next(r for r in result.records if r["record"] == "step_start")
+    end = next(r for r in result.records if r["record"] == "step_end")
+    assert start["action"] == "grasp_cup" and start["turn"] != 0.0
+    assert end["outcome"] == "ok" and end["goal_error"]["position_mm"] < 2.0
+    assert end["min_clearance"] > 0.012          # the grasp's margin, in the simulator
+    # the taught approach, run without the check: the hand runs into cup2
+    blind = run_task(task, RunOptions(seed=0, feasibility=False, max_replans=0))
+    assert any(r["record"] == "collision" and r["obstacle"] == "cup2" and r["step"] == 0
+               for r in blind.records)
