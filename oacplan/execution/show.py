@@ -18,9 +18,12 @@ def table(records: list[dict]) -> str:
     lines = []
     rows: list[tuple[str, ...]] = [("#", "t (s)", "step", "outcome", "goal err (mm/deg)",
                                     "track rms/max (mm)", "clearance (mm)", "tau", "dur (s)")]
+    turned: dict[int, float] = {}
     for r in records:
         kind = r["record"]
-        if kind == "plan":
+        if kind == "step_start":
+            turned[r["step"]] = r.get("turn", 0.0)
+        elif kind == "plan":
             lines.append(f"plan ({r['planner']}, cost {r['cost']}, {r['expanded']} "
                          f"expanded): " + " ".join(r["steps"]))
         elif kind == "step_end":
@@ -28,7 +31,9 @@ def table(records: list[dict]) -> str:
             c = r["min_clearance"]
             goal = r.get("goal_error")
             rows.append((str(r["step"] + 1), f"{r['time']:.2f}",
-                         "(" + " ".join((r["action"], *r["arguments"])) + ")", r["outcome"],
+                         "(" + " ".join((r["action"], *r["arguments"])) + ")"
+                         + (f" turned {turned[r['step']]:+.0f} deg" if turned.get(r["step"])
+                            else ""), r["outcome"],
                          "-" if goal is None else
                          f"{goal['position_mm']:.1f}/{goal['angle_deg']:.1f}",
                          f"{1e3 * e['rms']:.1f}/{1e3 * e['max']:.1f}",
@@ -45,11 +50,7 @@ def table(records: list[dict]) -> str:
         elif kind == "perturb":
             rows.append(_note(r, f"perturb: {r['fault']}", len(rows[0])))
         elif kind == "feasibility":
-            for g in r["steps"]:
-                if g["clearance"] is not None and g["clearance"] < g.get("margin", r["margin"]):
-                    rows.append(_note(r, f"predicted: step {g['step'] + 1} passes "
-                                         f"{1e3 * g['clearance']:.0f} mm from "
-                                         f"{g['obstacle']} ({g['part']})", len(rows[0])))
+            rows += _blocked(r, len(rows[0]))
     widths = [max(len(row[k]) for row in rows) for k in range(len(rows[0]))]
     lines += ["  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip()
               for row in rows]
@@ -65,6 +66,21 @@ def table(records: list[dict]) -> str:
     else:
         lines.append("no done record: the run did not finish")
     return "\n".join(lines)
+
+
+def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
+    """Notes for the steps a ``feasibility`` record predicts blocked (with the turns it
+    tried, if any)."""
+    turns = record.get("turns", {})
+    notes = []
+    for g in record["steps"]:
+        if g["clearance"] is not None and g["clearance"] < g.get("margin", record["margin"]):
+            turn = turns.get(str(g["step"]))
+            notes.append(_note(record, f"predicted: step {g['step'] + 1}"
+                                       + (f" turned {turn:+.0f} deg" if turn else "")
+                                       + f" passes {1e3 * g['clearance']:.0f} mm from "
+                                       f"{g['obstacle']} ({g['part']})", width))
+    return notes
 
 
 def _note(record: dict, text: str, width: int) -> tuple[str, ...]:
