@@ -89,7 +89,8 @@ FIELDS = {
                    "step?": (_whole, "a whole number"), "action?": (_text, "a schema name"),
                    "arguments?": (_texts, "a list of object names"),
                    "goal?": (_start, "{position: [x, y, z], ...}"),
-                   "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}")},
+                   "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}"),
+                   "turn?": (_number, "an angle (degrees)")},
     "step_end": {"step": (_whole, "a whole number"), "action": (_text, "a schema name"),
                  "arguments": (_texts, "a list of object names"),
                  "outcome": (_text, "an outcome"),
@@ -109,7 +110,9 @@ FIELDS = {
                     "steps": (lambda v: isinstance(v, list) and all(
                         isinstance(g, dict) and _whole(g.get("step"))
                         and (g.get("clearance") is None or _number(g.get("clearance")))
-                        for g in v), "a list of {step, clearance, obstacle, part}")},
+                        for g in v), "a list of {step, clearance, obstacle, part}"),
+                    "turns?": (lambda v: isinstance(v, dict) and all(
+                        _number(a) for a in v.values()), "a mapping step -> angle (degrees)")},
     "done": {"success": (lambda v: isinstance(v, bool), "true or false"),
              "reason": (_text, "a text"), "goal": (_goal, "a mapping fact -> true/false"),
              "replans": (_whole, "a whole number")},

@@ -21,7 +21,7 @@ def table(records: list[dict]) -> str:
     turned: dict[int, float] = {}
     for r in records:
         kind = r["record"]
-        if kind == "step_start":
+        if kind == "step_start" and "step" in r:
             turned[r["step"]] = r.get("turn", 0.0)
         elif kind == "plan":
             lines.append(f"plan ({r['planner']}, cost {r['cost']}, {r['expanded']} "
