@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import time
 
+import numpy as np
+
 from oacplan.execution.binding import Binder, Goal
 from oacplan.execution.executor import ChainOutcome
 
@@ -116,10 +118,11 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
 
     A blocked step whose movement may be turned (a grasp, a place) is bound again turned
     by each of the parameters' ``turns``, the steps after it bound from its new goal.
-    Of the turns with which the twin follows it (lag within ``turn_lag``) and it clears
-    its margin, the one that gets the chain farthest is kept, and of those the one with
-    the most clearance (a grasp passing closer than the coupling's influence is steered
-    off its grasp point); then the next blocked step is tried likewise.
+    Of the turns with which the twin follows every step it sweeps (within ``turn_lag``
+    and ``turn_lag_angle``) and the step clears its margin, the one that gets the chain
+    farthest is kept, and of those the one with the most clearance; the first (the
+    smallest turn, the nearest the taught movement) that gets the whole chain through
+    with twice its margin ends the search.  Then the next blocked step is tried likewise.
     """
     p = run.options.parameters.feasibility
     turns: dict[int, float] = {}
@@ -136,10 +139,13 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
             step = prediction.steps[blocked.step - first]
             now = prediction.infeasible
             reach = now.step if now is not None else first + len(steps)
-            if step.clearance >= step.margin and step.lag <= p.turn_lag and \
-                    reach > blocked.step and \
+            followed = all(g.lag <= p.turn_lag and g.lag_angle <= p.turn_lag_angle
+                           for g in prediction.steps if np.isfinite(g.clearance))
+            if step.clearance >= step.margin and followed and reach > blocked.step and \
                     (best is None or (reach, step.clearance) > best[0]):
                 best = ((reach, step.clearance), trial, candidate, now)
+                if now is None and step.clearance >= 2.0 * step.margin:
+                    break       # the smallest turn that gets through with room to spare
         if best is None:
             break
         _, turns, chain, blocked = best

@@ -27,7 +27,7 @@ from oacplan.execution.behaviours import Release
 from oacplan.execution.binding import BoundStep
 from oacplan.execution.executor import sequence
 from oacplan.execution.parameters import ExecutionParameters
-from oacplan.world.frames import from_matrix, to_matrix
+from oacplan.world.frames import angle_between, from_matrix, to_matrix
 from oacplan.world.geometry import GeometryMirror
 from oacplan.world.kinematics import KinematicTwin
 from oacplan.world.perception import Perception, Pose
@@ -37,7 +37,8 @@ from oacplan.world.perception import Perception, Pose
 class StepGeometry:
     """The predicted nearest approach of one step's sweep: clearance (m), to which
     obstacle, by which part of the arm (``link5``, ``hand``, a carried object); and
-    ``lag``, the largest distance (m) by which the twin's hand trailed the movement."""
+    ``lag`` and ``lag_angle``, the largest distance (m) and angle (degrees) by which the
+    twin's hand trailed the movement."""
 
     step: int
     margin: float = 0.0             # m: the step's own (its behaviour's)
@@ -45,11 +46,12 @@ class StepGeometry:
     obstacle: str | None = None
     part: str | None = None
     lag: float = 0.0
+    lag_angle: float = 0.0
 
     def to_json(self) -> dict:
         return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
                 "clearance": None if not np.isfinite(self.clearance) else self.clearance,
-                "margin": self.margin, "lag": self.lag}
+                "margin": self.margin, "lag": self.lag, "lag_angle": self.lag_angle}
 
 
 @dataclass
@@ -119,7 +121,10 @@ class FeasibilityCheck:
             twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                         float(cs.gripper[0]))
             record = prediction.steps[state.index]
-            record.lag = max(record.lag, float(np.linalg.norm(twin.tcp_pose()[0] - cs.position)))
+            tcp, hand = twin.tcp_pose()
+            record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
+            record.lag_angle = max(record.lag_angle,
+                                   float(np.degrees(angle_between(hand, cs.quaternion))))
             clearances = self._sweep(steps[state.index], held, record)
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
                 break

@@ -130,14 +130,16 @@ class FeasibilityParameters:
     max_replans: int = 8
     # degrees: the other approaches tried, in order, for a grasp or place the check rules
     # out, its movement turned about the vertical through its goal.  A neighbour blocks
-    # the taught approach when it stands within the hand's half width (~10 cm) of its
-    # line; the wrist passes 15-20 cm from the goal, which 20 degrees moves 5-7 cm aside
-    # and 40 degrees 10-14 cm
-    turns: tuple[float, ...] = (20.0, -20.0, 40.0, -40.0)
-    # m: the twin's largest lag behind a turned movement for it to count: the arm follows
-    # the taught approaches within 1-2 cm at the rollout's 30 Hz; more, a joint is at
-    # its limit and the hand would not reach its goal
+    # the taught approach when it stands in the hand's and wrist's way, within ~20 cm of
+    # the goal on the side the hand comes from: 20 degrees moves the wrist 5-7 cm aside,
+    # 40 degrees 10-14 cm; 90 degrees comes in from the robot's side or the far side
+    turns: tuple[float, ...] = (20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0)
+    # m and degrees: the twin's largest lag behind a chain with a turned movement for it
+    # to count: the twin follows the taught movements within 8-19 mm and 5.5 degrees at
+    # the rollout's 30 Hz; more, a joint is at its limit and the hand would not reach
+    # its goal as bound (a bottle grasp turned 60 degrees closed 14.5 degrees over)
     turn_lag: float = 0.02
+    turn_lag_angle: float = 8.0
 
 
 @dataclass(frozen=True)
