@@ -86,8 +86,8 @@ class Behaviour:
 
     def turned_correction(self, dmp, demo, start_position, goal_position):
         """An offset added to the bound goal of a turned movement (:attr:`turnable`), or
-        None."""
-        return None
+        None: :meth:`goal_correction`'s unless the turn needs one of its own."""
+        return self.goal_correction(dmp, demo, start_position, goal_position)
 
     # -- running ---------------------------------------------------------------------
 
@@ -278,6 +278,7 @@ class Pour(Behaviour):
     """Pour from the carried pourer into a receptacle (``position: pose(?cup).pour_point``)."""
 
     name = "pour"
+    turnable = True             # over the cup from another side, tilted about the hand's z
     comes_to_rest = True        # upright at its end: its water settles, the next tilt starts level
 
     def __init__(self, parameters: ExecutionParameters):
