@@ -335,7 +335,8 @@ class Executor:
     def _clearances(self, bound: BoundStep):
         self.mirror.update()
         self.arm_geometry.update()
-        return self.arm_geometry.clearances(self.mirror, bound.obstacles, self._held(bound))
+        return self.arm_geometry.clearances(self.mirror, bound.obstacles, self._held(bound),
+                                            couple=bound.behaviour.influence)
 
     def _log_start(self, bound: BoundStep, state) -> None:
         self.log.write("step_start", step=bound.index, primitive=bound.primitive,

@@ -158,7 +158,8 @@ class FeasibilityCheck:
             self.mirror.set_pose(name, Pose(tcp + rotation @ offset, from_matrix(rotation @ turn)))
         geometry = self.twin.geometry
         geometry.update()
-        clearances = geometry.clearances(self.mirror, bound.obstacles, tuple(held))
+        clearances = geometry.clearances(self.mirror, bound.obstacles, tuple(held),
+                                         couple=bound.behaviour.influence)
         for c in clearances:
             if c.distance < record.clearance:
                 record.clearance, record.obstacle, record.part = c.distance, c.obstacle, c.part

@@ -148,13 +148,16 @@ class ArmGeometry:
             self.objects[link].setTransform(fcl.Transform(rotation @ local, centre))
             self.centres[i] = centre
 
-    def clearances(self, mirror: GeometryMirror, obstacles, held=(),
-                   within: float = 0.25) -> list[Clearance]:
-        """The nearest arm part to each obstacle, for obstacles within ``within`` m.
+    def clearances(self, mirror: GeometryMirror, obstacles, held=(), within: float = 0.25,
+                   couple: float = 0.10) -> list[Clearance]:
+        """The nearest arm part to each obstacle nearer than ``couple`` (m), and to the
+        nearest obstacle of all if it is within ``within``, in ``obstacles``' order.
 
-        A cheap bounding-sphere test skips the pairs that are farther apart than
-        ``within``; the exact FCL distance is computed for the rest.  ``held`` names
-        objects in the hand: they count as parts of the arm.
+        The distance between bounding spheres is a lower bound of the exact one: pairs
+        are measured by FCL in the order of that bound, and a pair whose bound cannot
+        beat what is known is not (an obstacle's part no nearer than its nearest so far;
+        an obstacle beyond ``couple`` no nearer than the nearest obstacle so far).
+        ``held`` names objects in the hand: they count as parts of the arm.
         """
         parts, where, size = self.parts, self.centres, self.sizes
         if held:
@@ -162,19 +165,40 @@ class ArmGeometry:
             where = np.vstack([where] + [mirror.objects[h].getTranslation() for h in held])
             size = np.concatenate([size, [mirror.bodies[h].radius + mirror.bodies[h].height
                                           for h in held]])
-        result = []
-        for name in obstacles:
-            target = mirror.objects[name]
-            reach = mirror.bodies[name].radius + mirror.bodies[name].height
-            gap = np.sqrt(np.sum((where - target.getTranslation()) ** 2, axis=1)) - size - reach
-            best = None
-            for i in np.flatnonzero(gap <= within):
-                part, obj = parts[i]
-                out = fcl.DistanceResult()
-                d = float(fcl.distance(obj, target, _REQUEST, out))
-                if best is None or d < best.distance:
-                    best = Clearance(name, part, d, np.array(out.nearest_points[0]),
-                                     np.array(out.nearest_points[1]))
+        names = list(obstacles)
+        if not names:
+            return []
+        targets = np.array([mirror.objects[n].getTranslation() for n in names])
+        reach = np.array([mirror.bodies[n].radius + mirror.bodies[n].height for n in names])
+        gaps = np.sqrt(np.sum((where[None, :, :] - targets[:, None, :]) ** 2, axis=2)) \
+            - size[None, :] - reach[:, None]
+        nearest = float("inf")
+        found: dict[int, Clearance] = {}
+        for o in np.argsort(gaps.min(axis=1), kind="stable"):
+            bound = gaps[o].min()
+            if bound > within or (bound >= couple and bound >= nearest):
+                break           # the rest are farther still: neither coupled nor nearest
+            best = self._nearest_part(mirror.objects[names[o]], names[o], parts, gaps[o],
+                                      within)
             if best is not None:
-                result.append(best)
-        return result
+                found[o] = best
+                nearest = min(nearest, best.distance)
+        return [found[o] for o in sorted(found)
+                if found[o].distance < couple or found[o].distance == nearest]
+
+    @staticmethod
+    def _nearest_part(target, name: str, parts, gaps: np.ndarray,
+                      within: float) -> Clearance | None:
+        """The part nearest to obstacle ``target`` among those whose bound ``gaps`` is
+        within ``within`` (None if none is)."""
+        best = None
+        for i in np.argsort(gaps, kind="stable"):
+            if gaps[i] > within or (best is not None and gaps[i] >= best.distance):
+                break
+            part, obj = parts[i]
+            out = fcl.DistanceResult()
+            d = float(fcl.distance(obj, target, _REQUEST, out))
+            if best is None or d < best.distance:
+                best = Clearance(name, part, d, np.array(out.nearest_points[0]),
+                                 np.array(out.nearest_points[1]))
+        return best
