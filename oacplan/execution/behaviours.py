@@ -101,6 +101,11 @@ class Behaviour:
         """Whether the movement's phase is held this tick."""
         return False
 
+    def arrival(self, bound, state) -> float | None:
+        """How far (m) from where it acts the movement in ``state`` has the hand, once it
+        acts there (None: not yet, or no such point)."""
+        return None
+
     @property
     def influence(self) -> float:
         """How near (m) an obstacle must be to couple into the movement."""
@@ -210,6 +215,13 @@ class Grasp(Behaviour):
     def __init__(self, parameters: ExecutionParameters):
         super().__init__(parameters)
         self.closing_error: tuple[float, float] | None = None
+
+    def arrival(self, bound, state) -> float | None:
+        # the movement's hand when the fingers start to close, against the grasp point:
+        # the coupling may have steered it off (a cup 14-17 mm beside the way: 28-31 mm)
+        if float(state.gripper[0]) >= bound.start.gripper - CLOSING:
+            return None
+        return float(np.linalg.norm(state.position - (bound.goal.position - bound.offset)))
 
     def observe(self, executor, bound, state, measured) -> None:
         # where the hand is when the fingers start to close, against the grasp point

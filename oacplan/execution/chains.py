@@ -5,9 +5,10 @@ would start far below its taught start (:func:`far_below_taught_start`, a grasp 
 release near the table): the chain ends before it, the hand goes to the start posture
 the movements were taught from, and the rest is bound from there.  Before a chain runs,
 its geometry is predicted (:mod:`.feasibility`): a step predicted to pass an obstacle
-closer than the margin is not run -- the steps before it are, up to the last one after
-which the hand is empty, and the chain outcome names it, so the runner can exclude it
-and replan.
+closer than the margin, or a grasp the coupling steers off its grasp point, tries other
+approaches (:func:`_other_approaches`); if none gets through it is not run -- the steps
+before it are, up to the last one after which the hand is empty, and the chain outcome
+names it, so the runner can exclude it and replan.
 """
 
 from __future__ import annotations
@@ -83,14 +84,22 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
         if blocked is not None:
             step = bound[blocked.step - first]
             done.failed, done.infeasible = blocked.step, blocked
-            done.reason = (f"step {blocked.step + 1} {step.describe()}: predicted to pass "
-                           f"{1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} (its "
-                           f"{blocked.part}): not run")
+            done.reason = f"step {blocked.step + 1} {step.describe()}: {_predicted(blocked)}"
             return done
         first += end
         if first < len(steps):
             run.executor.go_to(*home)
     return done
+
+
+def _predicted(blocked) -> str:
+    """What the check predicted of a blocked step (its :class:`StepGeometry`)."""
+    if blocked.clearance < blocked.margin:
+        return (f"predicted to pass {1e3 * blocked.clearance:.0f} mm from "
+                f"{blocked.obstacle} (its {blocked.part}): not run")
+    return (f"predicted to pass {1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} "
+            f"(its {blocked.part}), steered {1e3 * blocked.arrival:.0f} mm off its goal: "
+            "not run")
 
 
 def _empty_handed(prefix, expected: set) -> int:
@@ -141,7 +150,7 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
             reach = now.step if now is not None else first + len(steps)
             followed = all(g.lag <= p.turn_lag and g.lag_angle <= p.turn_lag_angle
                            for g in prediction.steps if np.isfinite(g.clearance))
-            if step.clearance >= step.margin and followed and reach > blocked.step and \
+            if not step.blocked and followed and reach > blocked.step and \
                     (best is None or (reach, step.clearance) > best[0]):
                 best = ((reach, step.clearance), trial, candidate, now)
                 if now is None and step.clearance >= 2.0 * step.margin:

@@ -47,11 +47,23 @@ class StepGeometry:
     part: str | None = None
     lag: float = 0.0
     lag_angle: float = 0.0
+    # m, a grasp's: how far from its grasp point the movement (coupled) has the hand
+    # when the fingers start to close; ``tolerance`` the most it may be
+    arrival: float | None = None
+    tolerance: float = float("inf")
+
+    @property
+    def blocked(self) -> bool:
+        """Under its margin, or steered off its goal."""
+        return self.clearance < self.margin or \
+            (self.arrival is not None and self.arrival > self.tolerance)
 
     def to_json(self) -> dict:
         return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
                 "clearance": None if not np.isfinite(self.clearance) else self.clearance,
-                "margin": self.margin, "lag": self.lag, "lag_angle": self.lag_angle}
+                "margin": self.margin, "lag": self.lag, "lag_angle": self.lag_angle,
+                **({"arrival": self.arrival, "tolerance": self.tolerance}
+                   if self.arrival is not None else {})}
 
 
 @dataclass
@@ -64,8 +76,8 @@ class Prediction:
 
     @property
     def infeasible(self) -> StepGeometry | None:
-        """The first step whose clearance is under its margin, or None."""
-        return next((s for s in self.steps if s.clearance < s.margin), None)
+        """The first step under its margin or steered off its goal, or None."""
+        return next((s for s in self.steps if s.blocked), None)
 
 
 class FeasibilityCheck:
@@ -101,7 +113,8 @@ class FeasibilityCheck:
                                         start_quaternion=arm.orientation,
                                         start_gripper=[arm.opening])
         held = self._attached(steps[0].carried) if steps[0].carried else {}
-        prediction = Prediction([StepGeometry(b.index, b.behaviour.clearance_margin)
+        prediction = Prediction([StepGeometry(b.index, b.behaviour.clearance_margin,
+                                              tolerance=p.chain.grasp_tolerance)
                                  for b in steps], p.feasibility.margin)
         limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
         clearances = self._sweep(steps[0], held, prediction.steps[0])
@@ -114,13 +127,15 @@ class FeasibilityCheck:
                 if self.avoid else []
             state = sequencer.step(state, self.dt, coupling=terms or None)
             if state.index != k:
-                if prediction.steps[k].clearance < prediction.steps[k].margin:
+                if prediction.steps[k].blocked:
                     break       # the chain stops there: what follows is not swept
                 held = self._hand_over(steps[state.index], held)
             cs = state.cartesian
             twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                         float(cs.gripper[0]))
             record = prediction.steps[state.index]
+            if record.arrival is None:
+                record.arrival = steps[state.index].behaviour.arrival(steps[state.index], cs)
             tcp, hand = twin.tcp_pose()
             record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
             record.lag_angle = max(record.lag_angle,

@@ -50,10 +50,10 @@ class AvoidanceParameters:
     """Pastor eq. 10 on the Panda (:mod:`oacplan.execution.avoidance`)."""
 
     influence: float = 0.10       # m: nearer obstacles couple into the movement
-    # m: a grasp's approach is not steered: it must arrive where and as it was bound (a
-    # hand steered by a cup 14-17 mm beside its way closed 28-31 mm off the grasp point,
-    # on nothing); the geometric check keeps it a margin clear instead
-    grasp_influence: float = 0.0
+    # m: a grasp's approach couples only what it is about to touch: it must arrive where
+    # and as it was bound (a hand turned aside closes off the object's axis); the check
+    # rules out a grasp the coupling would steer off its grasp point (FeasibilityCheck)
+    grasp_influence: float = 0.02
     gamma: float = 500.0          # half Pastor's 1000 (section II-C): the Panda follows less
     falloff: float = 0.02         # m, distance falloff of the term
     # 1/rad, angular falloff: steering peaks 57 degrees off the heading, so an obstacle

@@ -74,12 +74,18 @@ def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
     turns = record.get("turns", {})
     notes = []
     for g in record["steps"]:
-        if g["clearance"] is not None and g["clearance"] < g.get("margin", record["margin"]):
+        close = g["clearance"] is not None and \
+            g["clearance"] < g.get("margin", record["margin"])
+        steered = all(isinstance(g.get(k), (int, float)) for k in ("arrival", "tolerance")) \
+            and g["arrival"] > g["tolerance"]
+        if close or steered:
             turn = turns.get(str(g["step"]))
             notes.append(_note(record, f"predicted: step {g['step'] + 1}"
                                        + (f" turned {turn:+.0f} deg" if turn else "")
-                                       + f" passes {1e3 * g['clearance']:.0f} mm from "
-                                       f"{g['obstacle']} ({g['part']})", width))
+                                       + (f" passes {1e3 * g['clearance']:.0f} mm from "
+                                          f"{g['obstacle']} ({g['part']})" if close else
+                                          f" steered {1e3 * g['arrival']:.0f} mm off its "
+                                          f"goal by {g['obstacle']}"), width))
     return notes
 
 

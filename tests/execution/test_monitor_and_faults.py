@@ -5,15 +5,13 @@ before each chain (``feasibility=False``): it would not let the colliding steps 
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 import pytest
 
 from execution_tasks import write_task
 from oacplan.errors import InputError
 from oacplan.execution import RunOptions, run_task
-from oacplan.execution.parameters import AvoidanceParameters, ExecutionParameters
+from oacplan.execution.parameters import AvoidanceParameters
 from oacplan.execution.perturb import Fault
 from oacplan.execution.simulation import read_simulation
 from oacplan.oac import load_task
@@ -84,24 +82,18 @@ def test_avoidance_keeps_a_carried_cup_clear_of_a_ball_in_its_way(tmp_path):
 
 
 @pytest.mark.sim
-def test_a_grasp_is_not_steered_off_its_grasp_point(tmp_path):
-    # A ball 0.14 m across 2.7 mm from the arm on the cup grasp's way in: uncoupled, the
-    # grasp passes it without touching and closes on the grasp point; coupled within
-    # 2 cm (the grasp influence before), the hand is steered 9 mm further off the ball and
-    # the fingers start to close 20 mm off the grasp point.
-    task = write_task(tmp_path, "near", "  cup: {type: cup, at: spot_a}\n"
-                      "  ball: {type: ball, position: [0.425, -0.075], size: [0.14], "
-                      "mass: 0.0}\n", "  - (holding cup)\n")
-
-    def grasp(influence):
-        parameters = replace(ExecutionParameters(), avoidance=replace(
-            AvoidanceParameters(), grasp_influence=influence))
-        result = run_task(task, RunOptions(seed=0, max_replans=0, feasibility=False,
-                                           parameters=parameters))
-        return result, next(r for r in result.records if r["record"] == "step_end")
-    result, end = grasp(AvoidanceParameters().grasp_influence)
-    assert result.success and 0.0 < end["min_clearance"] < 0.005
-    assert end["outcome"] == "ok" and end["goal_error"]["position_mm"] < 2.0
-    _, steered = grasp(0.02)
-    assert steered["min_clearance"] > end["min_clearance"] + 0.005
-    assert steered["goal_error"]["position_mm"] > 10.0 and steered["outcome"] == "off target"
+def test_a_grasp_couples_only_what_it_is_about_to_touch(tmp_path):
+    # A ball 0.14 m across 2.8 mm from the arm on the cup grasp's way in: the grasp's
+    # coupling (within the grasp's influence) keeps it 10 mm clear, and the cup is still
+    # held; an obstacle it passes farther off does not turn its approach.
+    def grasp(avoid):
+        task = write_task(tmp_path, "near", "  cup: {type: cup, at: spot_a}\n"
+                          "  ball: {type: ball, position: [0.425, -0.075], size: [0.14], "
+                          "mass: 0.0}\n", "  - (holding cup)\n")
+        result = run_task(task, RunOptions(seed=0, max_replans=0, avoid=avoid, feasibility=False))
+        end = next(r for r in result.records if r["record"] == "step_end")
+        return result, end["min_clearance"]
+    _, blind = grasp(False)
+    result, coupled = grasp(True)
+    assert blind < AvoidanceParameters().grasp_influence and coupled > blind + 0.005
+    assert result.success

@@ -3,12 +3,15 @@ vertical through its goal, and the turned movement still closes on the grasp poi
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from execution_tasks import ROOT, write_task
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.chains import bind_plan
+from oacplan.execution.feasibility import FeasibilityCheck
 from oacplan.execution.runlog import RunLog
 from oacplan.execution.runner import _Run, prepare
 from oacplan.planning.planner import plan
@@ -72,7 +75,37 @@ def test_a_blocked_grasp_runs_turned_and_the_simulator_agrees(tmp_path):
     assert start["action"] == "grasp_cup" and start["turn"] != 0.0
     assert end["outcome"] == "ok" and end["goal_error"]["position_mm"] < 2.0
     assert end["min_clearance"] > 0.012          # the grasp's margin, in the simulator
-    # the taught approach, run without the check: the hand runs into cup2
-    blind = run_task(task, RunOptions(seed=0, feasibility=False, max_replans=0))
+    # the taught approach, run without the check and the coupling: the hand runs into cup2
+    blind = run_task(task, RunOptions(seed=0, feasibility=False, avoid=False, max_replans=0))
     assert any(r["record"] == "collision" and r["obstacle"] == "cup2" and r["step"] == 0
                for r in blind.records)
+
+
+def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_predicted_and_misses(tmp_path):
+    # cup2 16 cm beside cup1, turned 40 degrees: the hand passes it 18 mm off (over the
+    # margin) but within the grasp's coupling, which steers the movement off the grasp
+    # point: predicted blocked by its arrival; run anyway (the tolerance lifted), the
+    # fingers close off target, on nothing
+    task = write_task(tmp_path, "steered", BESIDE.replace("[0.56, 0.18]", "[0.55, 0.16]"),
+                      GOAL)
+    options = RunOptions(seed=0)
+    prepared = prepare(task, options)
+    with World(prepared.objects, scene=prepared.task.scene) as world:
+        run = _Run(prepared, world, RunLog(None))
+        steps = plan(prepared.task.domain, prepared.task.problem).steps
+        bound = bind_plan(run.binder, world, steps, run.monitor.expected, 0, {0: 40.0})
+        check = FeasibilityCheck(world, options.parameters)
+        try:
+            grasp = check.predict(bound).steps[0]
+        finally:
+            check.close()
+            run.close()
+    assert grasp.clearance > grasp.margin and grasp.arrival > 0.01 and grasp.blocked
+    lifted = replace(options.parameters,
+                     chain=replace(options.parameters.chain, grasp_tolerance=1.0),
+                     feasibility=replace(options.parameters.feasibility, turns=(40.0,)))
+    result = run_task(task, RunOptions(seed=0, max_replans=0, parameters=lifted))
+    end = next(r for r in result.records if r["record"] == "step_end")
+    start = next(r for r in result.records if r["record"] == "step_start")
+    assert start["turn"] == 40.0 and end["goal_error"]["position_mm"] > 10.0
+    assert not result.success and "(holding cup1)" in result.reason
