@@ -13,3 +13,28 @@ def write_task(directory: Path, name: str, objects: str, goal: str, extra: str =
                     f"library: {ROOT / 'library'}\nobjects:\n{objects}goal:\n{goal}{extra}",
                     encoding="utf-8")
     return path
+
+
+def predicted_first_step(task: Path, turns: dict[int, float] | None = None):
+    """The plan of ``task`` (seed 0) and its first step's predicted geometry
+    (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``turns``."""
+    from oacplan.execution import RunOptions
+    from oacplan.execution.chains import bind_plan
+    from oacplan.execution.feasibility import FeasibilityCheck
+    from oacplan.execution.runlog import RunLog
+    from oacplan.execution.runner import _Run, prepare
+    from oacplan.planning.planner import plan
+    from oacplan.world import World
+
+    options = RunOptions(seed=0)
+    prepared = prepare(task, options)
+    with World(prepared.objects, scene=prepared.task.scene) as world:
+        run = _Run(prepared, world, RunLog(None))
+        steps = plan(prepared.task.domain, prepared.task.problem).steps
+        bound = bind_plan(run.binder, world, steps, run.monitor.expected, 0, turns)
+        check = FeasibilityCheck(world, options.parameters)
+        try:
+            return steps, check.predict(bound).steps[0]
+        finally:
+            check.close()
+            run.close()

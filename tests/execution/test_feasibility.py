@@ -6,14 +6,8 @@ from __future__ import annotations
 
 import pytest
 
-from execution_tasks import write_task
+from execution_tasks import predicted_first_step, write_task
 from oacplan.execution import RunOptions, run_task
-from oacplan.execution.chains import bind_plan
-from oacplan.execution.feasibility import FeasibilityCheck
-from oacplan.execution.runlog import RunLog
-from oacplan.execution.runner import _Run, prepare
-from oacplan.planning.planner import plan
-from oacplan.world import World
 
 pytestmark = pytest.mark.sim
 
@@ -26,18 +20,7 @@ GOAL = "  - (at cup1 coaster)\n  - hand_empty\n"
 
 def test_a_grasp_through_a_standing_cup_is_predicted_and_collides(tmp_path):
     task = write_task(tmp_path, "blocked", BLOCKED, GOAL)
-    options = RunOptions(seed=0)
-    prepared = prepare(task, options)
-    with World(prepared.objects, scene=prepared.task.scene) as world:
-        run = _Run(prepared, world, RunLog(None))
-        steps = plan(prepared.task.domain, prepared.task.problem).steps
-        bound = bind_plan(run.binder, world, steps, run.monitor.expected)
-        check = FeasibilityCheck(world, options.parameters)
-        try:
-            first = check.predict(bound).steps[0]
-        finally:
-            check.close()
-            run.close()
+    steps, first = predicted_first_step(task)
     assert str(steps[0]) == "(grasp_cup cup1 spot_f)"
     assert first.obstacle == "cup2" and first.clearance < 0.0
     # the simulator agrees: run without the check and without avoidance, the hand runs

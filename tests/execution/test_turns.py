@@ -8,10 +8,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from execution_tasks import ROOT, write_task
+from execution_tasks import ROOT, predicted_first_step, write_task
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.chains import bind_plan
-from oacplan.execution.feasibility import FeasibilityCheck
 from oacplan.execution.runlog import RunLog
 from oacplan.execution.runner import _Run, prepare
 from oacplan.planning.planner import plan
@@ -88,22 +87,11 @@ def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_predicted_and_misses
     # fingers close off target, on nothing
     task = write_task(tmp_path, "steered", BESIDE.replace("[0.56, 0.18]", "[0.55, 0.16]"),
                       GOAL)
-    options = RunOptions(seed=0)
-    prepared = prepare(task, options)
-    with World(prepared.objects, scene=prepared.task.scene) as world:
-        run = _Run(prepared, world, RunLog(None))
-        steps = plan(prepared.task.domain, prepared.task.problem).steps
-        bound = bind_plan(run.binder, world, steps, run.monitor.expected, 0, {0: 40.0})
-        check = FeasibilityCheck(world, options.parameters)
-        try:
-            grasp = check.predict(bound).steps[0]
-        finally:
-            check.close()
-            run.close()
+    _, grasp = predicted_first_step(task, {0: 40.0})
     assert grasp.clearance > grasp.margin and grasp.arrival > 0.01 and grasp.blocked
-    lifted = replace(options.parameters,
-                     chain=replace(options.parameters.chain, grasp_tolerance=1.0),
-                     feasibility=replace(options.parameters.feasibility, turns=(40.0,)))
+    parameters = RunOptions().parameters
+    lifted = replace(parameters, chain=replace(parameters.chain, grasp_tolerance=1.0),
+                     feasibility=replace(parameters.feasibility, turns=(40.0,)))
     result = run_task(task, RunOptions(seed=0, max_replans=0, parameters=lifted))
     end = next(r for r in result.records if r["record"] == "step_end")
     start = next(r for r in result.records if r["record"] == "step_start")
