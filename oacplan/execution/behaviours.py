@@ -267,7 +267,6 @@ class Place(Behaviour):
     """Set the carried object down at a place (``position: pose(?place).top``)."""
 
     name = "place"
-    turnable = True
 
     @classmethod
     def check(cls, movement) -> str | None:

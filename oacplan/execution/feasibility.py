@@ -133,9 +133,13 @@ class FeasibilityCheck:
             cs = state.cartesian
             twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                         float(cs.gripper[0]))
-            record = prediction.steps[state.index]
-            if record.arrival is None:
-                record.arrival = steps[state.index].behaviour.arrival(steps[state.index], cs)
+            record, active = prediction.steps[state.index], steps[state.index]
+            if record.arrival is None and self.avoid and \
+                    record.clearance < active.behaviour.influence:
+                # steered: the coupling has acted on the step (an uncoupled movement
+                # started elsewhere than taught closes some mm off too, and the phase
+                # waits for it as the fingers close)
+                record.arrival = active.behaviour.arrival(active, cs)
             tcp, hand = twin.tcp_pose()
             record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
             record.lag_angle = max(record.lag_angle,
