@@ -125,7 +125,7 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
     """``chain`` with other approaches for its blocked steps, and its first step still
     blocked (or None).
 
-    A blocked step whose movement may be turned (a grasp, a place) is bound again turned
+    A blocked step whose movement may be turned (a grasp, a pour) is bound again turned
     by each of the parameters' ``turns``, the steps after it bound from its new goal.
     Of the turns with which the twin follows every step it sweeps (within ``turn_lag``
     and ``turn_lag_angle``) and the step clears its margin, the one that gets the chain

@@ -128,7 +128,7 @@ class FeasibilityParameters:
     # replans for steps the check ruled out, before the run gives up: each costs a plan
     # and a rollout, no execution; a blocker moved out of the way takes one or two
     max_replans: int = 8
-    # degrees: the other approaches tried, in order, for a grasp or place the check rules
+    # degrees: the other approaches tried, in order, for a grasp or pour the check rules
     # out, its movement turned about the vertical through its goal.  A neighbour blocks
     # the taught approach when it stands in the hand's and wrist's way, within ~20 cm of
     # the goal on the side the hand comes from: 20 degrees moves the wrist 5-7 cm aside,
