@@ -40,7 +40,10 @@ def test_a_turned_grasp_comes_in_turned_and_closes_on_the_grasp_point():
         steps = plan(prepared.task.domain, prepared.task.problem).steps
         grasps = {turn: bind_plan(run.binder, world, steps, run.monitor.expected, 0,
                                   {0: turn})[0] for turn in (0.0, 30.0, -30.0)}
+        # a place is not turned (its object may be hard to take again from there)
+        place = bind_plan(run.binder, world, steps, run.monitor.expected, 0, {1: 30.0})[1]
         run.close()
+    assert place.primitive == "place" and place.turn == 0.0
     taught = grasps[0.0]
     assert taught.turn == 0.0 and str(steps[0]).startswith("(grasp_cup")
     for turn, bound in grasps.items():
