@@ -144,7 +144,7 @@ class FeasibilityCheck:
             record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
             record.lag_angle = max(record.lag_angle,
                                    float(np.degrees(angle_between(hand, cs.quaternion))))
-            clearances = self._sweep(steps[state.index], held, record)
+            clearances = self._sweep(steps[state.index], held, record, (tcp, hand))
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
                 break
         return prediction
@@ -167,11 +167,13 @@ class FeasibilityCheck:
             return self._attached(start.carried)
         return held
 
-    def _sweep(self, bound: BoundStep, held: dict, record: StepGeometry) -> list:
-        """The twin's clearances to ``bound``'s obstacles now; the nearest is kept."""
+    def _sweep(self, bound: BoundStep, held: dict, record: StepGeometry,
+               pose: tuple[np.ndarray, np.ndarray] | None = None) -> list:
+        """The twin's clearances to ``bound``'s obstacles now (``pose``: its hand's, if
+        read already this tick); the nearest is kept."""
         if not bound.obstacles:
             return []
-        tcp, hand = self.twin.tcp_pose()
+        tcp, hand = self.twin.tcp_pose() if pose is None else pose
         rotation = to_matrix(hand)
         for name, (offset, turn) in held.items():
             self.mirror.set_pose(name, Pose(tcp + rotation @ offset, from_matrix(rotation @ turn)))
