@@ -29,6 +29,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from oacplan.execution.approaches import Approach
 from oacplan.execution.arrival import goal_offset_at
 from oacplan.execution.held import HeldPose
 from oacplan.execution.parameters import ExecutionParameters
@@ -47,10 +48,8 @@ class Behaviour:
 
     name = "move"
     changes_gripper = False     # the fingers open or close: the step before stops first
+    turns_its_grasp = False     # turned, the grasp that took the object turns with it
     comes_to_rest = False       # the movement ends at rest, not handed over in flight
-    # its movement may be turned about the vertical through its goal (another approach:
-    # the goal does not depend on where the hand comes from)
-    turnable = False
 
     def __init__(self, parameters: ExecutionParameters):
         self.parameters = parameters
@@ -84,9 +83,14 @@ class Behaviour:
         """An offset added to the bound goal, or None."""
         return None
 
+    def approaches(self) -> tuple[Approach, ...]:
+        """The other approaches to try, in order, when the taught one is blocked
+        (:mod:`.approaches`): none for a plain movement."""
+        return ()
+
     def turned_correction(self, dmp, demo, start_position, goal_position):
-        """An offset added to the bound goal of a turned movement (:attr:`turnable`), or
-        None: :meth:`goal_correction`'s unless the turn needs one of its own."""
+        """An offset added to the bound goal of a turned movement, or None:
+        :meth:`goal_correction`'s unless the turn needs one of its own."""
         return self.goal_correction(dmp, demo, start_position, goal_position)
 
     # -- running ---------------------------------------------------------------------
@@ -105,6 +109,16 @@ class Behaviour:
         """How far (m) from where it acts the movement in ``state`` has the hand, once it
         acts there (None: not yet, or no such point)."""
         return None
+
+    def end_arrival(self, bound, state) -> float | None:
+        """How far (m) from where it acts the movement has the hand when it hands over in
+        ``state`` (None: it acts elsewhere, or nowhere)."""
+        return None
+
+    @property
+    def arrival_tolerance(self) -> float:
+        """The most (m) the movement may be off where it acts (:meth:`arrival`)."""
+        return float("inf")
 
     @property
     def influence(self) -> float:
@@ -178,7 +192,6 @@ class Grasp(Behaviour):
     """Close the fingers on the step's object (``gripper: width(?obj)``)."""
 
     name = "grasp"
-    turnable = True
     changes_gripper = True
 
     @classmethod
@@ -187,6 +200,10 @@ class Grasp(Behaviour):
         if gripper is None or gripper.kind != "width":
             return "a grasp closes the fingers on its object: expected gripper: width(?obj)"
         return None
+
+    def approaches(self) -> tuple[Approach, ...]:
+        # from another side: the grasp point does not depend on where the hand comes from
+        return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
     def goal_anchor(self, demo) -> int:
         # the demonstration goes on after the fingers close (the lift): its goal is the
@@ -235,8 +252,12 @@ class Grasp(Behaviour):
         return self.closing_error if self.closing_error is not None \
             else super().goal_error(executor, bound)
 
+    @property
+    def arrival_tolerance(self) -> float:
+        return self.parameters.chain.grasp_tolerance
+
     def outcome(self, error: tuple[float, float]) -> str:
-        return "off target" if error[0] > self.parameters.chain.grasp_tolerance else "ok"
+        return "off target" if error[0] > self.arrival_tolerance else "ok"
 
     def phase_stop_gain(self, bound, state, measured) -> float:
         # The demonstration is the *measured* hand path of the teacher, replayed as the
@@ -275,6 +296,16 @@ class Place(Behaviour):
             return "a place sets the held object on a place: expected position: pose(?to).top"
         return super().check(movement)
 
+    # its hand ends on the side of the object it was taught from: turned, the grasp that
+    # took the object (in its chain) turns with it, or the carry would turn the wrist
+    turns_its_grasp = True
+
+    def approaches(self) -> tuple[Approach, ...]:
+        # carried higher over what stands in the way; or set down from another side
+        p = self.parameters.feasibility
+        return tuple(Approach(lift=h) for h in p.lifts) + \
+            tuple(Approach(turn=a) for a in p.turns)
+
     def begin(self, executor, bound, start) -> None:
         super().begin(executor, bound, start)
         if bound.carried is not None:
@@ -284,12 +315,22 @@ class Place(Behaviour):
         # moved at the switch by set_down_upright
         return bound.goal.quaternion if bound.carried is not None else None
 
+    def end_arrival(self, bound, state) -> float | None:
+        # where it sets the object down: the coupling may have steered it off there
+        return float(np.linalg.norm(state.position - bound.goal.position))
+
+    @property
+    def arrival_tolerance(self) -> float:
+        return self.parameters.chain.place_tolerance
+
+    def outcome(self, error: tuple[float, float]) -> str:
+        return "off target" if error[0] > self.arrival_tolerance else "ok"
+
 
 class Pour(Behaviour):
     """Pour from the carried pourer into a receptacle (``position: pose(?cup).pour_point``)."""
 
     name = "pour"
-    turnable = True             # over the cup from another side, tilted about the hand's z
     comes_to_rest = True        # upright at its end: its water settles, the next tilt starts level
 
     def __init__(self, parameters: ExecutionParameters):
@@ -303,6 +344,10 @@ class Pour(Behaviour):
             return "a pour holds the pourer over its receptacle: expected position: " \
                    "pose(?cup).pour_point"
         return super().check(movement)
+
+    def approaches(self) -> tuple[Approach, ...]:
+        # over the cup from another side, tilted about the hand's z
+        return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
     def may_touch(self, args, values: dict[str, str], movement) -> set[str]:
         # Its receptacle is an obstacle: chained from the previous pour (5 cm below the

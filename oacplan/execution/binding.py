@@ -39,13 +39,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from oacplan.dmp import CartesianDMP
+from oacplan.execution.approaches import TAUGHT, Approach, turned
 from oacplan.execution.behaviours import BEHAVIOURS, Behaviour
 from oacplan.execution.parameters import ExecutionParameters, SpeedLimits
 from oacplan.oac.demonstration import Demonstration
 from oacplan.oac.kinds import read_kind
 from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.movement import Binding, Movement
-from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
+from oacplan.world.frames import from_axis_angle, multiply, to_matrix
 from oacplan.world.grasp import approach_direction, grasp_point
 from oacplan.world.gripper import MAX_OPENING, reach_end
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
@@ -111,9 +112,9 @@ class BoundStep:
     stop : bool
         Whether the movement comes to rest at the end (the next one opens or closes
         the gripper, it comes to rest itself, or it is the last one).
-    turn : float
-        The taught movement turned by this angle (degrees) about the vertical: an
-        approach of its own, tried when the taught one is blocked (:mod:`.chains`).
+    approach : Approach
+        How the movement differs from the taught one (turned, lifted): tried when the
+        taught one is blocked (:mod:`.chains`).
     """
 
     index: int
@@ -132,7 +133,7 @@ class BoundStep:
     carried: str | None = None
     follows_hand: bool = False
     stop: bool = False
-    turn: float = 0.0
+    approach: Approach = TAUGHT
 
     def describe(self) -> str:
         return "(" + " ".join((self.action, *self.args)) + ")"
@@ -265,25 +266,20 @@ class Binder:
         return point + bound.offset
 
     def bind(self, index: int, action: str, args: tuple[str, ...], start: Goal,
-             holding: str | None, turn: float = 0.0) -> BoundStep:
-        """Bind plan step ``index`` starting from ``start`` with ``holding`` in the hand;
-        the movement turned by ``turn`` degrees about the vertical (a behaviour that
-        may not be turned ignores it)."""
+             holding: str | None, approach: Approach = TAUGHT) -> BoundStep:
+        """Bind plan step ``index`` starting from ``start`` with ``holding`` in the hand,
+        its movement made by ``approach`` (one of its behaviour's)."""
         variant = self.task.variant(action)
         movement = variant.movement
         values = self._parameters(variant, args)
         dmp, demo = self.learn(movement, values)
         behaviour = BEHAVIOURS[variant.behaviour](self.parameters)
         offset = demo.position[-1] - demo.position[behaviour.goal_anchor(demo)]
-        turn = turn if behaviour.turnable else 0.0
         if movement.goal["position"].kind == "keyword":
             # relative: the taught movement in the hand's frame, turned to the hand now
-            dmp = _turned(dmp, to_matrix(start.quaternion) @ to_matrix(demo.orientation[0]).T)
-        elif turn:
-            # Another approach to the same goal: the forcing terms, and what the taught
-            # movement did after its goal point (a grasp's lift), turned about the vertical.
-            vertical = to_matrix(from_axis_angle([0.0, 0.0, 1.0], np.radians(turn)))
-            dmp, offset = _turned(dmp, vertical), vertical @ offset
+            dmp = turned(dmp, to_matrix(start.quaternion) @ to_matrix(demo.orientation[0]).T)
+        else:
+            dmp, offset = approach.apply(dmp, offset)
         carried = behaviour.carried(holding)
         gripper_binding = movement.goal.get("gripper", Binding("keyword", value="start"))
         gripper = self._gripper(gripper_binding, values, start.gripper, demo)
@@ -296,7 +292,8 @@ class Binder:
         position = self.point(movement.goal["position"], values,
                               quaternion if quaternion is not None else start.quaternion,
                               carried, start, demo) + offset
-        correction = (behaviour.turned_correction if turn else behaviour.goal_correction)(
+        correction = (behaviour.turned_correction if approach.turn
+                      else behaviour.goal_correction)(
             dmp, demo, start.position, position)
         if correction is not None:
             offset, position = offset + correction, position + correction
@@ -308,7 +305,7 @@ class Binder:
             orientation_binding.value == "start"
         return BoundStep(index, action, tuple(args), variant.primitive, movement, dmp, demo,
                          tau, Goal(position, quaternion, gripper), start, offset, behaviour,
-                         obstacles, carried, follows_hand, turn=turn)
+                         obstacles, carried, follows_hand, approach=approach)
 
     def approach(self, dmp: CartesianDMP, demo: Demonstration, start: Goal, goal: np.ndarray,
                  tau: float) -> np.ndarray:
@@ -370,25 +367,3 @@ def _rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
         return np.array([1.0, 0.0, 0.0, 0.0]) if cosine > 0 else \
             from_axis_angle([0.0, 0.0, 1.0], np.pi)
     return from_axis_angle(axis / sine, float(np.arctan2(sine, cosine)))
-
-
-def _turned(dmp: CartesianDMP, rotation: np.ndarray) -> CartesianDMP:
-    """The DMP whose movement is ``dmp``'s turned by ``rotation`` (3, 3).
-
-    The transformation system is isotropic (scalar K, D), so turning the forcing
-    weights of the position, the orientation's rotation-vector weights, start and goal
-    turns the whole movement.
-    """
-    p = dmp.parameters()
-    weights = p["weights"].copy()
-    weights[:, :3] = weights[:, :3] @ rotation.T
-    p["weights"] = weights
-    for key in ("start", "goal"):
-        value = p[key].copy()
-        value[:3] = rotation @ value[:3]
-        p[key] = value
-    p["orientation_weights"] = p["orientation_weights"] @ rotation.T
-    turn = from_matrix(rotation)
-    p["start_quaternion"] = multiply(turn, p["start_quaternion"])
-    p["goal_quaternion"] = multiply(turn, p["goal_quaternion"])
-    return CartesianDMP.from_parameters(p)

@@ -17,23 +17,26 @@ import time
 
 import numpy as np
 
+from oacplan.execution.approaches import TAUGHT, Approach
+from oacplan.execution.behaviours import Grasp
 from oacplan.execution.binding import Binder, Goal
 from oacplan.execution.executor import ChainOutcome
 
 
 def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0,
-              turns: dict[int, float] | None = None) -> list:
+              approaches: dict[int, Approach] | None = None) -> list:
     """Bind every plan step: the first from the robot now, the rest from their
     predecessor's goal; ``expected`` is the planner's state before the first step,
-    ``first`` the first step's index in the plan, ``turns`` the steps (by plan index)
-    bound with another approach (:meth:`Binder.bind`'s ``turn``)."""
-    turns = turns or {}
+    ``first`` the first step's index in the plan, ``approaches`` the steps (by plan
+    index) bound with another approach than the taught one."""
+    approaches = approaches or {}
     arm = world.arm.state()
     start = Goal(arm.position, arm.orientation, arm.opening)
     holding = next((f[1] for f in expected if f[0] == "holding"), None)
     bound = []
     for index, step in enumerate(steps, first):
-        b = binder.bind(index, step.action, step.args, start, holding, turns.get(index, 0.0))
+        b = binder.bind(index, step.action, step.args, start, holding,
+                        approaches.get(index, TAUGHT))
         bound.append(b)
         start = b.goal
         if any(d[0] == "holding" for d in step.deletes):
@@ -125,21 +128,21 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
     """``chain`` with other approaches for its blocked steps, and its first step still
     blocked (or None).
 
-    A blocked step whose movement may be turned (a grasp, a pour) is bound again turned
-    by each of the parameters' ``turns``, the steps after it bound from its new goal.
-    Of the turns with which the twin follows every step it sweeps (within ``turn_lag``
+    A blocked step is bound again with each of its behaviour's approaches (turned,
+    lifted: :mod:`.approaches`), the steps after it bound from its new goal.  Of the
+    approaches with which the twin follows every step it sweeps (within ``turn_lag``
     and ``turn_lag_angle``) and the step clears its margin, the one that gets the chain
     farthest is kept, and of those the one with the most clearance; the first (the
-    smallest turn, the nearest the taught movement) that gets the whole chain through
-    with twice its margin ends the search.  Then the next blocked step is tried likewise.
+    nearest the taught movement) that gets the whole chain through with twice its
+    margin ends the search.  Then the next blocked step is tried likewise.
     """
     p = run.options.parameters.feasibility
-    turns: dict[int, float] = {}
-    while blocked is not None and blocked.step not in turns and \
-            chain[blocked.step - first].behaviour.turnable:
+    chosen: dict[int, Approach] = {}
+    while blocked is not None and blocked.step not in chosen:
         best = None
-        for angle in p.turns:
-            trial = {**turns, blocked.step: angle}
+        for approach in chain[blocked.step - first].behaviour.approaches():
+            trial = {**chosen, **_turned_with(chain, blocked.step - first, approach, first),
+                     blocked.step: approach}
             clock = time.perf_counter()
             candidate = bind_plan(run.binder, run.world, steps, run.monitor.expected, first,
                                   trial)
@@ -154,11 +157,22 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
                     (best is None or (reach, step.clearance) > best[0]):
                 best = ((reach, step.clearance), trial, candidate, now)
                 if now is None and step.clearance >= 2.0 * step.margin:
-                    break       # the smallest turn that gets through with room to spare
+                    break       # the nearest the taught one that gets through with room
         if best is None:
             break
-        _, turns, chain, blocked = best
+        _, chosen, chain, blocked = best
     return chain, blocked
+
+
+def _turned_with(chain: list, k: int, approach: Approach, first: int) -> dict[int, Approach]:
+    """The other steps of ``chain`` that take ``approach``'s turn with its step ``k``: the
+    grasp of the object a turned place carries, if it is in the chain (by plan index)."""
+    if not (approach.turn and chain[k].behaviour.turns_its_grasp):
+        return {}
+    grasp = next((j for j in range(k - 1, -1, -1)
+                  if chain[j].carried is None and chain[k].carried is not None
+                  and isinstance(chain[j].behaviour, Grasp)), None)
+    return {} if grasp is None else {first + grasp: Approach(turn=approach.turn)}
 
 
 def _predicted_block(run, chain: list, timing: dict):
@@ -168,12 +182,14 @@ def _predicted_block(run, chain: list, timing: dict):
     return _prediction(run, chain, timing).infeasible
 
 
-def _prediction(run, chain: list, timing: dict, turns: dict[int, float] | None = None):
-    """The chain's predicted geometry, logged (with the turned steps' angles)."""
+def _prediction(run, chain: list, timing: dict,
+                approaches: dict[int, Approach] | None = None):
+    """The chain's predicted geometry, logged (with the steps' other approaches)."""
     clock = time.perf_counter()
     prediction = run.feasibility.predict(chain)
     timing["feasibility"] = timing.get("feasibility", 0.0) + time.perf_counter() - clock
     run.log.write("feasibility", margin=prediction.margin,
                   steps=[g.to_json() for g in prediction.steps],
-                  **({"turns": {str(k): v for k, v in turns.items()}} if turns else {}))
+                  **({"approaches": {str(k): a.to_json() for k, a in approaches.items()}}
+                     if approaches else {}))
     return prediction

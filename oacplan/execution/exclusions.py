@@ -85,9 +85,11 @@ def excluding(domain: Domain, problem: Problem,
                           Atom(excluded_while, (*names, obstacle.name, place.name))),
             negative_precondition=(*schema.negative_precondition,
                                    Atom("at", (obstacle.name, place.name)))))
+        # a grounding excluded whatever stands where has no copy that lifts it
+        always = {e.args for e in mine if e.place is None}
         for e in mine:
             init.add(Atom(excluded, e.args))
-            if e.obstacle is not None and e.place is not None:   # a place has an obstacle
+            if e.obstacle is not None and e.place is not None and e.args not in always:
                 init.add(Atom(excluded_while, (*e.args, e.obstacle, e.place)))
     assert all(e.action in schemas for e in exclusions), "an exclusion names no schema"
     return (replace(domain, predicates=predicates, actions=actions),

@@ -351,7 +351,8 @@ class Executor:
                                            "radius": self.world.bodies[n].radius,
                                            "height": self.world.bodies[n].height}
                                        for n in bound.obstacles},
-                       **({"turn": bound.turn} if bound.turn else {}))
+                       **({"approach": bound.approach.to_json()} if bound.approach.to_json()
+                          else {}))
 
     def _end(self, bound: BoundStep, record: StepRecord) -> None:
         error = bound.behaviour.goal_error(self, bound)

@@ -114,7 +114,7 @@ class FeasibilityCheck:
                                         start_gripper=[arm.opening])
         held = self._attached(steps[0].carried) if steps[0].carried else {}
         prediction = Prediction([StepGeometry(b.index, b.behaviour.clearance_margin,
-                                              tolerance=p.chain.grasp_tolerance)
+                                              tolerance=b.behaviour.arrival_tolerance)
                                  for b in steps], p.feasibility.margin)
         limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
         clearances = self._sweep(steps[0], held, prediction.steps[0])
@@ -127,6 +127,8 @@ class FeasibilityCheck:
                 if self.avoid else []
             state = sequencer.step(state, self.dt, coupling=terms or None)
             if state.index != k:
+                self._steered(bound, prediction.steps[k],
+                              bound.behaviour.end_arrival(bound, state.cartesian))
                 if prediction.steps[k].blocked:
                     break       # the chain stops there: what follows is not swept
                 held = self._hand_over(steps[state.index], held)
@@ -134,20 +136,24 @@ class FeasibilityCheck:
             twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                         float(cs.gripper[0]))
             record, active = prediction.steps[state.index], steps[state.index]
-            if record.arrival is None and self.avoid and \
-                    record.clearance < active.behaviour.influence:
-                # steered: the coupling has acted on the step (an uncoupled movement
-                # started elsewhere than taught closes some mm off too, and the phase
-                # waits for it as the fingers close)
-                record.arrival = active.behaviour.arrival(active, cs)
+            self._steered(active, record, active.behaviour.arrival(active, cs))
             tcp, hand = twin.tcp_pose()
             record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
             record.lag_angle = max(record.lag_angle,
                                    float(np.degrees(angle_between(hand, cs.quaternion))))
             clearances = self._sweep(steps[state.index], held, record, (tcp, hand))
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
+                self._steered(active, record, active.behaviour.end_arrival(active, cs))
                 break
         return prediction
+
+    def _steered(self, bound: BoundStep, record: StepGeometry, arrival: float | None) -> None:
+        """Keep ``arrival`` (m off where the step acts) as the step's if it is the first
+        and the coupling has acted on the step: an uncoupled movement started elsewhere
+        than taught arrives some mm off too, and the phase waits for it."""
+        if record.arrival is None and self.avoid and \
+                record.clearance < bound.behaviour.influence:
+            record.arrival = arrival
 
     def _attached(self, name: str) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         """Object ``name`` attached to the twin's hand where it is now: its pose in the

@@ -81,6 +81,11 @@ def _seen(value) -> bool:
 
 # record kind -> field -> (check, what is expected); the fields ``show`` reads (``?``:
 # checked where present).
+def _approach(value) -> bool:
+    return isinstance(value, dict) and set(value) <= {"turn", "lift"} and \
+        all(_number(v) for v in value.values())
+
+
 FIELDS = {
     "plan": {"steps": (_texts, "a list of steps"), "planner": (_text, "a planner name"),
              "cost": (_number, "a number"), "expanded": (_whole, "a whole number")},
@@ -90,7 +95,7 @@ FIELDS = {
                    "arguments?": (_texts, "a list of object names"),
                    "goal?": (_start, "{position: [x, y, z], ...}"),
                    "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}"),
-                   "turn?": (_number, "an angle (degrees)")},
+                   "approach?": (_approach, "{turn: degrees, lift: m}")},
     "step_end": {"step": (_whole, "a whole number"), "action": (_text, "a schema name"),
                  "arguments": (_texts, "a list of object names"),
                  "outcome": (_text, "an outcome"),
@@ -111,8 +116,9 @@ FIELDS = {
                         isinstance(g, dict) and _whole(g.get("step"))
                         and (g.get("clearance") is None or _number(g.get("clearance")))
                         for g in v), "a list of {step, clearance, obstacle, part}"),
-                    "turns?": (lambda v: isinstance(v, dict) and all(
-                        _number(a) for a in v.values()), "a mapping step -> angle (degrees)")},
+                    "approaches?": (lambda v: isinstance(v, dict) and all(
+                        _approach(a) for a in v.values()),
+                        "a mapping step -> {turn: degrees, lift: m}")},
     "done": {"success": (lambda v: isinstance(v, bool), "true or false"),
              "reason": (_text, "a text"), "goal": (_goal, "a mapping fact -> true/false"),
              "replans": (_whole, "a whole number")},

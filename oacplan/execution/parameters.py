@@ -40,6 +40,10 @@ class ChainParameters:
     # m from its grasp point at which a hand closing the fingers is off target: an open
     # Panda hand is 8 cm wide and a cup 5.5 cm, 5 mm off either way still centres it
     grasp_tolerance: float = 0.005
+    # m from its place at which a set-down object is off target: half a place's 4 cm
+    # radius, the other half for the release's nudge (a cup set down 29 mm off was
+    # pushed out); the taught places end 3-8 mm off (eq. 6's start term not yet faded)
+    place_tolerance: float = 0.02
     # m below its taught start from which a step begins a new chain from the start
     # posture: replayed from there, the taught descent would go into the table
     reposition: float = 0.10
@@ -134,6 +138,12 @@ class FeasibilityParameters:
     # the goal on the side the hand comes from: 20 degrees moves the wrist 5-7 cm aside,
     # 40 degrees 10-14 cm; 90 degrees comes in from the robot's side or the far side
     turns: tuple[float, ...] = (20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0)
+    # m: the lifts tried, in order, for a place the check rules out, at the movement's
+    # middle.  The taught carry holds a cup's bottom 15 cm and the wrist 20 cm over the
+    # table: through a 20 cm bottle and, with links 5-7, over the cups it passes; 10 cm
+    # takes a cup over the bottle, 20 cm the wrist over it (the Panda still reaches a
+    # hand 40 cm high at 0.3-0.75 m)
+    lifts: tuple[float, ...] = (0.05, 0.10, 0.15, 0.20)
     # m and degrees: the twin's largest lag behind a chain with a turned movement for it
     # to count: the twin follows the taught movements within 8-19 mm and 5.5 degrees at
     # the rollout's 30 Hz; more, a joint is at its limit and the hand would not reach

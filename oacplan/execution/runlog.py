@@ -6,11 +6,11 @@ seconds since the run started, and ``"wall"``, seconds of wall time):
 ``start``       task file, seed, planner, options
 ``plan``        the grounded plan (``steps``), cost, the planner's figures
 ``step_start``  ``step`` (0-based), primitive, action, arguments, DMP ``start`` and
-                ``goal`` (position, quaternion, gripper), ``tau``; ``turn`` (degrees)
-                for a movement turned to another approach
+                ``goal`` (position, quaternion, gripper), ``tau``; ``approach`` (``turn``, degrees;
+                ``lift``, m) for a movement made another way than taught
 ``feasibility`` the predicted ``steps`` (clearance, obstacle, arm part, the twin's
-                ``lag``) against their ``margin``; ``turns`` (step -> degrees) for a
-                chain bound with other approaches
+                ``lag``) against their ``margin``; ``approaches`` (step -> approach) for
+                a chain bound with other approaches
 ``step_end``    ``step``, ``outcome`` (``ok``, ``collision``, ``failed``), the RMS and
                 maximum ``tracking_error`` (m), ``min_clearance`` (m) to the obstacles,
                 ``duration`` (simulated s), the end-effector ``path`` (sampled)

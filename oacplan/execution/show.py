@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from oacplan.execution.approaches import describe
 from oacplan.outputs import make_folder, write_whole
 
 
@@ -18,11 +19,11 @@ def table(records: list[dict]) -> str:
     lines = []
     rows: list[tuple[str, ...]] = [("#", "t (s)", "step", "outcome", "goal err (mm/deg)",
                                     "track rms/max (mm)", "clearance (mm)", "tau", "dur (s)")]
-    turned: dict[int, float] = {}
+    other: dict[int, str] = {}      # step -> its approach, if not the taught one
     for r in records:
         kind = r["record"]
         if kind == "step_start" and "step" in r:
-            turned[r["step"]] = r.get("turn", 0.0)
+            other[r["step"]] = describe(r.get("approach", {}))
         elif kind == "plan":
             lines.append(f"plan ({r['planner']}, cost {r['cost']}, {r['expanded']} "
                          f"expanded): " + " ".join(r["steps"]))
@@ -32,8 +33,8 @@ def table(records: list[dict]) -> str:
             goal = r.get("goal_error")
             rows.append((str(r["step"] + 1), f"{r['time']:.2f}",
                          "(" + " ".join((r["action"], *r["arguments"])) + ")"
-                         + (f" turned {turned[r['step']]:+.0f} deg" if turned.get(r["step"])
-                            else ""), r["outcome"],
+                         + (f" {other[r['step']]}" if other.get(r["step"]) else ""),
+                         r["outcome"],
                          "-" if goal is None else
                          f"{goal['position_mm']:.1f}/{goal['angle_deg']:.1f}",
                          f"{1e3 * e['rms']:.1f}/{1e3 * e['max']:.1f}",
@@ -69,9 +70,9 @@ def table(records: list[dict]) -> str:
 
 
 def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
-    """Notes for the steps a ``feasibility`` record predicts blocked (with the turns it
-    tried, if any)."""
-    turns = record.get("turns", {})
+    """Notes for the steps a ``feasibility`` record predicts blocked (with the other
+    approach it tried, if any)."""
+    approaches = record.get("approaches", {})
     notes = []
     for g in record["steps"]:
         close = g["clearance"] is not None and \
@@ -79,9 +80,9 @@ def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
         steered = all(isinstance(g.get(k), (int, float)) for k in ("arrival", "tolerance")) \
             and g["arrival"] > g["tolerance"]
         if close or steered:
-            turn = turns.get(str(g["step"]))
+            approach = describe(approaches.get(str(g["step"]), {}))
             notes.append(_note(record, f"predicted: step {g['step'] + 1}"
-                                       + (f" turned {turn:+.0f} deg" if turn else "")
+                                       + (f" {approach}" if approach else "")
                                        + (f" passes {1e3 * g['clearance']:.0f} mm from "
                                           f"{g['obstacle']} ({g['part']})" if close else
                                           f" steered {1e3 * g['arrival']:.0f} mm off its "

@@ -15,9 +15,10 @@ def write_task(directory: Path, name: str, objects: str, goal: str, extra: str =
     return path
 
 
-def predicted_first_step(task: Path, turns: dict[int, float] | None = None):
+def predicted_first_step(task: Path, approaches: dict | None = None):
     """The plan of ``task`` (seed 0) and its first step's predicted geometry
-    (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``turns``."""
+    (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``approaches``
+    (plan index -> :class:`~oacplan.execution.approaches.Approach`)."""
     from oacplan.execution import RunOptions
     from oacplan.execution.chains import bind_plan
     from oacplan.execution.feasibility import FeasibilityCheck
@@ -31,7 +32,7 @@ def predicted_first_step(task: Path, turns: dict[int, float] | None = None):
     with World(prepared.objects, scene=prepared.task.scene) as world:
         run = _Run(prepared, world, RunLog(None))
         steps = plan(prepared.task.domain, prepared.task.problem).steps
-        bound = bind_plan(run.binder, world, steps, run.monitor.expected, 0, turns)
+        bound = bind_plan(run.binder, world, steps, run.monitor.expected, 0, approaches)
         check = FeasibilityCheck(world, options.parameters)
         try:
             return steps, check.predict(bound).steps[0]

@@ -10,6 +10,7 @@ import pytest
 
 from execution_tasks import ROOT, predicted_first_step, write_task
 from oacplan.execution import RunOptions, run_task
+from oacplan.execution.approaches import TAUGHT, Approach
 from oacplan.execution.chains import bind_plan
 from oacplan.execution.runlog import RunLog
 from oacplan.execution.runner import _Run, prepare
@@ -39,13 +40,10 @@ def test_a_turned_grasp_comes_in_turned_and_closes_on_the_grasp_point():
         run = _Run(prepared, world, RunLog(None))
         steps = plan(prepared.task.domain, prepared.task.problem).steps
         grasps = {turn: bind_plan(run.binder, world, steps, run.monitor.expected, 0,
-                                  {0: turn})[0] for turn in (0.0, 30.0, -30.0)}
-        # a place is not turned (its object may be hard to take again from there)
-        place = bind_plan(run.binder, world, steps, run.monitor.expected, 0, {1: 30.0})[1]
+                                  {0: Approach(turn=turn)})[0] for turn in (0.0, 30.0, -30.0)}
         run.close()
-    assert place.primitive == "place" and place.turn == 0.0
     taught = grasps[0.0]
-    assert taught.turn == 0.0 and str(steps[0]).startswith("(grasp_cup")
+    assert taught.approach == TAUGHT and str(steps[0]).startswith("(grasp_cup")
     for turn, bound in grasps.items():
         # Pastor IV-B: the approach is the propagated movement's.  Its forcing terms
         # turn by the whole angle, its start does not (the hand is where it is): eq. 6's
@@ -74,7 +72,7 @@ def test_a_blocked_grasp_runs_turned_and_the_simulator_agrees(tmp_path):
     assert result.success and result.replans == 0, result.reason
     start = next(r for r in result.records if r["record"] == "step_start")
     end = next(r for r in result.records if r["record"] == "step_end")
-    assert start["action"] == "grasp_cup" and start["turn"] != 0.0
+    assert start["action"] == "grasp_cup" and start["approach"]["turn"] != 0.0
     assert end["outcome"] == "ok" and end["goal_error"]["position_mm"] < 2.0
     assert end["min_clearance"] > 0.012          # the grasp's margin, in the simulator
     # the taught approach, run without the check and the coupling: the hand runs into cup2
@@ -90,7 +88,7 @@ def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_predicted_and_misses
     # fingers close off target, on nothing
     task = write_task(tmp_path, "steered", BESIDE.replace("[0.56, 0.18]", "[0.55, 0.16]"),
                       GOAL)
-    _, grasp = predicted_first_step(task, {0: 40.0})
+    _, grasp = predicted_first_step(task, {0: Approach(turn=40.0)})
     assert grasp.clearance > grasp.margin and grasp.arrival > 0.01 and grasp.blocked
     parameters = RunOptions().parameters
     lifted = replace(parameters, chain=replace(parameters.chain, grasp_tolerance=1.0),
@@ -98,5 +96,5 @@ def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_predicted_and_misses
     result = run_task(task, RunOptions(seed=0, max_replans=0, parameters=lifted))
     end = next(r for r in result.records if r["record"] == "step_end")
     start = next(r for r in result.records if r["record"] == "step_start")
-    assert start["turn"] == 40.0 and end["goal_error"]["position_mm"] > 10.0
+    assert start["approach"] == {"turn": 40.0} and end["goal_error"]["position_mm"] > 10.0
     assert not result.success and "(holding cup1)" in result.reason

@@ -1,0 +1,85 @@
+"""Other ways to the same goal: a bound movement turned, or lifted in its middle.
+
+When the geometric check rules a bound step out (:mod:`.feasibility`), the step's
+behaviour offers other approaches (:meth:`~oacplan.execution.behaviours.Behaviour.
+approaches`): a grasp or a pour comes in from another side (the movement turned about
+the vertical through its goal), a place carries its object higher (the movement lifted
+by a detour, :mod:`oacplan.dmp._detour`).  Both keep the goal, so the step's effects
+are the planner's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from oacplan.dmp import CartesianDMP
+from oacplan.dmp._detour import detour_weights
+from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
+
+
+@dataclass(frozen=True)
+class Approach:
+    """How a step's movement differs from its taught one: turned by ``turn`` degrees
+    about the vertical through its goal, and lifted by ``lift`` m at its middle."""
+
+    turn: float = 0.0
+    lift: float = 0.0
+
+    def apply(self, dmp: CartesianDMP, offset: np.ndarray) -> tuple[CartesianDMP, np.ndarray]:
+        """``dmp`` and its goal ``offset`` (what the taught movement did after its goal
+        point, a grasp's lift) changed by this approach."""
+        if self.turn:
+            vertical = to_matrix(from_axis_angle([0.0, 0.0, 1.0], np.radians(self.turn)))
+            dmp, offset = turned(dmp, vertical), vertical @ offset
+        if self.lift:
+            p = dmp.parameters()
+            rise = np.zeros(dmp.linear.n_dims)
+            rise[2] = self.lift
+            p["weights"] = detour_weights(dmp.linear, rise)
+            dmp = CartesianDMP.from_parameters(p)
+        return dmp, offset
+
+    def to_json(self) -> dict:
+        """The fields that differ from the taught movement's."""
+        return {k: v for k, v in (("turn", self.turn), ("lift", self.lift)) if v}
+
+    def describe(self) -> str:
+        """``turned +40 deg``, ``lifted 10 cm`` (empty for the taught movement)."""
+        return describe(self.to_json())
+
+
+def describe(fields: dict) -> str:
+    """:meth:`Approach.describe` of an approach's logged fields."""
+    parts = []
+    if fields.get("turn"):
+        parts.append(f"turned {fields['turn']:+.0f} deg")
+    if fields.get("lift"):
+        parts.append(f"lifted {100.0 * fields['lift']:.0f} cm")
+    return ", ".join(parts)
+
+
+TAUGHT = Approach()
+
+
+def turned(dmp: CartesianDMP, rotation: np.ndarray) -> CartesianDMP:
+    """The DMP whose movement is ``dmp``'s turned by ``rotation`` (3, 3).
+
+    The transformation system is isotropic (scalar K, D), so turning the forcing
+    weights of the position, the orientation's rotation-vector weights, start and goal
+    turns the whole movement.
+    """
+    p = dmp.parameters()
+    weights = p["weights"].copy()
+    weights[:, :3] = weights[:, :3] @ rotation.T
+    p["weights"] = weights
+    for key in ("start", "goal"):
+        value = p[key].copy()
+        value[:3] = rotation @ value[:3]
+        p[key] = value
+    p["orientation_weights"] = p["orientation_weights"] @ rotation.T
+    turn = from_matrix(rotation)
+    p["start_quaternion"] = multiply(turn, p["start_quaternion"])
+    p["goal_quaternion"] = multiply(turn, p["goal_quaternion"])
+    return CartesianDMP.from_parameters(p)
