@@ -1,11 +1,12 @@
-"""Other ways to the same goal: a bound movement turned, or lifted in its middle.
+"""Other ways to the same goal: a bound movement turned, lifted in its middle, uncoupled.
 
 When the geometric check rules a bound step out (:mod:`.feasibility`), the step's
 behaviour offers other approaches (:meth:`~oacplan.execution.behaviours.Behaviour.
 approaches`): a grasp or a pour comes in from another side (the movement turned about
 the vertical through its goal), a place carries its object higher (the movement lifted
-by a detour, :mod:`oacplan.dmp._detour`).  Both keep the goal, so the step's effects
-are the planner's.
+by a detour, :mod:`oacplan.dmp._detour`), a grasp the coupling would steer off its
+grasp point runs without it.  All keep the goal, so the step's effects are the
+planner's.
 """
 
 from __future__ import annotations
@@ -22,10 +23,12 @@ from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matr
 @dataclass(frozen=True)
 class Approach:
     """How a step's movement differs from its taught one: turned by ``turn`` degrees
-    about the vertical through its goal, and lifted by ``lift`` m at its middle."""
+    about the vertical through its goal, lifted by ``lift`` m at its middle, and
+    ``coupled`` to the obstacles (Pastor eq. 10) or not."""
 
     turn: float = 0.0
     lift: float = 0.0
+    coupled: bool = True
 
     def apply(self, dmp: CartesianDMP, offset: np.ndarray) -> tuple[CartesianDMP, np.ndarray]:
         """``dmp`` and its goal ``offset`` (what the taught movement did after its goal
@@ -43,7 +46,8 @@ class Approach:
 
     def to_json(self) -> dict:
         """The fields that differ from the taught movement's."""
-        return {k: v for k, v in (("turn", self.turn), ("lift", self.lift)) if v}
+        return {**{k: v for k, v in (("turn", self.turn), ("lift", self.lift)) if v},
+                **({} if self.coupled else {"coupled": False})}
 
     def describe(self) -> str:
         """``turned +40 deg``, ``lifted 10 cm`` (empty for the taught movement)."""
@@ -57,6 +61,8 @@ def describe(fields: dict) -> str:
         parts.append(f"turned {fields['turn']:+.0f} deg")
     if fields.get("lift"):
         parts.append(f"lifted {100.0 * fields['lift']:.0f} cm")
+    if fields.get("coupled") is False:
+        parts.append("uncoupled")
     return ", ".join(parts)
 
 

@@ -55,6 +55,8 @@ def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float,
     movement must arrive where it was bound to (a grasp beside an obstacle), and the
     collision check still guards that last part.
     """
+    if influence <= 0.0:           # an uncoupled movement
+        return []
     p = parameters
     y = np.asarray(tcp, dtype=float)
     terms = []

@@ -79,6 +79,10 @@ class Behaviour:
         """The objects the step may touch (the others are its obstacles)."""
         return set(args)
 
+    def target(self, values: dict[str, str], movement) -> str | None:
+        """The object the step closes the fingers on (None: none)."""
+        return None
+
     def goal_correction(self, dmp, demo, start_position, goal_position):
         """An offset added to the bound goal, or None."""
         return None
@@ -202,8 +206,11 @@ class Grasp(Behaviour):
         return None
 
     def approaches(self) -> tuple[Approach, ...]:
-        # from another side: the grasp point does not depend on where the hand comes from
-        return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
+        # as taught without the coupling, if it would steer the hand off the grasp point
+        # (an arm link passing 1-2 cm from a neighbour); or from another side: the grasp
+        # point does not depend on where the hand comes from
+        return (Approach(coupled=False),) + \
+            tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
     def goal_anchor(self, demo) -> int:
         # the demonstration goes on after the fingers close (the lift): its goal is the
@@ -212,6 +219,9 @@ class Grasp(Behaviour):
 
     def carried(self, holding: str | None) -> str | None:
         return None
+
+    def target(self, values: dict[str, str], movement) -> str | None:
+        return values[movement.goal["gripper"].variable]
 
     def turned_correction(self, dmp, demo, start_position, goal_position):
         # Turned, the movement starts from a side it was not taught from: eq. 6's start

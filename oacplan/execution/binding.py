@@ -112,6 +112,8 @@ class BoundStep:
     stop : bool
         Whether the movement comes to rest at the end (the next one opens or closes
         the gripper, it comes to rest itself, or it is the last one).
+    target : str or None
+        The object the step closes the fingers on (a grasp's).
     approach : Approach
         How the movement differs from the taught one (turned, lifted): tried when the
         taught one is blocked (:mod:`.chains`).
@@ -133,10 +135,17 @@ class BoundStep:
     carried: str | None = None
     follows_hand: bool = False
     stop: bool = False
+    target: str | None = None
     approach: Approach = TAUGHT
 
     def describe(self) -> str:
         return "(" + " ".join((self.action, *self.args)) + ")"
+
+    @property
+    def influence(self) -> float:
+        """How near (m) an obstacle must be to couple into the movement: its behaviour's,
+        or none for an uncoupled approach."""
+        return self.behaviour.influence if self.approach.coupled else 0.0
 
 
 def movement_key(movement: Movement) -> tuple:
@@ -305,7 +314,8 @@ class Binder:
             orientation_binding.value == "start"
         return BoundStep(index, action, tuple(args), variant.primitive, movement, dmp, demo,
                          tau, Goal(position, quaternion, gripper), start, offset, behaviour,
-                         obstacles, carried, follows_hand, approach=approach)
+                         obstacles, carried, follows_hand,
+                         target=behaviour.target(values, movement), approach=approach)
 
     def approach(self, dmp: CartesianDMP, demo: Demonstration, start: Goal, goal: np.ndarray,
                  tau: float) -> np.ndarray:

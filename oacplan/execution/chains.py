@@ -97,6 +97,9 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
 
 def _predicted(blocked) -> str:
     """What the check predicted of a blocked step (its :class:`StepGeometry`)."""
+    if blocked.touch < 0.0:
+        return (f"predicted to run its {blocked.touched_by} {-1e3 * blocked.touch:.0f} mm "
+                "into the object it grasps before the fingers close: not run")
     if blocked.clearance < blocked.margin:
         return (f"predicted to pass {1e3 * blocked.clearance:.0f} mm from "
                 f"{blocked.obstacle} (its {blocked.part}): not run")

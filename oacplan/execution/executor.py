@@ -218,7 +218,7 @@ class Executor:
         behaviour = bound.behaviour
         goal = self.binder.goal_position(bound)
         terms = coupling_terms(chain.clearances, cs.position, bound.tau, cs.linear.phase,
-                               behaviour.influence, self.parameters.avoidance) \
+                               bound.influence, self.parameters.avoidance) \
             if self.avoid else []
         if k + 1 < len(chain.steps) and chain.steps[k + 1].follows_hand:
             chain.sequencer.set_goal(k + 1, goal_quaternion=cs.quaternion)
@@ -336,7 +336,7 @@ class Executor:
         self.mirror.update()
         self.arm_geometry.update()
         return self.arm_geometry.clearances(self.mirror, bound.obstacles, self._held(bound),
-                                            couple=bound.behaviour.influence)
+                                            couple=bound.influence)
 
     def _log_start(self, bound: BoundStep, state) -> None:
         self.log.write("step_start", step=bound.index, primitive=bound.primitive,

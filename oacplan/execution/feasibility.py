@@ -29,6 +29,7 @@ from oacplan.execution.executor import sequence
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.world.frames import angle_between, from_matrix, to_matrix
 from oacplan.world.geometry import GeometryMirror
+from oacplan.world.gripper import CLOSING
 from oacplan.world.kinematics import KinematicTwin
 from oacplan.world.perception import Perception, Pose
 
@@ -51,11 +52,15 @@ class StepGeometry:
     # when the fingers start to close; ``tolerance`` the most it may be
     arrival: float | None = None
     tolerance: float = float("inf")
+    # m, a grasp's: the nearest approach of the arm to the object it is to close the
+    # fingers on, while they are still open (under 0: it runs into it), and by which part
+    touch: float = float("inf")
+    touched_by: str | None = None
 
     @property
     def blocked(self) -> bool:
-        """Under its margin, or steered off its goal."""
-        return self.clearance < self.margin or \
+        """Under its margin, steered off its goal, or into the object it grasps."""
+        return self.clearance < self.margin or self.touch < 0.0 or \
             (self.arrival is not None and self.arrival > self.tolerance)
 
     def to_json(self) -> dict:
@@ -63,7 +68,9 @@ class StepGeometry:
                 "clearance": None if not np.isfinite(self.clearance) else self.clearance,
                 "margin": self.margin, "lag": self.lag, "lag_angle": self.lag_angle,
                 **({"arrival": self.arrival, "tolerance": self.tolerance}
-                   if self.arrival is not None else {})}
+                   if self.arrival is not None else {}),
+                **({"touch": self.touch, "touched_by": self.touched_by}
+                   if np.isfinite(self.touch) else {})}
 
 
 @dataclass
@@ -123,7 +130,7 @@ class FeasibilityCheck:
             bound = steps[k]
             # the obstacle coupling acts as it will when the step runs (Pastor eq. 10)
             terms = coupling_terms(clearances, cs.position, bound.tau, cs.linear.phase,
-                                   bound.behaviour.influence, p.avoidance) \
+                                   bound.influence, p.avoidance) \
                 if self.avoid else []
             state = sequencer.step(state, self.dt, coupling=terms or None)
             if state.index != k:
@@ -141,7 +148,8 @@ class FeasibilityCheck:
             record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
             record.lag_angle = max(record.lag_angle,
                                    float(np.degrees(angle_between(hand, cs.quaternion))))
-            clearances = self._sweep(steps[state.index], held, record, (tcp, hand))
+            clearances = self._sweep(active, held, record, (tcp, hand),
+                                     float(cs.gripper[0]) >= active.start.gripper - CLOSING)
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
                 self._steered(active, record, active.behaviour.end_arrival(active, cs))
                 break
@@ -152,7 +160,7 @@ class FeasibilityCheck:
         and the coupling has acted on the step: an uncoupled movement started elsewhere
         than taught arrives some mm off too, and the phase waits for it."""
         if record.arrival is None and self.avoid and \
-                record.clearance < bound.behaviour.influence:
+                record.clearance < bound.influence:
             record.arrival = arrival
 
     def _attached(self, name: str) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -174,19 +182,27 @@ class FeasibilityCheck:
         return held
 
     def _sweep(self, bound: BoundStep, held: dict, record: StepGeometry,
-               pose: tuple[np.ndarray, np.ndarray] | None = None) -> list:
+               pose: tuple[np.ndarray, np.ndarray] | None = None, open_: bool = True) -> list:
         """The twin's clearances to ``bound``'s obstacles now (``pose``: its hand's, if
-        read already this tick); the nearest is kept."""
-        if not bound.obstacles:
+        read already this tick); the nearest is kept, and while the fingers are
+        ``open_`` the nearest approach to the object they are to close on."""
+        touching = bound.target is not None and open_
+        if not (bound.obstacles or touching):
             return []
         tcp, hand = self.twin.tcp_pose() if pose is None else pose
+        geometry = self.twin.geometry
+        geometry.update()
+        if touching:
+            touch = geometry.clearances(self.mirror, [bound.target], couple=0.0)
+            if touch and touch[0].distance < record.touch:
+                record.touch, record.touched_by = touch[0].distance, touch[0].part
+        if not bound.obstacles:
+            return []
         rotation = to_matrix(hand)
         for name, (offset, turn) in held.items():
             self.mirror.set_pose(name, Pose(tcp + rotation @ offset, from_matrix(rotation @ turn)))
-        geometry = self.twin.geometry
-        geometry.update()
         clearances = geometry.clearances(self.mirror, bound.obstacles, tuple(held),
-                                         couple=bound.behaviour.influence)
+                                         couple=bound.influence)
         for c in clearances:
             if c.distance < record.clearance:
                 record.clearance, record.obstacle, record.part = c.distance, c.obstacle, c.part

@@ -82,8 +82,9 @@ def _seen(value) -> bool:
 # record kind -> field -> (check, what is expected); the fields ``show`` reads (``?``:
 # checked where present).
 def _approach(value) -> bool:
-    return isinstance(value, dict) and set(value) <= {"turn", "lift"} and \
-        all(_number(v) for v in value.values())
+    return isinstance(value, dict) and set(value) <= {"turn", "lift", "coupled"} and \
+        all(_number(value[k]) for k in ("turn", "lift") if k in value) and \
+        value.get("coupled", False) is False
 
 
 FIELDS = {
@@ -95,7 +96,7 @@ FIELDS = {
                    "arguments?": (_texts, "a list of object names"),
                    "goal?": (_start, "{position: [x, y, z], ...}"),
                    "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}"),
-                   "approach?": (_approach, "{turn: degrees, lift: m}")},
+                   "approach?": (_approach, "{turn: degrees, lift: m, coupled: false}")},
     "step_end": {"step": (_whole, "a whole number"), "action": (_text, "a schema name"),
                  "arguments": (_texts, "a list of object names"),
                  "outcome": (_text, "an outcome"),

@@ -79,14 +79,17 @@ def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
             g["clearance"] < g.get("margin", record["margin"])
         steered = all(isinstance(g.get(k), (int, float)) for k in ("arrival", "tolerance")) \
             and g["arrival"] > g["tolerance"]
-        if close or steered:
+        into = isinstance(g.get("touch"), (int, float)) and g["touch"] < 0.0
+        if close or steered or into:
             approach = describe(approaches.get(str(g["step"]), {}))
+            what = (f"passes {1e3 * g['clearance']:.0f} mm from {g['obstacle']} "
+                    f"({g['part']})" if close else
+                    f"runs its {g['touched_by']} {-1e3 * g['touch']:.0f} mm into what it "
+                    "grasps" if into else
+                    f"steered {1e3 * g['arrival']:.0f} mm off its goal by {g['obstacle']}")
             notes.append(_note(record, f"predicted: step {g['step'] + 1}"
-                                       + (f" {approach}" if approach else "")
-                                       + (f" passes {1e3 * g['clearance']:.0f} mm from "
-                                          f"{g['obstacle']} ({g['part']})" if close else
-                                          f" steered {1e3 * g['arrival']:.0f} mm off its "
-                                          f"goal by {g['obstacle']}"), width))
+                                       + (f" {approach}" if approach else "") + " " + what,
+                               width))
     return notes
 
 

@@ -39,3 +39,24 @@ def predicted_first_step(task: Path, approaches: dict | None = None):
         finally:
             check.close()
             run.close()
+
+
+def executed_first_chain(task: Path, approaches: dict) -> list[dict]:
+    """The plan of ``task`` (seed 0) bound with ``approaches`` and run in the simulator
+    as one chain, unchecked: each step's summary (its ``step_end`` fields)."""
+    from oacplan.execution import RunOptions
+    from oacplan.execution.chains import bind_plan
+    from oacplan.execution.runlog import RunLog
+    from oacplan.execution.runner import _Run, prepare
+    from oacplan.planning.planner import plan
+    from oacplan.world import World
+
+    prepared = prepare(task, RunOptions(seed=0))
+    with World(prepared.objects, scene=prepared.task.scene) as world:
+        run = _Run(prepared, world, RunLog(None))
+        try:
+            steps = plan(prepared.task.domain, prepared.task.problem).steps
+            chain = bind_plan(run.binder, world, steps, run.monitor.expected, 0, approaches)
+            return [r.summary() for r in run.executor.run(chain, steps).records]
+        finally:
+            run.close()

@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from execution_tasks import ROOT, predicted_first_step, write_task
+from execution_tasks import ROOT, executed_first_chain, predicted_first_step, write_task
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.approaches import TAUGHT, Approach
 from oacplan.execution.chains import bind_plan
@@ -84,17 +84,12 @@ def test_a_blocked_grasp_runs_turned_and_the_simulator_agrees(tmp_path):
 def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_predicted_and_misses(tmp_path):
     # cup2 16 cm beside cup1, turned 40 degrees: the hand passes it 18 mm off (over the
     # margin) but within the grasp's coupling, which steers the movement off the grasp
-    # point: predicted blocked by its arrival; run anyway (the tolerance lifted), the
-    # fingers close off target, on nothing
+    # point (and a finger into cup1): predicted blocked; run anyway, the fingers close
+    # off target
     task = write_task(tmp_path, "steered", BESIDE.replace("[0.56, 0.18]", "[0.55, 0.16]"),
                       GOAL)
-    _, grasp = predicted_first_step(task, {0: Approach(turn=40.0)})
+    turned = {0: Approach(turn=40.0)}
+    _, grasp = predicted_first_step(task, turned)
     assert grasp.clearance > grasp.margin and grasp.arrival > 0.01 and grasp.blocked
-    parameters = RunOptions().parameters
-    lifted = replace(parameters, chain=replace(parameters.chain, grasp_tolerance=1.0),
-                     feasibility=replace(parameters.feasibility, turns=(40.0,)))
-    result = run_task(task, RunOptions(seed=0, max_replans=0, parameters=lifted))
-    end = next(r for r in result.records if r["record"] == "step_end")
-    start = next(r for r in result.records if r["record"] == "step_start")
-    assert start["approach"] == {"turn": 40.0} and end["goal_error"]["position_mm"] > 10.0
-    assert not result.success and "(holding cup1)" in result.reason
+    end = executed_first_chain(task, turned)[0]
+    assert end["outcome"] == "off target" and end["goal_error"]["position_mm"] > 10.0
