@@ -91,7 +91,7 @@ def _unchecked_kind(why: str) -> str:
     reason (:func:`oacplan.execution.chains.run_plan` words a predicted block)."""
     if "goal does not hold" in why:
         return "goal undone"
-    if ": predicted to pass " in why and why.endswith(": not run"):
+    if ": predicted to " in why and why.endswith(": not run"):
         return "predicted blocked"
     return "check failed"
 

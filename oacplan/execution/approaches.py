@@ -1,10 +1,9 @@
-"""Other ways to the same goal: a bound movement turned, lifted in its middle, uncoupled.
+"""Other ways to the same goal: a bound movement turned, or uncoupled.
 
 When the geometric check rules a bound step out (:mod:`.feasibility`), the step's
 behaviour offers other approaches (:meth:`~oacplan.execution.behaviours.Behaviour.
-approaches`): a grasp or a pour comes in from another side (the movement turned about
-the vertical through its goal), a place carries its object higher (the movement lifted
-by a detour, :mod:`oacplan.dmp._detour`), a grasp the coupling would steer off its
+approaches`): a grasp, a place or a pour comes in from another side (the movement
+turned about the vertical through its goal); a grasp the coupling would steer off its
 grasp point runs without it.  All keep the goal, so the step's effects are the
 planner's.
 """
@@ -16,18 +15,16 @@ from dataclasses import dataclass
 import numpy as np
 
 from oacplan.dmp import CartesianDMP
-from oacplan.dmp._detour import detour_weights
 from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matrix
 
 
 @dataclass(frozen=True)
 class Approach:
     """How a step's movement differs from its taught one: turned by ``turn`` degrees
-    about the vertical through its goal, lifted by ``lift`` m at its middle, and
-    ``coupled`` to the obstacles (Pastor eq. 10) or not."""
+    about the vertical through its goal, and ``coupled`` to the obstacles (Pastor eq.
+    10) or not."""
 
     turn: float = 0.0
-    lift: float = 0.0
     coupled: bool = True
 
     def apply(self, dmp: CartesianDMP, offset: np.ndarray) -> tuple[CartesianDMP, np.ndarray]:
@@ -36,21 +33,15 @@ class Approach:
         if self.turn:
             vertical = to_matrix(from_axis_angle([0.0, 0.0, 1.0], np.radians(self.turn)))
             dmp, offset = turned(dmp, vertical), vertical @ offset
-        if self.lift:
-            p = dmp.parameters()
-            rise = np.zeros(dmp.linear.n_dims)
-            rise[2] = self.lift
-            p["weights"] = detour_weights(dmp.linear, rise)
-            dmp = CartesianDMP.from_parameters(p)
         return dmp, offset
 
     def to_json(self) -> dict:
         """The fields that differ from the taught movement's."""
-        return {**{k: v for k, v in (("turn", self.turn), ("lift", self.lift)) if v},
+        return {**({"turn": self.turn} if self.turn else {}),
                 **({} if self.coupled else {"coupled": False})}
 
     def describe(self) -> str:
-        """``turned +40 deg``, ``lifted 10 cm`` (empty for the taught movement)."""
+        """``turned +40 deg``, ``uncoupled`` (empty for the taught movement)."""
         return describe(self.to_json())
 
 
@@ -59,8 +50,6 @@ def describe(fields: dict) -> str:
     parts = []
     if fields.get("turn"):
         parts.append(f"turned {fields['turn']:+.0f} deg")
-    if fields.get("lift"):
-        parts.append(f"lifted {100.0 * fields['lift']:.0f} cm")
     if fields.get("coupled") is False:
         parts.append("uncoupled")
     return ", ".join(parts)

@@ -49,6 +49,9 @@ class Behaviour:
     name = "move"
     changes_gripper = False     # the fingers open or close: the step before stops first
     turns_its_grasp = False     # turned, the grasp that took the object turns with it
+    # its goal is where it puts the object, wherever that came from: blocked at its goal,
+    # it is blocked from anywhere
+    goal_alone = False
     comes_to_rest = False       # the movement ends at rest, not handed over in flight
 
     def __init__(self, parameters: ExecutionParameters):
@@ -309,12 +312,11 @@ class Place(Behaviour):
     # its hand ends on the side of the object it was taught from: turned, the grasp that
     # took the object (in its chain) turns with it, or the carry would turn the wrist
     turns_its_grasp = True
+    goal_alone = True
 
     def approaches(self) -> tuple[Approach, ...]:
-        # carried higher over what stands in the way; or set down from another side
-        p = self.parameters.feasibility
-        return tuple(Approach(lift=h) for h in p.lifts) + \
-            tuple(Approach(turn=a) for a in p.turns)
+        # set down from another side (the carry steers round what is on its way)
+        return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
     def begin(self, executor, bound, start) -> None:
         super().begin(executor, bound, start)

@@ -115,7 +115,7 @@ class BoundStep:
     target : str or None
         The object the step closes the fingers on (a grasp's).
     approach : Approach
-        How the movement differs from the taught one (turned, lifted): tried when the
+        How the movement differs from the taught one (turned, uncoupled): tried when the
         taught one is blocked (:mod:`.chains`).
     """
 

@@ -87,6 +87,7 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
         if blocked is not None:
             step = bound[blocked.step - first]
             done.failed, done.infeasible = blocked.step, blocked
+            done.excluded = _excluded(run, step, blocked)
             done.reason = f"step {blocked.step + 1} {step.describe()}: {_predicted(blocked)}"
             return done
         first += end
@@ -95,9 +96,21 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
     return done
 
 
+def _excluded(run, bound, blocked) -> tuple[str | None, ...]:
+    """The arguments with which a blocked step is ruled out: its own; but a step whose
+    goal is where it puts its object (:attr:`Behaviour.goal_alone`) blocked near that
+    goal is ruled out from anywhere (its other arguments None)."""
+    region = run.options.parameters.feasibility.goal_region
+    if not (bound.behaviour.goal_alone and blocked.goal_distance is not None
+            and blocked.goal_distance <= region):
+        return bound.args
+    goal = run.binder.argument(bound, bound.movement.goal["position"].variable)
+    return tuple(a if a in (goal, bound.carried) else None for a in bound.args)
+
+
 def _predicted(blocked) -> str:
     """What the check predicted of a blocked step (its :class:`StepGeometry`)."""
-    if blocked.touch < 0.0:
+    if blocked.runs_into:
         return (f"predicted to run its {blocked.touched_by} {-1e3 * blocked.touch:.0f} mm "
                 "into the object it grasps before the fingers close: not run")
     if blocked.clearance < blocked.margin:
@@ -132,7 +145,7 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
     blocked (or None).
 
     A blocked step is bound again with each of its behaviour's approaches (turned,
-    lifted: :mod:`.approaches`), the steps after it bound from its new goal.  Of the
+    uncoupled: :mod:`.approaches`), the steps after it bound from its new goal.  Of the
     approaches with which the twin follows every step it sweeps (within ``turn_lag``
     and ``turn_lag_angle``) and the step clears its margin, the one that gets the chain
     farthest is kept, and of those the one with the most clearance; the first (the

@@ -15,6 +15,7 @@ exclusions; a plan's copies are named back to their schema (:func:`original_step
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, replace
 
@@ -26,16 +27,23 @@ CLEAR_SUFFIX = "__clear"
 @dataclass(frozen=True)
 class Exclusion:
     """Ground action ``action(args)`` is not to be done (while ``obstacle`` stands at
-    ``place``, when both are known); ``reason`` says why, for the run log."""
+    ``place``, when both are known); ``reason`` says why, for the run log.  An argument
+    None stands for any object (of the parameter's type)."""
 
     action: str
-    args: tuple[str, ...]
+    args: tuple[str | None, ...]
     reason: str
     obstacle: str | None = None
     place: str | None = None
 
+    def describe(self) -> str:
+        """``(place_cup cup1 * home) while (at box1 box1_stands)``."""
+        return "(" + " ".join((self.action, *(a or "*" for a in self.args))) + ")" + \
+            (f" while (at {self.obstacle} {self.place})" if self.place is not None else "")
+
     def to_json(self) -> dict:
-        return {"action": self.action, "arguments": list(self.args), "reason": self.reason,
+        return {"action": self.action, "arguments": [a or "*" for a in self.args],
+                "reason": self.reason,
                 "while": None if self.place is None else f"(at {self.obstacle} {self.place})"}
 
 
@@ -85,15 +93,27 @@ def excluding(domain: Domain, problem: Problem,
                           Atom(excluded_while, (*names, obstacle.name, place.name))),
             negative_precondition=(*schema.negative_precondition,
                                    Atom("at", (obstacle.name, place.name)))))
+        ground = [(e, args) for e in mine for args in _groundings(e.args, schema, domain,
+                                                                   problem)]
         # a grounding excluded whatever stands where has no copy that lifts it
-        always = {e.args for e in mine if e.place is None}
-        for e in mine:
-            init.add(Atom(excluded, e.args))
-            if e.obstacle is not None and e.place is not None and e.args not in always:
-                init.add(Atom(excluded_while, (*e.args, e.obstacle, e.place)))
+        always = {args for e, args in ground if e.place is None}
+        for e, args in ground:
+            init.add(Atom(excluded, args))
+            if e.obstacle is not None and e.place is not None and args not in always:
+                init.add(Atom(excluded_while, (*args, e.obstacle, e.place)))
     assert all(e.action in schemas for e in exclusions), "an exclusion names no schema"
     return (replace(domain, predicates=predicates, actions=actions),
             replace(problem, init=init))
+
+
+def _groundings(args: tuple[str | None, ...], schema, domain: Domain,
+                problem: Problem) -> list[tuple[str, ...]]:
+    """``args`` with each None replaced by every object of its parameter's type."""
+    choices = [[a] if a is not None else
+               sorted(o for o, kind in {**domain.constants, **problem.objects}.items()
+                      if domain.is_subtype(kind, p.type))
+               for a, p in zip(args, schema.parameters, strict=True)]
+    return list(itertools.product(*choices))
 
 
 def original_step(step):

@@ -74,6 +74,8 @@ class ChainOutcome:
     reason: str = ""
     records: list[StepRecord] = field(default_factory=list)
     infeasible: object = None       # the failed step's predicted geometry (not run)
+    # the arguments with which the infeasible step is ruled out (None: any)
+    excluded: tuple[str | None, ...] = ()
 
 
 def sequence(steps: list[BoundStep], parameters: ChainParameters) -> Sequencer:

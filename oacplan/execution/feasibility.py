@@ -48,29 +48,45 @@ class StepGeometry:
     part: str | None = None
     lag: float = 0.0
     lag_angle: float = 0.0
+    goal_distance: float | None = None     # m, from the hand to the goal there
     # m, a grasp's: how far from its grasp point the movement (coupled) has the hand
     # when the fingers start to close; ``tolerance`` the most it may be
     arrival: float | None = None
     tolerance: float = float("inf")
     # m, a grasp's: the nearest approach of the arm to the object it is to close the
-    # fingers on, while they are still open (under 0: it runs into it), and by which part
+    # fingers on, while they are still open (under 0: into it), by which part, and how
+    # far into it the arm may run
     touch: float = float("inf")
     touched_by: str | None = None
+    touch_margin: float = float("inf")
+
+    @property
+    def runs_into(self) -> bool:
+        """Whether the arm runs into the object it grasps (more than its margin)."""
+        return self.touch < -self.touch_margin
 
     @property
     def blocked(self) -> bool:
         """Under its margin, steered off its goal, or into the object it grasps."""
-        return self.clearance < self.margin or self.touch < 0.0 or \
+        return self.clearance < self.margin or self.runs_into or \
             (self.arrival is not None and self.arrival > self.tolerance)
+
+    @property
+    def blocker(self) -> str | None:
+        """The obstacle that blocks the step (None: none, or it runs into what it grasps,
+        which no obstacle moved away would change)."""
+        return None if self.runs_into else self.obstacle
 
     def to_json(self) -> dict:
         return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
                 "clearance": None if not np.isfinite(self.clearance) else self.clearance,
                 "margin": self.margin, "lag": self.lag, "lag_angle": self.lag_angle,
+                **({"goal_distance": self.goal_distance}
+                   if self.goal_distance is not None else {}),
                 **({"arrival": self.arrival, "tolerance": self.tolerance}
                    if self.arrival is not None else {}),
-                **({"touch": self.touch, "touched_by": self.touched_by}
-                   if np.isfinite(self.touch) else {})}
+                **({"touch": self.touch, "touched_by": self.touched_by,
+                    "touch_margin": self.touch_margin} if np.isfinite(self.touch) else {})}
 
 
 @dataclass
@@ -121,7 +137,8 @@ class FeasibilityCheck:
                                         start_gripper=[arm.opening])
         held = self._attached(steps[0].carried) if steps[0].carried else {}
         prediction = Prediction([StepGeometry(b.index, b.behaviour.clearance_margin,
-                                              tolerance=b.behaviour.arrival_tolerance)
+                                              tolerance=b.behaviour.arrival_tolerance,
+                                              touch_margin=p.feasibility.touch_margin)
                                  for b in steps], p.feasibility.margin)
         limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
         clearances = self._sweep(steps[0], held, prediction.steps[0])
@@ -206,4 +223,5 @@ class FeasibilityCheck:
         for c in clearances:
             if c.distance < record.clearance:
                 record.clearance, record.obstacle, record.part = c.distance, c.obstacle, c.part
+                record.goal_distance = float(np.linalg.norm(tcp - bound.goal.position))
         return clearances

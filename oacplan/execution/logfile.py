@@ -82,9 +82,8 @@ def _seen(value) -> bool:
 # record kind -> field -> (check, what is expected); the fields ``show`` reads (``?``:
 # checked where present).
 def _approach(value) -> bool:
-    return isinstance(value, dict) and set(value) <= {"turn", "lift", "coupled"} and \
-        all(_number(value[k]) for k in ("turn", "lift") if k in value) and \
-        value.get("coupled", False) is False
+    return isinstance(value, dict) and set(value) <= {"turn", "coupled"} and \
+        _number(value.get("turn", 0.0)) and value.get("coupled", False) is False
 
 
 FIELDS = {
@@ -96,7 +95,7 @@ FIELDS = {
                    "arguments?": (_texts, "a list of object names"),
                    "goal?": (_start, "{position: [x, y, z], ...}"),
                    "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}"),
-                   "approach?": (_approach, "{turn: degrees, lift: m, coupled: false}")},
+                   "approach?": (_approach, "{turn: degrees, coupled: false}")},
     "step_end": {"step": (_whole, "a whole number"), "action": (_text, "a schema name"),
                  "arguments": (_texts, "a list of object names"),
                  "outcome": (_text, "an outcome"),
@@ -119,7 +118,7 @@ FIELDS = {
                         for g in v), "a list of {step, clearance, obstacle, part}"),
                     "approaches?": (lambda v: isinstance(v, dict) and all(
                         _approach(a) for a in v.values()),
-                        "a mapping step -> {turn: degrees, lift: m}")},
+                        "a mapping step -> {turn: degrees, coupled: false}")},
     "done": {"success": (lambda v: isinstance(v, bool), "true or false"),
              "reason": (_text, "a text"), "goal": (_goal, "a mapping fact -> true/false"),
              "replans": (_whole, "a whole number")},

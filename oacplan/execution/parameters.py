@@ -125,6 +125,11 @@ class FeasibilityParameters:
     # m: the same for a step that closes the fingers on an object: there the coupling
     # also steers a hand that passes closer than its influence off the grasp point
     grasp_margin: float = 0.012
+    # m the arm may be predicted to run into the object it is to grasp before the
+    # fingers close, as it lags: the open fingers clear a cup by 12 mm a side, a bottle
+    # by 7; predicted 10 mm into a cup, a grasp closed 37 mm off; 55 mm into a bottle,
+    # it knocked the bottle over
+    touch_margin: float = 0.005
     # physics ticks per step of the kinematic rollout: 30 Hz, at which the IK's
     # feedback (40/s, 1.3 per step) still converges and the hand moves at most 5 cm per
     # step, 1-2 cm near its goals, where obstacles are passed closely
@@ -138,18 +143,15 @@ class FeasibilityParameters:
     # the goal on the side the hand comes from: 20 degrees moves the wrist 5-7 cm aside,
     # 40 degrees 10-14 cm; 90 degrees comes in from the robot's side or the far side
     turns: tuple[float, ...] = (20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0)
-    # m: the lifts tried, in order, for a place the check rules out, at the movement's
-    # middle.  The taught carry holds a cup's bottom 15 cm and the wrist 20 cm over the
-    # table: through a 20 cm bottle and, with links 5-7, over the cups it passes; 10 cm
-    # takes a cup over the bottle, 20 cm the wrist over it (the Panda still reaches a
-    # hand 40 cm high at 0.3-0.75 m)
-    lifts: tuple[float, ...] = (0.05, 0.10, 0.15, 0.20)
     # m and degrees: the twin's largest lag behind a chain with a turned movement for it
     # to count: the twin follows the taught movements within 8-19 mm and 5.5 degrees at
     # the rollout's 30 Hz; more, a joint is at its limit and the hand would not reach
     # its goal as bound (a bottle grasp turned 60 degrees closed 14.5 degrees over)
     turn_lag: float = 0.02
     turn_lag_angle: float = 8.0
+    # m: a place blocked with the hand this near its goal is blocked at the goal (a hand's
+    # length, 10 cm: the descent onto the place), so from wherever the object comes
+    goal_region: float = 0.10
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ seconds since the run started, and ``"wall"``, seconds of wall time):
 ``plan``        the grounded plan (``steps``), cost, the planner's figures
 ``step_start``  ``step`` (0-based), primitive, action, arguments, DMP ``start`` and
                 ``goal`` (position, quaternion, gripper), ``tau``; ``approach`` (``turn``, degrees;
-                ``lift``, m) for a movement made another way than taught
+                ``coupled``) for a movement made another way than taught
 ``feasibility`` the predicted ``steps`` (clearance, obstacle, arm part, the twin's
                 ``lag``) against their ``margin``; ``approaches`` (step -> approach) for
                 a chain bound with other approaches

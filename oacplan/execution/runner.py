@@ -276,8 +276,9 @@ def _exclusions(run: _Run, steps, outcome, failed_in: frozenset, state: set,
             or not any(f[0] == "at" and f[1] == e.obstacle and f[2] != e.place for f in state)]
     if outcome.infeasible is not None:
         step, blocked = steps[outcome.failed], outcome.infeasible
-        place = next((f[2] for f in state if f[0] == "at" and f[1] == blocked.obstacle), None)
-        kept.append(Exclusion(step.action, tuple(step.args), why, blocked.obstacle, place))
+        place = next((f[2] for f in state if f[0] == "at" and f[1] == blocked.blocker), None)
+        kept.append(Exclusion(step.action, outcome.excluded or tuple(step.args), why,
+                              blocked.blocker, place))
     for (action, args), attempt in run.failures.items():
         if attempt.repeated_by(now, where, tolerance) and \
                 not any(e.action == action and e.args == args for e in kept):
@@ -341,6 +342,8 @@ def _no_plan_reason(run: _Run, failure: NoPlan) -> str:
     if run.replans:
         reason += "".join(f"; {where}" for where in
                           stranded(run.world, run.task, run.monitor.expected))
+    if run.exclusions:
+        reason += "; ruled out: " + ", ".join(e.describe() for e in run.exclusions)
     return reason
 
 

@@ -79,7 +79,8 @@ def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
             g["clearance"] < g.get("margin", record["margin"])
         steered = all(isinstance(g.get(k), (int, float)) for k in ("arrival", "tolerance")) \
             and g["arrival"] > g["tolerance"]
-        into = isinstance(g.get("touch"), (int, float)) and g["touch"] < 0.0
+        into = all(isinstance(g.get(k), (int, float)) for k in ("touch", "touch_margin")) \
+            and g["touch"] < -g["touch_margin"]
         if close or steered or into:
             approach = describe(approaches.get(str(g["step"]), {}))
             what = (f"passes {1e3 * g['clearance']:.0f} mm from {g['obstacle']} "

@@ -3,8 +3,6 @@ vertical through its goal, and the turned movement still closes on the grasp poi
 
 from __future__ import annotations
 
-from dataclasses import replace
-
 import numpy as np
 import pytest
 
