@@ -315,8 +315,10 @@ class Place(Behaviour):
     goal_alone = True
 
     def approaches(self) -> tuple[Approach, ...]:
-        # set down from another side (the carry steers round what is on its way)
-        return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
+        # as taught without the coupling, if it would steer the object off its place; or
+        # set down from another side
+        return (Approach(coupled=False),) + \
+            tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
     def begin(self, executor, bound, start) -> None:
         super().begin(executor, bound, start)
