@@ -126,10 +126,10 @@ class FeasibilityParameters:
     # also steers a hand that passes closer than its influence off the grasp point
     grasp_margin: float = 0.012
     # m the arm may be predicted to run into the object it is to grasp before the
-    # fingers close, as it lags: the open fingers clear a cup by 12 mm a side, a bottle
-    # by 7; predicted 10 mm into a cup, a grasp closed 37 mm off; 55 mm into a bottle,
-    # it knocked the bottle over
-    touch_margin: float = 0.005
+    # fingers close: a finger grazing it pushes it aside, and the grasp closes off its
+    # point but holds it (8 mm into a cup: closed 16 mm off, held); the hand running
+    # 5-7 cm into a bottle knocks it over
+    touch_margin: float = 0.02
     # physics ticks per step of the kinematic rollout: 30 Hz, at which the IK's
     # feedback (40/s, 1.3 per step) still converges and the hand moves at most 5 cm per
     # step, 1-2 cm near its goals, where obstacles are passed closely

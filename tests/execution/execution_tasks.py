@@ -19,6 +19,13 @@ def predicted_first_step(task: Path, approaches: dict | None = None):
     """The plan of ``task`` (seed 0) and its first step's predicted geometry
     (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``approaches``
     (plan index -> :class:`~oacplan.execution.approaches.Approach`)."""
+    steps, geometry = predicted_steps(task, approaches)
+    return steps, geometry[0]
+
+
+def predicted_steps(task: Path, approaches: dict | None = None):
+    """The plan of ``task`` (seed 0) and its steps' predicted geometry, the plan bound as
+    one chain with ``approaches``."""
     from oacplan.execution import RunOptions
     from oacplan.execution.chains import bind_plan
     from oacplan.execution.feasibility import FeasibilityCheck
@@ -35,7 +42,7 @@ def predicted_first_step(task: Path, approaches: dict | None = None):
         bound = bind_plan(run.binder, world, steps, run.monitor.expected, 0, approaches)
         check = FeasibilityCheck(world, options.parameters)
         try:
-            return steps, check.predict(bound).steps[0]
+            return steps, check.predict(bound).steps
         finally:
             check.close()
             run.close()

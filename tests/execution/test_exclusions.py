@@ -45,6 +45,31 @@ def test_an_exclusion_while_an_obstacle_stands_lapses_when_it_has_left(task):
     assert (steps[0].action, steps[0].args) == GRASP      # the copy, named back
 
 
+def test_a_grounding_ruled_out_for_good_has_no_copy_that_lifts_it(task):
+    # blocked while the coaster stood at spot_b, then ruled out whatever stands where
+    # (it ran into what it grasps): the coaster leaving spot_b no longer frees it
+    exclusions = [Exclusion(*GRASP, "predicted to pass", "green_coaster", "spot_b"),
+                  Exclusion(*GRASP, "predicted to run into it")]
+    domain, problem = excluding(task.domain, task.problem, exclusions)
+    moved = replace(problem, init={a for a in problem.init
+                                   if a != Atom("at", ("green_coaster", "spot_b"))})
+    with pytest.raises(NoPlan):
+        plan(domain, moved)
+
+
+def test_a_place_ruled_out_from_anywhere_is_not_tried_from_elsewhere(task):
+    # ruled out from spot_e only, the planner sets the cup down elsewhere first and
+    # places it from there; from anywhere (None), no place onto the coaster is left
+    here = Exclusion("place_cup", ("red_cup", "spot_e", "green_coaster"), "blocked")
+    steps = plan(*excluding(task.domain, task.problem, [here])).steps
+    places = [s.args for s in steps if s.action == "place_cup"]
+    assert len(places) == 2 and places[-1][1:] != ("spot_e", "green_coaster")
+    anywhere = Exclusion("place_cup", ("red_cup", None, "green_coaster"), "blocked")
+    assert anywhere.describe() == "(place_cup red_cup * green_coaster)"
+    with pytest.raises(NoPlan):
+        plan(*excluding(task.domain, task.problem, [anywhere]))
+
+
 def test_a_failed_attempt_repeats_only_with_its_objects_where_they_stood():
     state = frozenset({("hand_empty",), ("at", "cup", "spot_a")})
     attempt = Attempt(state, {"cup": (0.50, 0.00)})

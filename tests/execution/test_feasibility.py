@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from execution_tasks import predicted_first_step, write_task
+from execution_tasks import executed_first_chain, predicted_first_step, write_task
 from oacplan.execution import RunOptions, run_task
 
 pytestmark = pytest.mark.sim
@@ -50,3 +50,21 @@ def test_a_blocked_step_is_solved_by_moving_the_blocker_first(tmp_path):
     first_cup1 = starts.index(("grasp_cup", ["cup1", "spot_f"]))
     assert ("grasp_cup", ["cup2", "cup2_stands"]) in starts[:first_cup1]
     assert not any(r["record"] == "collision" for r in result.records)
+
+
+def test_a_grasp_that_runs_into_its_own_object_is_predicted_and_knocks_it(tmp_path):
+    # spot_d lies beyond the bottle grasp's examples (oacplan.world.teacher.BOTTLE_GRID):
+    # generalized there, the movement brings the hand down into the bottle before the
+    # fingers close; at its home the taught grasp clears it
+    far = write_task(tmp_path, "far", "  bottle: {type: bottle, at: spot_d}\n",
+                     "  - (at bottle spot_a)\n  - hand_empty\n")
+    _, grasp = predicted_first_step(far)
+    assert grasp.runs_into and grasp.touch < -0.03 and grasp.blocker is None
+    home = write_task(tmp_path, "home", "  bottle: {type: bottle, at: home}\n",
+                      "  - (at bottle spot_a)\n  - hand_empty\n")
+    _, taught = predicted_first_step(home)
+    assert not taught.blocked and taught.touch > 0.0
+    # the simulator agrees: run unchecked, the grasp closes off target and the bottle
+    # is knocked out of the hand's way, not held
+    end = executed_first_chain(far, {})[0]
+    assert end["outcome"] == "off target" and end["tracking_error"]["max"] > 0.05

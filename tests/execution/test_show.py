@@ -1,0 +1,56 @@
+"""``oacplan show`` on the check's predictions: each blocked step says why, with the
+approach it was bound with; a log with a malformed approach is refused by line."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from oacplan.errors import InputError
+from oacplan.execution.approaches import TAUGHT, Approach
+from oacplan.execution.logfile import read_log
+from oacplan.execution.show import table
+
+FEASIBILITY = {
+    "record": "feasibility", "time": 0.25, "wall": 0.1, "margin": 0.005,
+    "approaches": {"0": {"turn": 40.0}, "1": {"coupled": False}},
+    "steps": [
+        {"step": 0, "obstacle": "cup2", "part": "link6", "clearance": 0.02, "margin": 0.012,
+         "lag": 0.01, "lag_angle": 3.0, "touch": -0.011, "touched_by": "leftfinger",
+         "touch_margin": 0.005},
+        {"step": 1, "obstacle": "box1", "part": "hand", "clearance": 0.015, "margin": 0.005,
+         "lag": 0.01, "lag_angle": 0.1, "arrival": 0.028, "tolerance": 0.02},
+        {"step": 2, "obstacle": "bottle", "part": "cup1", "clearance": -0.03,
+         "margin": 0.005, "lag": 0.01, "lag_angle": 0.1},
+        {"step": 3, "obstacle": "bottle", "part": "hand", "clearance": 0.04, "margin": 0.005,
+         "lag": 0.01, "lag_angle": 0.1, "touch": -0.004, "touched_by": "hand",
+         "touch_margin": 0.005},
+    ]}
+
+
+def test_the_blocked_steps_say_why_with_their_approach():
+    lines = table([FEASIBILITY]).splitlines()
+    notes = [line.split("  ", 2)[-1].strip() for line in lines if "predicted:" in line]
+    assert notes == [
+        "predicted: step 1 turned +40 deg runs its leftfinger 11 mm into what it grasps",
+        "predicted: step 2 uncoupled steered 28 mm off its goal by box1",
+        "predicted: step 3 passes -30 mm from bottle (cup1)"]      # step 4: within margin
+
+
+def test_an_approach_is_logged_as_what_differs_from_the_taught_movement():
+    assert TAUGHT.to_json() == {} and TAUGHT.describe() == ""
+    both = Approach(turn=-20.0, coupled=False)
+    assert both.to_json() == {"turn": -20.0, "coupled": False}
+    assert both.describe() == "turned -20 deg, uncoupled"
+
+
+@pytest.mark.parametrize("approach", [{"turn": "40"}, {"lift": 0.1}, {"coupled": True}])
+def test_a_log_with_a_malformed_approach_is_refused_by_line(tmp_path, approach):
+    log = tmp_path / "run.jsonl"
+    records = [{"record": "start", "time": 0.0, "wall": 0.0, "task": "t.yaml", "seed": 0},
+               {**FEASIBILITY, "approaches": {"0": approach}}]
+    log.write_text("".join(json.dumps(r) + "\n" for r in records), encoding="utf-8")
+    with pytest.raises(InputError) as error:
+        read_log(log)
+    assert ":2:" in str(error.value) and "approaches" in str(error.value)
