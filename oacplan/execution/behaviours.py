@@ -134,7 +134,13 @@ class Behaviour:
 
     @property
     def clearance_margin(self) -> float:
-        """The predicted clearance (m) under which the step may not run."""
+        """The predicted clearance (m) of the hand, the fingers or what they hold under
+        which the step may not run."""
+        return self.parameters.feasibility.margin
+
+    @property
+    def link_margin(self) -> float:
+        """The same for the arm's links (the wrist and forearm)."""
         return self.parameters.feasibility.margin
 
     def goal_quaternion(self, bound):

@@ -36,13 +36,14 @@ from oacplan.world.perception import Perception, Pose
 
 @dataclass
 class StepGeometry:
-    """The predicted nearest approach of one step's sweep: clearance (m), to which
-    obstacle, by which part of the arm (``link5``, ``hand``, a carried object); and
+    """The predicted nearest approach of one step's sweep, against the margin of the
+    part that made it (``margin``): clearance (m), to which obstacle, by which part of
+    the arm (``link5``, ``hand``, a carried object); and
     ``lag`` and ``lag_angle``, the largest distance (m) and angle (degrees) by which the
     twin's hand trailed the movement."""
 
     step: int
-    margin: float = 0.0             # m: the step's own (its behaviour's)
+    margin: float = 0.0             # m: the nearest part's (its behaviour's for it)
     clearance: float = float("inf")
     obstacle: str | None = None
     part: str | None = None
@@ -220,8 +221,13 @@ class FeasibilityCheck:
             self.mirror.set_pose(name, Pose(tcp + rotation @ offset, from_matrix(rotation @ turn)))
         clearances = geometry.clearances(self.mirror, bound.obstacles, tuple(held),
                                          couple=bound.influence)
+        behaviour = bound.behaviour
         for c in clearances:
-            if c.distance < record.clearance:
+            # the hand's margin holds for what it closes on or holds, the step's for links
+            margin = behaviour.link_margin if c.part.startswith("link") else \
+                behaviour.clearance_margin
+            if c.distance - margin < record.clearance - record.margin:
                 record.clearance, record.obstacle, record.part = c.distance, c.obstacle, c.part
+                record.margin = margin
                 record.goal_distance = float(np.linalg.norm(tcp - bound.goal.position))
         return clearances

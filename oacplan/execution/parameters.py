@@ -40,10 +40,9 @@ class ChainParameters:
     # m from its grasp point at which a hand closing the fingers is off target: an open
     # Panda hand is 8 cm wide and a cup 5.5 cm, 5 mm off either way still centres it
     grasp_tolerance: float = 0.005
-    # m from its place at which a set-down object is off target: half a place's 4 cm
-    # radius, the other half for the release's nudge (a cup set down 29 mm off was
-    # pushed out); the taught places end 3-8 mm off (eq. 6's start term not yet faded)
-    place_tolerance: float = 0.02
+    # m from its place at which a set-down object is off target: a place's 4 cm radius
+    # (beyond it the object is at no place) less the arm's 5 mm lag
+    place_tolerance: float = 0.035
     # m below its taught start from which a step begins a new chain from the start
     # posture: replayed from there, the taught descent would go into the table
     reposition: float = 0.10
@@ -122,8 +121,8 @@ class FeasibilityParameters:
     # m: predicted clearance under which a step is infeasible: the arm lags its
     # reference by up to 5 mm
     margin: float = 0.005
-    # m: the same for a step that closes the fingers on an object: there the coupling
-    # also steers a hand that passes closer than its influence off the grasp point
+    # m: the same for the hand and fingers of a step that closes them on an object: a
+    # hand that passes close closes off its point (its links keep ``margin``)
     grasp_margin: float = 0.012
     # m the arm may be predicted to run into the object it is to grasp before the
     # fingers close: a finger grazing it pushes it aside, and the grasp closes off its

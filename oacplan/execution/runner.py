@@ -230,8 +230,9 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
     prepared = prepare(path_or_task, options)
     world, log, run = None, None, None
     try:
+        # the arm's visual meshes only for what looks at it (the GUI, a video camera)
         world = run_world = World(prepared.objects, scene=prepared.task.scene,
-                                  gui=options.gui)
+                                  gui=options.gui, visuals=bool(options.video))
         # The log and its first record come into being with interrupts deferred, inside
         # this try: a stopped run leaves no log, or one that ends with its done record.
         with deferred():

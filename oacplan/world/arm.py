@@ -57,14 +57,20 @@ class Panda:
         Initial joint positions; :data:`HOME` by default.
     opening : float
         Initial finger opening (m).
+    visuals : bool
+        Load the visual meshes (for a camera or the GUI); without them loading is 9x
+        faster, and nothing else changes (the dynamics come from the collision shapes).
     """
 
-    def __init__(self, client: int, q0=None, opening: float = MAX_OPENING):
+    def __init__(self, client: int, q0=None, opening: float = MAX_OPENING,
+                 visuals: bool = True):
         self.client = client
+        flags = pybullet.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT
+        if not visuals:
+            flags |= pybullet.URDF_IGNORE_VISUAL_SHAPES
         self.body = pybullet.loadURDF(
             pybullet_data.getDataPath() + "/franka_panda/panda.urdf", [0, 0, 0], [0, 0, 0, 1],
-            useFixedBase=True, flags=pybullet.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT,
-            physicsClientId=client)
+            useFixedBase=True, flags=flags, physicsClientId=client)
         infos = [pybullet.getJointInfo(self.body, j, physicsClientId=client) for j in ARM_JOINTS]
         self.lower = np.array([i[8] for i in infos])
         self.upper = np.array([i[9] for i in infos])

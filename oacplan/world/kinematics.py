@@ -34,7 +34,7 @@ class KinematicTwin:
 
     def __init__(self, dt: float, gains: Gains | None = None):
         self.client = pybullet.connect(pybullet.DIRECT)
-        self.arm = Panda(self.client)
+        self.arm = Panda(self.client, visuals=False)       # never seen
         self.controller = TaskSpaceController(self.arm, dt, gains)
         self.geometry = ArmGeometry(self.arm)
         self.q = self.arm.joint_state()[0]

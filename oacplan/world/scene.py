@@ -95,6 +95,10 @@ class World:
         Time step (s); control runs once per step.
     solver_iterations : int
         PyBullet's constraint solver iterations (the particles' cost scales with it).
+    objects_dir : path, optional
+        Where the object kinds are, if not where the scene says.
+    visuals : bool
+        Load the arm's visual meshes (a camera looks at it); the GUI always does.
 
     Attributes
     ----------
@@ -108,7 +112,7 @@ class World:
     def __init__(self, objects: Sequence[ObjectSpec] = (), scene=DEFAULT_SCENE,
                  gui: bool = False,
                  dt: float = 1.0 / 240.0, solver_iterations: int = 20,
-                 objects_dir: Path | None = None):
+                 objects_dir: Path | None = None, visuals: bool = True):
         self.layout = load_layout(scene)
         if objects_dir is not None:         # kinds from elsewhere than the scene says
             self.layout.scene = replace(self.layout.scene, objects_dir=Path(objects_dir))
@@ -125,7 +129,7 @@ class World:
                                            deterministicOverlappingPairs=1,
                                            physicsClientId=self.client)
         self.table = build_table(self.client, self.layout.table_size, self.layout.table_center)
-        self.arm = Panda(self.client)
+        self.arm = Panda(self.client, visuals=visuals or gui)
         self.controller = TaskSpaceController(self.arm, self.dt)
         self.bodies: dict[str, Body] = {}
         self.water: dict[str, list[int]] = {}

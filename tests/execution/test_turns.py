@@ -1,13 +1,19 @@
 """Other approaches: a grasp whose taught approach is blocked is bound turned about the
-vertical through its goal, and the turned movement still closes on the grasp point."""
+vertical through its goal, and the turned movement still closes on the grasp point; what
+the coupling does to a grasp or a place is predicted."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from execution_tasks import (ROOT, executed_first_chain, predicted_first_step, predicted_steps,
-                             write_task)
+from execution_tasks import (
+    ROOT,
+    executed_first_chain,
+    predicted_first_step,
+    predicted_steps,
+    write_task,
+)
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.approaches import TAUGHT, Approach
 from oacplan.execution.chains import bind_plan
@@ -94,18 +100,18 @@ def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_predicted_and_misses
     assert end["outcome"] == "off target" and end["goal_error"]["position_mm"] > 10.0
 
 
-def test_a_place_the_coupling_steers_off_its_place_is_predicted_and_lands_off(tmp_path):
+def test_where_the_coupling_steers_a_place_is_predicted_and_the_object_lands_there(tmp_path):
     # the bottle stands 11 cm from home on the side the hand holds the cup from: taught,
     # the hand would set the cup down through it; grasp and place turned -40 degrees
-    # together pass it, but the coupling steers the place off home: predicted, and run
-    # anyway the cup lands off target
+    # together pass it, and the coupling steers the place off home: the check predicts
+    # by how much, and the simulator sets the cup down that far off
     task = write_task(tmp_path, "steered_place",
                       "  bottle: {type: bottle, position: [0.489, -0.209]}\n"
                       "  cup1: {type: cup, position: [0.387, 0.057]}\n",
                       "  - (at cup1 home)\n  - hand_empty\n")
     turned = {0: Approach(turn=-40.0), 1: Approach(turn=-40.0)}
     steps, (_, place, _) = predicted_steps(task, turned)
-    assert str(steps[1]).startswith("(place_cup") and place.blocked
-    assert place.clearance > place.margin and place.arrival > place.tolerance
+    assert str(steps[1]).startswith("(place_cup") and place.clearance > place.margin
+    assert place.arrival > 0.02
     end = executed_first_chain(task, turned)[1]
-    assert end["outcome"] == "off target" and end["goal_error"]["position_mm"] > 20.0
+    assert end["goal_error"]["position_mm"] == pytest.approx(1e3 * place.arrival, abs=8.0)
