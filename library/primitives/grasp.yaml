@@ -20,9 +20,9 @@ delete:
 # A can is grasped differently from a pen (Pastor Fig. 4): one movement per object type.
 behaviour: grasp   # the fingers close on ?obj (execution.behaviours.Grasp)
 variants:
-  # The cup grasp is generalized from 19 demonstrations over the arm's workspace by
+  # The cup grasp is generalized from 23 demonstrations over the arm's workspace by
   # locally weighted regression at the perceived cup position (Ude section 3); the query
-  # points are the cups' (x, y) on the table (oacplan.world.teacher.GRID).
+  # points are the cups' (x, y) on the table (oacplan.world.teacher.GRID, CUP_OUTER).
   cup:
     parameters: {obj: cup}
     movement:
@@ -46,6 +46,10 @@ variants:
         - {file: ../demos/grasp_cup_16.csv, query: [0.67, -0.12]}
         - {file: ../demos/grasp_cup_17.csv, query: [0.67, 0.0]}
         - {file: ../demos/grasp_cup_18.csv, query: [0.65, 0.15]}
+        - {file: ../demos/grasp_cup_19.csv, query: [0.33, 0.4]}
+        - {file: ../demos/grasp_cup_20.csv, query: [0.33, -0.42]}
+        - {file: ../demos/grasp_cup_21.csv, query: [0.45, -0.42]}
+        - {file: ../demos/grasp_cup_22.csv, query: [0.57, -0.42]}
       query: pose(?obj).position
       dmp: ../dmps/grasp_cup.npz
       goal:
@@ -53,8 +57,8 @@ variants:
         orientation: approach
         gripper: width(?obj)
       duration: 2.0
-  # The bottle's grasp likewise, over 11 demonstrations where a bottle may stand to be
-  # poured from (oacplan.world.teacher.BOTTLE_GRID), all with its diagonal approach.
+  # The bottle's grasp likewise, over 24 demonstrations wherever a cup may stand too
+  # (oacplan.world.teacher.BOTTLE_GRID, BOTTLE_OUTER), all with its diagonal approach.
   bottle:
     parameters: {obj: bottle}
     movement:
@@ -70,6 +74,19 @@ variants:
         - {file: ../demos/grasp_bottle_8.csv, query: [0.66, -0.3]}
         - {file: ../demos/grasp_bottle_9.csv, query: [0.66, -0.15]}
         - {file: ../demos/grasp_bottle_10.csv, query: [0.66, 0.0]}
+        - {file: ../demos/grasp_bottle_11.csv, query: [0.33, -0.3]}
+        - {file: ../demos/grasp_bottle_12.csv, query: [0.33, -0.15]}
+        - {file: ../demos/grasp_bottle_13.csv, query: [0.33, 0.0]}
+        - {file: ../demos/grasp_bottle_14.csv, query: [0.33, 0.15]}
+        - {file: ../demos/grasp_bottle_15.csv, query: [0.33, 0.27]}
+        - {file: ../demos/grasp_bottle_16.csv, query: [0.42, 0.27]}
+        - {file: ../demos/grasp_bottle_17.csv, query: [0.55, 0.27]}
+        - {file: ../demos/grasp_bottle_18.csv, query: [0.62, 0.2]}
+        - {file: ../demos/grasp_bottle_19.csv, query: [0.7, -0.24]}
+        - {file: ../demos/grasp_bottle_20.csv, query: [0.7, -0.12]}
+        - {file: ../demos/grasp_bottle_21.csv, query: [0.7, 0.0]}
+        - {file: ../demos/grasp_bottle_22.csv, query: [0.42, -0.42]}
+        - {file: ../demos/grasp_bottle_23.csv, query: [0.55, -0.42]}
       query: pose(?obj).position
       dmp: ../dmps/grasp_bottle.npz
       goal:

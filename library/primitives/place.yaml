@@ -19,7 +19,7 @@ delete:
   - (clear ?to)
 behaviour: place   # sets the held object down (execution.behaviours.Place)
 variants:
-  # The cup place is generalized like the cup grasp: LWR over 19 demonstrations, each
+  # The cup place is generalized like the cup grasp: LWR over 23 demonstrations, each
   # setting the cup down at one point of oacplan.world.teacher.GRID (the query: the
   # target's (x, y)).  One demonstration moved to a far goal (Pastor section II) sets
   # the cup down still sliding sideways: it tipped at `home` (swap_coasters).
@@ -46,6 +46,10 @@ variants:
         - {file: ../demos/place_cup_16.csv, query: [0.67, -0.12]}
         - {file: ../demos/place_cup_17.csv, query: [0.67, 0.0]}
         - {file: ../demos/place_cup_18.csv, query: [0.65, 0.15]}
+        - {file: ../demos/place_cup_19.csv, query: [0.33, 0.4]}
+        - {file: ../demos/place_cup_20.csv, query: [0.33, -0.42]}
+        - {file: ../demos/place_cup_21.csv, query: [0.45, -0.42]}
+        - {file: ../demos/place_cup_22.csv, query: [0.57, -0.42]}
       query: pose(?to).position
       dmp: ../dmps/place_cup.npz
       goal:
@@ -53,8 +57,8 @@ variants:
         orientation: demo
         gripper: start
       duration: 2.0
-  # The bottle's place likewise, over 11 demonstrations where a bottle may stand to be
-  # poured from (oacplan.world.teacher.BOTTLE_GRID), all with its diagonal approach.
+  # The bottle's place likewise, over 24 demonstrations wherever a cup may stand too
+  # (oacplan.world.teacher.BOTTLE_GRID, BOTTLE_OUTER), all with its diagonal approach.
   bottle:
     parameters: {obj: bottle}
     movement:
@@ -70,6 +74,19 @@ variants:
         - {file: ../demos/place_bottle_8.csv, query: [0.66, -0.3]}
         - {file: ../demos/place_bottle_9.csv, query: [0.66, -0.15]}
         - {file: ../demos/place_bottle_10.csv, query: [0.66, 0.0]}
+        - {file: ../demos/place_bottle_11.csv, query: [0.33, -0.3]}
+        - {file: ../demos/place_bottle_12.csv, query: [0.33, -0.15]}
+        - {file: ../demos/place_bottle_13.csv, query: [0.33, 0.0]}
+        - {file: ../demos/place_bottle_14.csv, query: [0.33, 0.15]}
+        - {file: ../demos/place_bottle_15.csv, query: [0.33, 0.27]}
+        - {file: ../demos/place_bottle_16.csv, query: [0.42, 0.27]}
+        - {file: ../demos/place_bottle_17.csv, query: [0.55, 0.27]}
+        - {file: ../demos/place_bottle_18.csv, query: [0.62, 0.2]}
+        - {file: ../demos/place_bottle_19.csv, query: [0.7, -0.24]}
+        - {file: ../demos/place_bottle_20.csv, query: [0.7, -0.12]}
+        - {file: ../demos/place_bottle_21.csv, query: [0.7, 0.0]}
+        - {file: ../demos/place_bottle_22.csv, query: [0.42, -0.42]}
+        - {file: ../demos/place_bottle_23.csv, query: [0.55, -0.42]}
       query: pose(?to).position
       dmp: ../dmps/place_bottle.npz
       goal:

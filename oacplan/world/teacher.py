@@ -272,6 +272,16 @@ GRID = ([(x, y) for x in (0.33, 0.45, 0.57) for y in (-0.31, -0.155, 0.0, 0.14, 
 # elbow's table limit.
 BOTTLE_GRID = [(x, y) for x in (0.42, 0.55, 0.66) for y in (-0.30, -0.15, 0.0, 0.15)
                if x + y / 2.0 < 0.727]
+# The outer examples, taught after the grids above (their own random stream, so those
+# stay as they were): where the task generator's free positions reach beyond the grids
+# -- the bottle anywhere the cups may stand (generalized beyond its grid, the bottle
+# grasp brought the hand down into the bottle at spot_d and on the coasters), the cup
+# 42 cm to the right and 40 cm to the left at the near row (further out to the left the
+# teacher's grasp does not hold the cup: (0.45, 0.40)).
+BOTTLE_OUTER = [(0.33, -0.30), (0.33, -0.15), (0.33, 0.0), (0.33, 0.15), (0.33, 0.27),
+                (0.42, 0.27), (0.55, 0.27), (0.62, 0.20), (0.70, -0.24), (0.70, -0.12),
+                (0.70, 0.0), (0.42, -0.42), (0.55, -0.42)]
+CUP_OUTER = [(0.33, 0.40), (0.33, -0.42), (0.45, -0.42), (0.57, -0.42)]
 # The single demonstrations of the grids' movements and their query points (Pastor's
 # one-demonstration baseline of the generalization trials, oacplan.world.trials): the
 # cup's grasp at its home and place from there to (0.50, 0.15); the bottle's grasp at
@@ -316,8 +326,23 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
               for i, xy in enumerate(BOTTLE_GRID)]
     demos += [bottles.place("bottle", BOTTLE_HOME, xy, BOTTLE_APPROACH, f"place_bottle_{i}")
               for i, xy in enumerate(BOTTLE_GRID)]
+    demos += outer_demonstrations(seed)
     for demo in demos:
         write_csv(directory / f"{demo.name}.csv", demo)
+    return demos
+
+
+def outer_demonstrations(seed: int = 0) -> list[Demo]:
+    """The outer examples (:data:`CUP_OUTER`, :data:`BOTTLE_OUTER`), numbered on from the
+    grids' own."""
+    outer = Teacher(seed + 3)
+    home = SINGLE["grasp_cup"]
+    demos = []
+    for kind, grid, points in (("cup", GRID, CUP_OUTER), ("bottle", BOTTLE_GRID, BOTTLE_OUTER)):
+        start = home if kind == "cup" else BOTTLE_HOME
+        for i, xy in enumerate(points, len(grid)):
+            demos.append(outer.grasp(kind, xy, APPROACH[kind], f"grasp_{kind}_{i}"))
+            demos.append(outer.place(kind, start, xy, APPROACH[kind], f"place_{kind}_{i}"))
     return demos
 
 

@@ -1,6 +1,7 @@
 """The geometry of a step, predicted before it runs: a grasp whose path runs through a
-standing cup is predicted to collide (and does, in the simulator), and a task whose
-direct step is blocked is solved by moving the blocker first."""
+standing cup is predicted to collide (and does, in the simulator), one that runs into
+its own object likewise, and a task whose direct step is blocked is solved by moving the
+blocker first."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import pytest
 
 from execution_tasks import executed_first_chain, predicted_first_step, write_task
 from oacplan.execution import RunOptions, run_task
+from oacplan.execution.approaches import Approach
 
 pytestmark = pytest.mark.sim
 
@@ -53,18 +55,17 @@ def test_a_blocked_step_is_solved_by_moving_the_blocker_first(tmp_path):
 
 
 def test_a_grasp_that_runs_into_its_own_object_is_predicted_and_knocks_it(tmp_path):
-    # spot_d lies beyond the bottle grasp's examples (oacplan.world.teacher.BOTTLE_GRID):
-    # generalized there, the movement brings the hand down into the bottle before the
-    # fingers close; at its home the taught grasp clears it
-    far = write_task(tmp_path, "far", "  bottle: {type: bottle, at: spot_d}\n",
-                     "  - (at bottle spot_a)\n  - hand_empty\n")
-    _, grasp = predicted_first_step(far)
+    # the bottle's grasp turned 90 degrees: the twin follows it, but its left finger
+    # comes down into the bottle before the fingers close; taught, it clears the bottle
+    task = write_task(tmp_path, "into", "  bottle: {type: bottle, position: [0.489, -0.209]}\n",
+                      "  - (at bottle spot_b)\n  - hand_empty\n")
+    turned = {0: Approach(turn=90.0)}
+    _, grasp = predicted_first_step(task, turned)
     assert grasp.runs_into and grasp.touch < -0.03 and grasp.blocker is None
-    home = write_task(tmp_path, "home", "  bottle: {type: bottle, at: home}\n",
-                      "  - (at bottle spot_a)\n  - hand_empty\n")
-    _, taught = predicted_first_step(home)
+    assert grasp.lag < 0.02                 # what the twin's lag alone let through
+    _, taught = predicted_first_step(task)
     assert not taught.blocked and taught.touch > 0.0
-    # the simulator agrees: run unchecked, the grasp closes off target and the bottle
-    # is knocked out of the hand's way, not held
-    end = executed_first_chain(far, {})[0]
+    # the simulator agrees: run unchecked, the arm is held up by the bottle it pushes
+    # and the grasp closes off target
+    end = executed_first_chain(task, turned)[0]
     assert end["outcome"] == "off target" and end["tracking_error"]["max"] > 0.05

@@ -11,7 +11,7 @@ from oacplan.errors import InputError
 from oacplan.oac import load_library, load_task
 from oacplan.planning.pddl import domain_text, problem_text
 from oacplan.planning.schema import Atom, validate
-from oacplan.world.teacher import BOTTLE_GRID, GRID
+from oacplan.world.teacher import BOTTLE_GRID, BOTTLE_OUTER, CUP_OUTER, GRID
 
 TASKS = sorted(DOMAINS.glob("*.yaml"))
 
@@ -48,17 +48,20 @@ def test_roles_compile_to_common_ancestor_and_static_precondition():
 def test_movements_are_parsed_and_resolved_against_the_primitive_file():
     library = load_library(LIBRARY)
     grasp_cup = library.variants["grasp_cup"].movement
-    # the cup grasp: LWR over the demonstrations of the workspace grid at the cup's position
+    # the cup grasp: LWR over the demonstrations of the workspace grid (and the outer
+    # examples) at the cup's position
+    cups = GRID + CUP_OUTER
     assert [e.file for e in grasp_cup.examples] == \
-        [(LIBRARY / "demos" / f"grasp_cup_{i}.csv").resolve() for i in range(len(GRID))]
-    assert [e.query for e in grasp_cup.examples] == [tuple(q) for q in GRID]
+        [(LIBRARY / "demos" / f"grasp_cup_{i}.csv").resolve() for i in range(len(cups))]
+    assert [e.query for e in grasp_cup.examples] == [tuple(q) for q in cups]
     assert (grasp_cup.query.variable, grasp_cup.query.attribute) == ("?obj", "position")
     # ... read from the file oacplan learn --all learned the examples into
     assert grasp_cup.demo is None
     assert grasp_cup.dmp == (LIBRARY / "dmps" / "grasp_cup.npz").resolve()
     # the bottle grasp likewise, over the spots a bottle may stand at
     grasp_bottle = library.variants["grasp_bottle"].movement
-    assert [e.query for e in grasp_bottle.examples] == [tuple(q) for q in BOTTLE_GRID]
+    assert [e.query for e in grasp_bottle.examples] == \
+        [tuple(q) for q in BOTTLE_GRID + BOTTLE_OUTER]
     # the pour: one demonstration and the DMP learned from it (oacplan learn)
     pour = library.variants["pour"].movement
     assert pour.demo == (LIBRARY / "demos" / "pour.csv").resolve()
