@@ -34,6 +34,7 @@ from oacplan.execution.arrival import goal_offset_at
 from oacplan.execution.held import HeldPose
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.execution.pouring import PourFeedback, full_tilt_time
+from oacplan.world.frames import angle_between
 from oacplan.world.gripper import CLOSING, MAX_OPENING, grip_command, reach_end
 
 
@@ -94,6 +95,10 @@ class Behaviour:
         """The other approaches to try, in order, when the taught one is blocked
         (:mod:`.approaches`): none for a plain movement."""
         return ()
+
+    def _turned(self) -> tuple[Approach, ...]:
+        """The movement turned by each of the parameters' ``turns``."""
+        return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
     def turned_correction(self, dmp, demo, start_position, goal_position):
         """An offset added to the bound goal of a turned movement, or None:
@@ -188,9 +193,9 @@ class Behaviour:
                 angle_between(quaternion, bound.goal.quaternion))
 
     def outcome(self, error: tuple[float, float]) -> str:
-        """The step's outcome when it ended with ``error`` (``ok`` unless the behaviour
-        knows better)."""
-        return "ok"
+        """The step's outcome when it ended with ``error``: off target beyond
+        :attr:`arrival_tolerance`."""
+        return "off target" if error[0] > self.arrival_tolerance else "ok"
 
     def summary(self) -> dict:
         """What the step's behaviour adds to its ``step_end`` record."""
@@ -218,8 +223,7 @@ class Grasp(Behaviour):
         # as taught without the coupling, if it would steer the hand off the grasp point
         # (an arm link passing 1-2 cm from a neighbour); or from another side: the grasp
         # point does not depend on where the hand comes from
-        return (Approach(coupled=False),) + \
-            tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
+        return (Approach(coupled=False),) + self._turned()
 
     def goal_anchor(self, demo) -> int:
         # the demonstration goes on after the fingers close (the lift): its goal is the
@@ -275,9 +279,6 @@ class Grasp(Behaviour):
     def arrival_tolerance(self) -> float:
         return self.parameters.chain.grasp_tolerance
 
-    def outcome(self, error: tuple[float, float]) -> str:
-        return "off target" if error[0] > self.arrival_tolerance else "ok"
-
     def phase_stop_gain(self, bound, state, measured) -> float:
         # The demonstration is the *measured* hand path of the teacher, replayed as the
         # desired path the arm lags it, and the fingers would close that far short of
@@ -323,8 +324,7 @@ class Place(Behaviour):
     def approaches(self) -> tuple[Approach, ...]:
         # as taught without the coupling, if it would steer the object off its place; or
         # set down from another side
-        return (Approach(coupled=False),) + \
-            tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
+        return (Approach(coupled=False),) + self._turned()
 
     def begin(self, executor, bound, start) -> None:
         super().begin(executor, bound, start)
@@ -342,9 +342,6 @@ class Place(Behaviour):
     @property
     def arrival_tolerance(self) -> float:
         return self.parameters.chain.place_tolerance
-
-    def outcome(self, error: tuple[float, float]) -> str:
-        return "off target" if error[0] > self.arrival_tolerance else "ok"
 
 
 class Pour(Behaviour):
@@ -367,7 +364,7 @@ class Pour(Behaviour):
 
     def approaches(self) -> tuple[Approach, ...]:
         # over the cup from another side, tilted about the hand's z
-        return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
+        return self._turned()
 
     def may_touch(self, args, values: dict[str, str], movement) -> set[str]:
         # Its receptacle is an obstacle: chained from the previous pour (5 cm below the
@@ -405,11 +402,6 @@ class Pour(Behaviour):
 
     def summary(self) -> dict:
         return {"pour": self.feedback.summary()} if self.feedback is not None else {}
-
-
-def angle_between(a, b) -> float:
-    """The angle (rad) of the rotation between unit quaternions ``a`` and ``b``."""
-    return 2.0 * float(np.arccos(min(1.0, abs(float(np.dot(a, b))))))
 
 
 def set_down_upright(world, bound) -> None:
