@@ -18,7 +18,6 @@ import time
 import numpy as np
 
 from oacplan.execution.approaches import TAUGHT, Approach
-from oacplan.execution.behaviours import Grasp
 from oacplan.execution.binding import Binder, Goal
 from oacplan.execution.executor import ChainOutcome
 
@@ -183,11 +182,10 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
 def _turned_with(chain: list, k: int, approach: Approach, first: int) -> dict[int, Approach]:
     """The other steps of ``chain`` that take ``approach``'s turn with its step ``k``: the
     grasp of the object a turned place carries, if it is in the chain (by plan index)."""
-    if not (approach.turn and chain[k].behaviour.turns_its_grasp):
+    carried = chain[k].carried
+    if not (approach.turn and chain[k].behaviour.turns_its_grasp and carried is not None):
         return {}
-    grasp = next((j for j in range(k - 1, -1, -1)
-                  if chain[j].carried is None and chain[k].carried is not None
-                  and isinstance(chain[j].behaviour, Grasp)), None)
+    grasp = next((j for j in range(k - 1, -1, -1) if chain[j].target == carried), None)
     return {} if grasp is None else {first + grasp: Approach(turn=approach.turn)}
 
 

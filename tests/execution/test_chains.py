@@ -1,11 +1,14 @@
 """Where a chain stopped before a blocked step ends: after the last step that leaves the
-hand empty (the planner's own grounding of pick_and_place: grasp, place, release)."""
+hand empty (the planner's own grounding of pick_and_place: grasp, place, release); a
+place turned takes the grasp of its object along."""
 
 from __future__ import annotations
 
 from pathlib import Path
+from types import SimpleNamespace
 
-from oacplan.execution.chains import _empty_handed
+from oacplan.execution.approaches import Approach
+from oacplan.execution.chains import _empty_handed, _turned_with
 from oacplan.oac import load_task
 from oacplan.planning.planner import plan
 
@@ -31,3 +34,17 @@ def test_a_chain_that_starts_holding_runs_its_prefix():
     steps = plan(task.domain, task.problem).steps
     holding = {("holding", "red_cup")}
     assert _empty_handed(steps[1:2], holding) == 1
+
+
+def test_a_place_turned_takes_the_grasp_of_its_object_along():
+    grasp = SimpleNamespace(target="cup1", carried=None,
+                            behaviour=SimpleNamespace(turns_its_grasp=False))
+    other = SimpleNamespace(target="cup2", carried=None,
+                            behaviour=SimpleNamespace(turns_its_grasp=False))
+    place = SimpleNamespace(target=None, carried="cup1",
+                            behaviour=SimpleNamespace(turns_its_grasp=True))
+    # plan steps 3, 4, 5: the grasp of cup1, one of cup2 (not this place's), the place
+    chain = [grasp, other, place]
+    assert _turned_with(chain, 2, Approach(turn=40.0), 3) == {3: Approach(turn=40.0)}
+    assert _turned_with(chain, 2, Approach(coupled=False), 3) == {}
+    assert _turned_with(chain[1:], 1, Approach(turn=40.0), 4) == {}  # grasped before
