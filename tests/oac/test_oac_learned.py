@@ -19,6 +19,7 @@ from oacplan.oac import learned_examples, load_library
 from oacplan.oac.demonstration import read_demonstration
 from oacplan.oac.learn import learn_examples, learn_movement
 from oacplan.oac.learned import LearnedMovement
+from oacplan.world.teacher import BOTTLE_GRID, BOTTLE_OUTER
 from test_oac_learn import snapshot
 
 GRASP_HEIGHT = 0.045      # m: the teacher grasps a cup at half its 9 cm height
@@ -93,14 +94,15 @@ def test_bad_queries_and_dmp_files(grasp_cup, workspace):
 
 
 BOTTLE_DMP = "../dmps/grasp_bottle.npz"
+BOTTLE_EXAMPLES = len(BOTTLE_GRID) + len(BOTTLE_OUTER)      # the shipped bottle grasp's
 
 
 def three_bottle_examples(workspace) -> Path:
     """The workspace's bottle grasp cut to its first three examples (its file, learned
-    from all eleven, no longer matches); returns the primitive file."""
+    from all of them, no longer matches); returns the primitive file."""
     path = workspace.root / "library" / "primitives" / "grasp.yaml"
     text = path.read_text()
-    for k in range(3, 11):
+    for k in range(3, BOTTLE_EXAMPLES):
         line = next(ln for ln in text.splitlines(keepends=True)
                     if f"grasp_bottle_{k}.csv" in ln)
         text = text.replace(line, "")
@@ -153,7 +155,8 @@ def test_changed_examples_are_learned_again_with_a_note(workspace, capsys):
     line, column = where(primitive.read_text(), BOTTLE_DMP)
     assert capsys.readouterr().err == (
         f"oacplan: note: {primitive}:{line}:{column}: movement: grasp_bottle.npz was "
-        "learned from 11 examples, the movement has 3: learning the examples again in "
+        f"learned from {BOTTLE_EXAMPLES} examples, the movement has 3: learning the examples "
+        "again in "
         "memory (`oacplan learn --all` updates the file)\n")
     assert snapshot(library) == before                       # a run writes nothing
     # truth: the three examples learned here with no file to read
