@@ -259,14 +259,13 @@ class Grasp(Behaviour):
     def arrival(self, bound, state) -> float | None:
         # the movement's hand when the fingers start to close, against the grasp point:
         # the coupling may have steered it off (a cup 14-17 mm beside the way: 28-31 mm)
-        if float(state.gripper[0]) >= bound.start.gripper - CLOSING:
+        if not fingers_closing(bound, state):
             return None
         return float(np.linalg.norm(state.position - (bound.goal.position - bound.offset)))
 
     def observe(self, executor, bound, state, measured) -> None:
         # where the hand is when the fingers start to close, against the grasp point
-        if self.closing_error is None and \
-                float(state.gripper[0]) < bound.start.gripper - CLOSING:
+        if self.closing_error is None and fingers_closing(bound, state):
             point = executor.binder.goal_position(bound) - bound.offset
             self.closing_error = (float(np.linalg.norm(measured.position - point)),
                                   angle_between(measured.orientation, bound.goal.quaternion))
@@ -284,7 +283,7 @@ class Grasp(Behaviour):
         # desired path the arm lags it, and the fingers would close that far short of
         # the object: while they close and have not reached it, the phase waits hard.
         closing = (bound.goal.gripper < MAX_OPENING - CLOSING
-                   and float(state.gripper[0]) < bound.start.gripper - CLOSING
+                   and fingers_closing(bound, state)
                    and measured.opening > bound.goal.gripper + self.parameters.chain.held)
         chain = self.parameters.chain
         return chain.closing_gain if closing else chain.phase_stop_gain
@@ -308,6 +307,10 @@ class Place(Behaviour):
     """Set the carried object down at a place (``position: pose(?place).top``)."""
 
     name = "place"
+    # its hand ends on the side of the object it was taught from: turned, the grasp that
+    # took the object (in its chain) turns with it, or the carry would turn the wrist
+    turns_its_grasp = True
+    goal_alone = True
 
     @classmethod
     def check(cls, movement) -> str | None:
@@ -315,11 +318,6 @@ class Place(Behaviour):
         if position.kind != "pose" or position.attribute != "top":
             return "a place sets the held object on a place: expected position: pose(?to).top"
         return super().check(movement)
-
-    # its hand ends on the side of the object it was taught from: turned, the grasp that
-    # took the object (in its chain) turns with it, or the carry would turn the wrist
-    turns_its_grasp = True
-    goal_alone = True
 
     def approaches(self) -> tuple[Approach, ...]:
         # as taught without the coupling, if it would steer the object off its place; or
@@ -402,6 +400,12 @@ class Pour(Behaviour):
 
     def summary(self) -> dict:
         return {"pour": self.feedback.summary()} if self.feedback is not None else {}
+
+
+def fingers_closing(bound, state) -> bool:
+    """Whether the movement in ``state`` has begun to close the fingers: its opening
+    has fallen ``CLOSING`` below the one the step started with."""
+    return float(state.gripper[0]) < bound.start.gripper - CLOSING
 
 
 def set_down_upright(world, bound) -> None:

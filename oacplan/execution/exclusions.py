@@ -36,15 +36,19 @@ class Exclusion:
     obstacle: str | None = None
     place: str | None = None
 
+    @property
+    def condition(self) -> str | None:
+        """The fact while which it holds (``(at box1 spot_b)``), or None: always."""
+        return None if self.place is None else f"(at {self.obstacle} {self.place})"
+
     def describe(self) -> str:
-        """``(place_cup cup1 * home) while (at box1 box1_stands)``."""
+        """``(place_cup cup1 * home) while (at box1 spot_b)``."""
         return "(" + " ".join((self.action, *(a or "*" for a in self.args))) + ")" + \
-            (f" while (at {self.obstacle} {self.place})" if self.place is not None else "")
+            (f" while {self.condition}" if self.condition else "")
 
     def to_json(self) -> dict:
         return {"action": self.action, "arguments": [a or "*" for a in self.args],
-                "reason": self.reason,
-                "while": None if self.place is None else f"(at {self.obstacle} {self.place})"}
+                "reason": self.reason, "while": self.condition}
 
 
 @dataclass(frozen=True)

@@ -341,6 +341,7 @@ class Executor:
                                             couple=bound.influence)
 
     def _log_start(self, bound: BoundStep, state) -> None:
+        approach = bound.approach.to_json()
         self.log.write("step_start", step=bound.index, primitive=bound.primitive,
                        action=bound.action, arguments=list(bound.args),
                        start={"position": state.position, "quaternion": state.quaternion,
@@ -353,8 +354,7 @@ class Executor:
                                            "radius": self.world.bodies[n].radius,
                                            "height": self.world.bodies[n].height}
                                        for n in bound.obstacles},
-                       **({"approach": bound.approach.to_json()} if bound.approach.to_json()
-                          else {}))
+                       **({"approach": approach} if approach else {}))
 
     def _end(self, bound: BoundStep, record: StepRecord) -> None:
         error = bound.behaviour.goal_error(self, bound)

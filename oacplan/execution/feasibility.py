@@ -23,13 +23,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from oacplan.execution.avoidance import coupling_terms
-from oacplan.execution.behaviours import Release
+from oacplan.execution.behaviours import Release, fingers_closing
 from oacplan.execution.binding import BoundStep
 from oacplan.execution.executor import sequence
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.world.frames import angle_between, from_matrix, to_matrix
 from oacplan.world.geometry import GeometryMirror
-from oacplan.world.gripper import CLOSING
 from oacplan.world.kinematics import KinematicTwin
 from oacplan.world.perception import Perception, Pose
 
@@ -167,7 +166,7 @@ class FeasibilityCheck:
             record.lag_angle = max(record.lag_angle,
                                    float(np.degrees(angle_between(hand, cs.quaternion))))
             clearances = self._sweep(active, held, record, (tcp, hand),
-                                     float(cs.gripper[0]) >= active.start.gripper - CLOSING)
+                                     not fingers_closing(active, cs))
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
                 self._steered(active, record, active.behaviour.end_arrival(active, cs))
                 break

@@ -79,13 +79,13 @@ def _seen(value) -> bool:
         and _number(o.get("height")) for o in value.values())
 
 
-# record kind -> field -> (check, what is expected); the fields ``show`` reads (``?``:
-# checked where present).
 def _approach(value) -> bool:
     return isinstance(value, dict) and set(value) <= {"turn", "coupled"} and \
         _number(value.get("turn", 0.0)) and value.get("coupled", False) is False
 
 
+# record kind -> field -> (check, what is expected); the fields ``show`` reads (``?``:
+# checked where present).
 FIELDS = {
     "plan": {"steps": (_texts, "a list of steps"), "planner": (_text, "a planner name"),
              "cost": (_number, "a number"), "expanded": (_whole, "a whole number")},
