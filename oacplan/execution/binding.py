@@ -34,6 +34,7 @@ movement section into a DMP): a plan that pours three times learns the pour once
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -183,6 +184,12 @@ class Binder:
         self.perception = perception
         self.parameters = parameters
         self._learned = learned_movements(task) if movements is None else movements
+
+    def seeing(self, perception) -> Binder:
+        """This binder reading object poses from ``perception`` instead."""
+        other = copy.copy(self)
+        other.perception = perception
+        return other
 
     # -- learned movements --------------------------------------------------------
 

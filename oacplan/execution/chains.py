@@ -20,6 +20,7 @@ import numpy as np
 from oacplan.execution.approaches import TAUGHT, Approach
 from oacplan.execution.binding import Binder, Goal
 from oacplan.execution.executor import ChainOutcome
+from oacplan.world.perception import Supposing
 
 
 def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0,
@@ -63,11 +64,12 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
         end = next((k for k in range(1, len(bound))
                     if far_below_taught_start(bound[k], reposition)), len(bound))
         chain = bound[:end]
+        following = (first + end, steps[first + end]) if end < len(bound) else None
         timing["binding"] += time.perf_counter() - clock
-        blocked = _predicted_block(run, chain, timing)
-        if blocked is not None:
+        blocked = _predicted_block(run, chain, timing, following)
+        if blocked is not None and blocked.retake is None:
             chain, blocked = _other_approaches(run, steps[first:first + end], first, chain,
-                                               blocked, timing)
+                                               blocked, timing, following)
         if blocked is not None:
             chain = chain[:_empty_handed(steps[first:blocked.step], run.monitor.expected)]
         if chain:
@@ -98,10 +100,12 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
 def _excluded(run, bound, blocked) -> tuple[str | None, ...]:
     """The arguments with which a blocked step is ruled out: its own; but a step whose
     goal is where it puts its object (:attr:`Behaviour.goal_alone`) blocked near that
-    goal is ruled out from anywhere (its other arguments None)."""
+    goal, or because its object could not be taken again from there, is ruled out from
+    anywhere (its other arguments None)."""
     region = run.options.parameters.feasibility.goal_region
-    if not (bound.behaviour.goal_alone and blocked.goal_distance is not None
-            and blocked.goal_distance <= region):
+    at_goal = blocked.retake is not None or (blocked.goal_distance is not None
+                                             and blocked.goal_distance <= region)
+    if not (bound.behaviour.goal_alone and at_goal):
         return bound.args
     goal = run.binder.argument(bound, bound.movement.goal["position"].variable)
     return tuple(a if a in (goal, bound.carried) else None for a in bound.args)
@@ -109,15 +113,21 @@ def _excluded(run, bound, blocked) -> tuple[str | None, ...]:
 
 def _predicted(blocked) -> str:
     """What the check predicted of a blocked step (its :class:`StepGeometry`)."""
+    return f"predicted to {_prediction_text(blocked)}: not run"
+
+
+def _prediction_text(blocked) -> str:
+    if blocked.retake is not None:
+        return ("set its object down where the next grasp of it would "
+                + _prediction_text(blocked.retake))
     if blocked.runs_into:
-        return (f"predicted to run its {blocked.touched_by} {-1e3 * blocked.touch:.0f} mm "
-                "into the object it grasps before the fingers close: not run")
+        return (f"run its {blocked.touched_by} {-1e3 * blocked.touch:.0f} mm "
+                "into the object it grasps before the fingers close")
     if blocked.clearance < blocked.margin:
-        return (f"predicted to pass {1e3 * blocked.clearance:.0f} mm from "
-                f"{blocked.obstacle} (its {blocked.part}): not run")
-    return (f"predicted to pass {1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} "
-            f"(its {blocked.part}), steered {1e3 * blocked.arrival:.0f} mm off its goal: "
-            "not run")
+        return (f"pass {1e3 * blocked.clearance:.0f} mm from "
+                f"{blocked.obstacle} (its {blocked.part})")
+    return (f"pass {1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} "
+            f"(its {blocked.part}), steered {1e3 * blocked.arrival:.0f} mm off its goal")
 
 
 def _empty_handed(prefix, expected: set) -> int:
@@ -139,7 +149,8 @@ def _empty_handed(prefix, expected: set) -> int:
     return last
 
 
-def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict):
+def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict,
+                      following=None):
     """``chain`` with other approaches for its blocked steps, and its first step still
     blocked (or None).
 
@@ -148,8 +159,8 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
     approaches with which the twin follows every step it sweeps (within ``turn_lag``
     and ``turn_lag_angle``) and the step clears its margin, the one that gets the chain
     farthest is kept, and of those the one with the most clearance; the first (the
-    nearest the taught movement) that gets the whole chain through with twice its
-    margin ends the search.  Then the next blocked step is tried likewise.
+    nearest the taught movement) that gets the whole chain through with room (``room``
+    times its margin) ends the search.  Then the next blocked step is tried likewise.
     """
     p = run.options.parameters.feasibility
     chosen: dict[int, Approach] = {}
@@ -162,21 +173,27 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
             candidate = bind_plan(run.binder, run.world, steps, run.monitor.expected, first,
                                   trial)
             timing["binding"] += time.perf_counter() - clock
-            prediction = _prediction(run, candidate, timing, trial)
+            prediction = _prediction(run, candidate, timing, trial, following)
             step = prediction.steps[blocked.step - first]
             now = prediction.infeasible
             reach = now.step if now is not None else first + len(steps)
-            followed = all(g.lag <= p.turn_lag and g.lag_angle <= p.turn_lag_angle
-                           for g in prediction.steps if np.isfinite(g.clearance))
+            followed = all(_followed(g, p) for g in prediction.steps
+                           if np.isfinite(g.clearance))
             if not step.blocked and followed and reach > blocked.step and \
                     (best is None or (reach, step.clearance) > best[0]):
                 best = ((reach, step.clearance), trial, candidate, now)
-                if now is None and step.clearance >= 2.0 * step.margin:
+                if now is None and step.clearance >= p.room * step.margin:
                     break       # the nearest the taught one that gets through with room
         if best is None:
             break
         _, chosen, chain, blocked = best
     return chain, blocked
+
+
+def _followed(geometry, p) -> bool:
+    """Whether the twin followed the step's movement (within ``turn_lag`` and
+    ``turn_lag_angle``: a turned movement may ask what the arm cannot do)."""
+    return geometry.lag <= p.turn_lag and geometry.lag_angle <= p.turn_lag_angle
 
 
 def _turned_with(chain: list, k: int, approach: Approach, first: int) -> dict[int, Approach]:
@@ -189,21 +206,55 @@ def _turned_with(chain: list, k: int, approach: Approach, first: int) -> dict[in
     return {} if grasp is None else {first + grasp: Approach(turn=approach.turn)}
 
 
-def _predicted_block(run, chain: list, timing: dict):
+def _predicted_block(run, chain: list, timing: dict, following=None):
     """The first step of ``chain`` predicted to be infeasible (logged), or None."""
     if run.feasibility is None:
         return None
-    return _prediction(run, chain, timing).infeasible
+    return _prediction(run, chain, timing, following=following).infeasible
 
 
 def _prediction(run, chain: list, timing: dict,
-                approaches: dict[int, Approach] | None = None):
-    """The chain's predicted geometry, logged (with the steps' other approaches)."""
+                approaches: dict[int, Approach] | None = None, following=None):
+    """The chain's predicted geometry, logged (with the steps' other approaches), looked
+    ahead to the ``following`` step (its plan index and step, or None: the plan ends)."""
     clock = time.perf_counter()
     prediction = run.feasibility.predict(chain)
+    if following is not None and prediction.infeasible is None:
+        _look_ahead(run, chain, prediction, *following)
     timing["feasibility"] = timing.get("feasibility", 0.0) + time.perf_counter() - clock
     run.log.write("feasibility", margin=prediction.margin,
                   steps=[g.to_json() for g in prediction.steps],
                   **({"approaches": {str(k): a.to_json() for k, a in approaches.items()}}
                      if approaches else {}))
     return prediction
+
+
+def _look_ahead(run, chain: list, prediction, index: int, step) -> None:
+    """When the next chain starts by grasping an object this chain sets down, predict
+    that grasp from the start posture with the object where the sweep leaves it, by
+    each of its approaches; if none clears with room (``room``: the object lands some
+    mm off where it is supposed), the place that set it down is blocked
+    (:attr:`StepGeometry.retake`): the check sweeps one chain, and a place is only
+    worth running if its object can be taken again from where it lands."""
+    if not prediction.left:
+        return
+    binder = run.binder.seeing(Supposing(run.perception, prediction.left))
+    posture = run.start_posture
+    start = Goal(posture.position, posture.orientation, posture.opening)
+    taught = binder.bind(index, step.action, step.args, start, None)
+    if taught.target not in prediction.left:
+        return
+    p = run.options.parameters.feasibility
+    nearest = None
+    for approach in (TAUGHT, *taught.behaviour.approaches()):
+        bound = taught if approach == TAUGHT else \
+            binder.bind(index, step.action, step.args, start, None, approach)
+        geometry = run.feasibility.predict([bound], posture, prediction.left).steps[0]
+        if geometry.clears(p.room) and _followed(geometry, p):
+            return
+        nearest = nearest or geometry
+    place = next((k for k in range(len(chain) - 1, -1, -1)
+                  if chain[k].carried == taught.target and chain[k].behaviour.goal_alone),
+                 None)
+    if place is not None:
+        prediction.steps[place].retake = nearest

@@ -27,8 +27,10 @@ from oacplan.execution.behaviours import Release, fingers_closing
 from oacplan.execution.binding import BoundStep
 from oacplan.execution.executor import sequence
 from oacplan.execution.parameters import ExecutionParameters
+from oacplan.world.arm import ArmState
 from oacplan.world.frames import angle_between, from_matrix, to_matrix
 from oacplan.world.geometry import GeometryMirror
+from oacplan.world.handling import PLACE_GAP
 from oacplan.world.kinematics import KinematicTwin
 from oacplan.world.perception import Perception, Pose
 
@@ -59,6 +61,10 @@ class StepGeometry:
     touch: float = float("inf")
     touched_by: str | None = None
     touch_margin: float = float("inf")
+    # a place's: the grasp that is to take its object again from where it sets it down,
+    # predicted from the start posture (its nearest-taught approach, when none gets
+    # through: the place is only worth running if the object can be taken from there)
+    retake: StepGeometry | None = None
 
     @property
     def runs_into(self) -> bool:
@@ -68,13 +74,22 @@ class StepGeometry:
     @property
     def blocked(self) -> bool:
         """Under its margin, steered off its goal, or into the object it grasps."""
-        return self.clearance < self.margin or self.runs_into or \
-            (self.arrival is not None and self.arrival > self.tolerance)
+        return not self.clears()
+
+    def clears(self, room: float = 1.0) -> bool:
+        """Whether the step clears its margins ``room`` times over (its arrival within
+        its tolerance over ``room``) and its object can be taken again (a place's)."""
+        return self.clearance >= room * self.margin and \
+            self.touch >= -self.touch_margin / room and \
+            (self.arrival is None or self.arrival <= self.tolerance / room) and \
+            self.retake is None
 
     @property
     def blocker(self) -> str | None:
         """The obstacle that blocks the step (None: none, or it runs into what it grasps,
-        which no obstacle moved away would change)."""
+        which no obstacle moved away would change); a place's retake's."""
+        if self.retake is not None:
+            return self.retake.blocker
         return None if self.runs_into else self.obstacle
 
     def to_json(self) -> dict:
@@ -86,7 +101,8 @@ class StepGeometry:
                 **({"arrival": self.arrival, "tolerance": self.tolerance}
                    if self.arrival is not None else {}),
                 **({"touch": self.touch, "touched_by": self.touched_by,
-                    "touch_margin": self.touch_margin} if np.isfinite(self.touch) else {})}
+                    "touch_margin": self.touch_margin} if np.isfinite(self.touch) else {}),
+                **({"retake": self.retake.to_json()} if self.retake is not None else {})}
 
 
 @dataclass
@@ -96,6 +112,8 @@ class Prediction:
 
     steps: list[StepGeometry] = field(default_factory=list)
     margin: float = 0.0
+    # the objects the chain sets down, where the sweep leaves them (as they will stand)
+    left: dict[str, Pose] = field(default_factory=dict)
 
     @property
     def infeasible(self) -> StepGeometry | None:
@@ -119,17 +137,23 @@ class FeasibilityCheck:
         self.dt = world.dt * parameters.feasibility.ticks
         self.twin = KinematicTwin(self.dt, world.controller.gains)
         self.mirror = GeometryMirror(Perception(world))
+        self.supposed: dict[str, Pose] = {}
 
     def close(self) -> None:
         self.twin.close()
 
-    def predict(self, steps: list[BoundStep]) -> Prediction:
-        """Roll ``steps`` out from the arm's state now and sweep them, up to the end of
-        the first step under its margin (the steps after it keep no clearance)."""
+    def predict(self, steps: list[BoundStep], start: ArmState | None = None,
+                supposed: dict[str, Pose] | None = None) -> Prediction:
+        """Roll ``steps`` out from the arm's state now (or ``start``) and sweep them, up
+        to the end of the first step under its margin (the steps after it keep no
+        clearance); ``supposed``: objects supposed elsewhere than perceived."""
         p = self.parameters
         world, twin = self.world, self.twin
+        self.supposed = supposed or {}
         self.mirror.update()
-        arm = world.arm.state()
+        for name, pose in self.supposed.items():
+            self.mirror.set_pose(name, pose)
+        arm = start or world.arm.state()
         twin.start(arm.q, arm.opening)
         sequencer = sequence(steps, p.chain)
         state = sequencer.initial_state(start_position=arm.position,
@@ -155,7 +179,7 @@ class FeasibilityCheck:
                               bound.behaviour.end_arrival(bound, state.cartesian))
                 if prediction.steps[k].blocked:
                     break       # the chain stops there: what follows is not swept
-                held = self._hand_over(steps[state.index], held)
+                held = self._hand_over(steps[state.index], held, prediction.left)
             cs = state.cartesian
             twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                         float(cs.gripper[0]))
@@ -165,8 +189,11 @@ class FeasibilityCheck:
             record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
             record.lag_angle = max(record.lag_angle,
                                    float(np.degrees(angle_between(hand, cs.quaternion))))
-            clearances = self._sweep(active, held, record, (tcp, hand),
-                                     not fingers_closing(active, cs))
+            open_ = not fingers_closing(active, cs)
+            if not open_ and active.target is not None and active.target not in held:
+                # the fingers close on it: from here (the lift) it goes where the hand goes
+                held = {**held, **self._attached(active.target)}
+            clearances = self._sweep(active, held, record, (tcp, hand), open_)
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
                 self._steered(active, record, active.behaviour.end_arrival(active, cs))
                 break
@@ -184,19 +211,30 @@ class FeasibilityCheck:
         """Object ``name`` attached to the twin's hand where it is now: its pose in the
         hand frame (position, rotation)."""
         tcp, hand = self.twin.tcp_pose()
-        pose = Perception(self.world).pose(name)
+        pose = self.supposed.get(name) or Perception(self.world).pose(name)
         to_hand = to_matrix(hand).T
         return {name: (to_hand @ (pose.position - tcp), to_hand @ to_matrix(pose.orientation))}
 
-    def _hand_over(self, start: BoundStep,
-                   held: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        """What the hand carries when ``start`` begins: an object it took (a grasp just
-        ended) from where it sits in the hand then; nothing once it lets go."""
+    def _hand_over(self, start: BoundStep, held: dict,
+                   left: dict[str, Pose]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """What the hand carries when ``start`` begins: what it took (attached as the
+        fingers closed) or held when the chain began; nothing once it lets go (what it
+        held is ``left`` where it is, dropped the gap it was set down over)."""
         if isinstance(start.behaviour, Release):
+            for name, pose in self._carried(held).items():
+                left[name] = Pose(pose.position - [0.0, 0.0, PLACE_GAP], pose.orientation)
             return {}
         if start.carried is not None and start.carried not in held:
             return self._attached(start.carried)
         return held
+
+    def _carried(self, held: dict, pose: tuple[np.ndarray, np.ndarray] | None = None
+                 ) -> dict[str, Pose]:
+        """Where the ``held`` objects are with the twin's hand at ``pose`` (now)."""
+        tcp, hand = self.twin.tcp_pose() if pose is None else pose
+        rotation = to_matrix(hand)
+        return {name: Pose(tcp + rotation @ offset, from_matrix(rotation @ turn))
+                for name, (offset, turn) in held.items()}
 
     def _sweep(self, bound: BoundStep, held: dict, record: StepGeometry,
                pose: tuple[np.ndarray, np.ndarray] | None = None, open_: bool = True) -> list:
@@ -215,9 +253,8 @@ class FeasibilityCheck:
                 record.touch, record.touched_by = touch[0].distance, touch[0].part
         if not bound.obstacles:
             return []
-        rotation = to_matrix(hand)
-        for name, (offset, turn) in held.items():
-            self.mirror.set_pose(name, Pose(tcp + rotation @ offset, from_matrix(rotation @ turn)))
+        for name, carried in self._carried(held, (tcp, hand)).items():
+            self.mirror.set_pose(name, carried)
         clearances = geometry.clearances(self.mirror, bound.obstacles, tuple(held),
                                          couple=bound.influence)
         behaviour = bound.behaviour

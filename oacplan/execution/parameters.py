@@ -151,6 +151,12 @@ class FeasibilityParameters:
     # m: a place blocked with the hand this near its goal is blocked at the goal (a hand's
     # length, 10 cm: the descent onto the place), so from wherever the object comes
     goal_region: float = 0.10
+    # what clearing a step "with room" takes: its margins this many times over (its
+    # arrival within its tolerance over this).  The approach search stops at the first
+    # approach that clears the chain with room; the look-ahead's grasp must clear with
+    # room, its object being supposed where the sweep left it: a place lands 4-14 mm
+    # off that (the twin's lag, the release), what a grasp's 12 mm margin is about
+    room: float = 2.0
 
 
 @dataclass(frozen=True)

@@ -207,6 +207,8 @@ class _Run:
         self.failures: dict[tuple[str, tuple[str, ...]], Attempt] = {}
         # where each object stood when the running chain was bound
         self.bound_where: dict[str, tuple[float, ...]] = {}
+        # the arm as the movements were taught to start (each chain after the first does)
+        self.start_posture = world.arm.state()
 
     def close(self) -> None:
         if self.feasibility is not None:

@@ -75,23 +75,32 @@ def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
     approaches = record.get("approaches", {})
     notes = []
     for g in record["steps"]:
-        close = g["clearance"] is not None and \
-            g["clearance"] < g.get("margin", record["margin"])
-        steered = all(isinstance(g.get(k), (int, float)) for k in ("arrival", "tolerance")) \
-            and g["arrival"] > g["tolerance"]
-        into = all(isinstance(g.get(k), (int, float)) for k in ("touch", "touch_margin")) \
-            and g["touch"] < -g["touch_margin"]
-        if close or steered or into:
+        what = _what_blocks(g, record["margin"])
+        if what is not None:
             approach = describe(approaches.get(str(g["step"]), {}))
-            what = (f"passes {1e3 * g['clearance']:.0f} mm from {g['obstacle']} "
-                    f"({g['part']})" if close else
-                    f"runs its {g['touched_by']} {-1e3 * g['touch']:.0f} mm into what it "
-                    "grasps" if into else
-                    f"steered {1e3 * g['arrival']:.0f} mm off its goal by {g['obstacle']}")
             notes.append(_note(record, f"predicted: step {g['step'] + 1}"
                                        + (f" {approach}" if approach else "") + " " + what,
                                width))
     return notes
+
+
+def _what_blocks(g: dict, margin: float) -> str | None:
+    """What blocks a step's predicted geometry ``g`` (None: nothing)."""
+    if "retake" in g:
+        return "sets its object down where the next grasp " + \
+            (_what_blocks(g["retake"], margin) or "is blocked")
+    close = g["clearance"] is not None and g["clearance"] < g.get("margin", margin)
+    steered = all(isinstance(g.get(k), (int, float)) for k in ("arrival", "tolerance")) \
+        and g["arrival"] > g["tolerance"]
+    into = all(isinstance(g.get(k), (int, float)) for k in ("touch", "touch_margin")) \
+        and g["touch"] < -g["touch_margin"]
+    if close:
+        return f"passes {1e3 * g['clearance']:.0f} mm from {g['obstacle']} ({g['part']})"
+    if into:
+        return f"runs its {g['touched_by']} {-1e3 * g['touch']:.0f} mm into what it grasps"
+    if steered:
+        return f"steered {1e3 * g['arrival']:.0f} mm off its goal by {g['obstacle']}"
+    return None
 
 
 def _note(record: dict, text: str, width: int) -> tuple[str, ...]:

@@ -71,3 +71,16 @@ class Perception:
     def poses(self) -> dict[str, Pose]:
         """Perceived poses of every object, in build order."""
         return {name: self.pose(name) for name in self.world.bodies}
+
+
+class Supposing:
+    """A perception with some objects supposed elsewhere than they are (where a chain
+    is predicted to leave them): what the robot will see then, for a look-ahead."""
+
+    def __init__(self, perception: Perception, supposed: dict[str, Pose]):
+        self.perception, self.supposed = perception, supposed
+        self.world = perception.world
+
+    def pose(self, name: str) -> Pose:
+        """The supposed pose of ``name``, or its perceived one."""
+        return self.supposed.get(name) or self.perception.pose(name)

@@ -67,3 +67,33 @@ def executed_first_chain(task: Path, approaches: dict) -> list[dict]:
             return [r.summary() for r in run.executor.run(chain, steps).records]
         finally:
             run.close()
+
+
+def looked_ahead(task: Path, approaches: dict, following):
+    """The plan of ``task`` (seed 0) bound with ``approaches`` as one chain, predicted
+    with a look-ahead to ``following`` (a plan step, after the chain), then run in the
+    simulator, unchecked, and the arm taken to its start posture: the prediction, the
+    chain's outcomes, the objects' poses then and ``following`` bound and predicted as
+    it would be then (its :class:`~oacplan.execution.feasibility.StepGeometry`)."""
+    from oacplan.execution import RunOptions
+    from oacplan.execution.chains import _prediction, bind_plan
+    from oacplan.execution.runlog import RunLog
+    from oacplan.execution.runner import _Run, prepare
+    from oacplan.planning.planner import plan
+    from oacplan.world import World
+
+    prepared = prepare(task, RunOptions(seed=0))
+    with World(prepared.objects, scene=prepared.task.scene) as world:
+        run = _Run(prepared, world, RunLog(None))
+        try:
+            steps = plan(prepared.task.domain, prepared.task.problem).steps
+            chain = bind_plan(run.binder, world, steps, run.monitor.expected, 0, approaches)
+            prediction = _prediction(run, chain, {}, approaches, (len(steps), following))
+            outcomes = [r.summary()["outcome"] for r in run.executor.run(chain, steps).records]
+            posture = run.start_posture
+            run.executor.go_to(posture.position, posture.orientation)
+            poses = run.perception.poses()
+            then = bind_plan(run.binder, world, [following], set(), len(steps))
+            return prediction, outcomes, poses, run.feasibility.predict(then).steps[0]
+        finally:
+            run.close()

@@ -1,15 +1,18 @@
 """The geometry of a step, predicted before it runs: a grasp whose path runs through a
 standing cup is predicted to collide (and does, in the simulator), one that runs into
-its own object likewise, and a task whose direct step is blocked is solved by moving the
+its own object likewise, a place whose object cannot be taken again from where it
+lands is predicted so, and a task whose direct step is blocked is solved by moving the
 blocker first."""
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
-from execution_tasks import executed_first_chain, predicted_first_step, write_task
+from execution_tasks import executed_first_chain, looked_ahead, predicted_first_step, write_task
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.approaches import Approach
+from oacplan.planning.planner import Step
 
 pytestmark = pytest.mark.sim
 
@@ -69,3 +72,29 @@ def test_a_grasp_that_runs_into_its_own_object_is_predicted_and_knocks_it(tmp_pa
     # and the grasp closes off target
     end = executed_first_chain(task, turned)[0]
     assert end["outcome"] == "off target" and end["tracking_error"]["max"] > 0.05
+
+
+def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):
+    # serve_far's layout at seed 1000: the bottle is to go from home to spot_b, and be
+    # grasped again from there with cup3 14 cm beyond it.  Turned +40 degrees the place
+    # itself clears cup3; the grasp from where it leaves the bottle does not.
+    task = write_task(tmp_path, "retake", "  bottle: {type: bottle, at: home}\n"
+                      "  cup1: {type: cup, at: spot_f}\n"
+                      "  cup3: {type: cup, position: [0.450, 0.288]}\n",
+                      "  - (at bottle spot_b)\n  - hand_empty\n")
+    turned = {0: Approach(turn=40.0), 1: Approach(turn=40.0)}
+    retake = Step("grasp_bottle", ("bottle", "spot_b"), (), (), (), ())
+    prediction, outcomes, poses, then = looked_ahead(task, turned, retake)
+    place = prediction.steps[1]
+    assert place.clearance > place.margin and place.retake is not None
+    assert prediction.infeasible is place and place.blocker == "cup3"
+    # the simulator agrees: the place sets the bottle down upright within a few mm of
+    # where the sweep left it ...
+    assert outcomes == ["ok", "ok", "ok"]
+    landed = poses["bottle"].position
+    assert np.linalg.norm(prediction.left["bottle"].position[:2] - landed[:2]) < 0.008
+    assert abs(prediction.left["bottle"].position[2] - landed[2]) < 0.003
+    # ... and the grasp bound from there is blocked by cup3 as the look-ahead predicted
+    # (the nearest-taught approach: the coupling steers the hand off the grasp point)
+    assert then.blocked and then.obstacle == place.retake.obstacle == "cup3"
+    assert abs(then.clearance - place.retake.clearance) < 0.005
