@@ -7,10 +7,13 @@ only while the obstacle stands at its place.  The planner can then choose anothe
 or move the obstacle first.
 
 Both stay plain STRIPS with negation.  For a schema ``S(x)`` with excluded groundings,
-``S`` gains the pre-condition ``(not (excluded_S x))``, and a copy ``S__clear(x, b, p)``
-applies to an excluded grounding once its obstacle ``b`` is no longer at ``p``:
-``(excluded_while_S x b p)`` and ``(not (at b p))``.  The initial state lists the
-exclusions; a plan's copies are named back to their schema (:func:`original_step`).
+``S`` gains the pre-condition ``(not (excluded_S x))``.  A grounding excluded only while
+obstacles stand at places -- ``k`` of them, each (object ``b_i``, place ``p_i``) -- has
+a copy ``S__clear<k>(x, b_1, p_1, ..., b_k, p_k)`` that applies once none of them is
+there: ``(excluded_while<k>_S x b_1 p_1 ... b_k p_k)`` and every ``(not (at b_i p_i))``.
+(One copy per condition would lift the exclusion as soon as any one obstacle left.)
+The initial state lists the exclusions; a plan's copies are named back to their schema
+(:func:`original_step`).
 """
 
 from __future__ import annotations
@@ -73,7 +76,8 @@ def excluding(domain: Domain, problem: Problem,
     """Copies of ``domain`` and ``problem`` in which the exclusions hold."""
     if not exclusions:
         return domain, problem
-    schemas = {s.name: s for s in domain.actions}
+    schemas = {s.name for s in domain.actions}
+    assert all(e.action in schemas for e in exclusions), "an exclusion names no schema"
     actions, predicates = [], dict(domain.predicates)
     init = set(problem.init)
     for schema in domain.actions:
@@ -81,33 +85,44 @@ def excluding(domain: Domain, problem: Problem,
         if not mine:
             actions.append(schema)
             continue
-        names = tuple(p.name for p in schema.parameters)
-        excluded, excluded_while = f"excluded_{schema.name}", f"excluded_while_{schema.name}"
-        obstacle = Parameter("?oacplan_obstacle", ROOT_TYPE)
-        place = Parameter("?oacplan_place", ROOT_TYPE)
+        excluded = f"excluded_{schema.name}"
         predicates[excluded] = Predicate(excluded, schema.parameters)
-        predicates[excluded_while] = Predicate(excluded_while,
-                                               (*schema.parameters, obstacle, place))
+        names = tuple(p.name for p in schema.parameters)
         actions.append(replace(schema, negative_precondition=(
             *schema.negative_precondition, Atom(excluded, names))))
-        actions.append(replace(
-            schema, name=schema.name + CLEAR_SUFFIX,
-            parameters=(*schema.parameters, obstacle, place),
-            precondition=(*schema.precondition,
-                          Atom(excluded_while, (*names, obstacle.name, place.name))),
-            negative_precondition=(*schema.negative_precondition,
-                                   Atom("at", (obstacle.name, place.name)))))
-        ground = [(e, args) for e in mine for args in _groundings(e.args, schema, domain,
-                                                                   problem)]
-        # a grounding excluded whatever stands where has no copy that lifts it
-        always = {args for e, args in ground if e.place is None}
-        for e, args in ground:
-            init.add(Atom(excluded, args))
-            if e.obstacle is not None and e.place is not None and args not in always:
-                init.add(Atom(excluded_while, (*args, e.obstacle, e.place)))
-    assert all(e.action in schemas for e in exclusions), "an exclusion names no schema"
+        # grounding -> the (obstacle, place) pairs while which it is excluded; None: always
+        conditions: dict[tuple[str, ...], set | None] = {}
+        for e in mine:
+            for args in _groundings(e.args, schema, domain, problem):
+                init.add(Atom(excluded, args))
+                known = conditions.get(args, set())
+                conditions[args] = None if known is None or e.place is None or \
+                    e.obstacle is None else known | {(e.obstacle, e.place)}
+        for k in sorted({len(c) for c in conditions.values() if c is not None}):
+            copy, fact = _clearing_copy(schema, k, predicates)
+            actions.append(copy)
+            for args, pairs in conditions.items():
+                if pairs is not None and len(pairs) == k:
+                    init.add(Atom(fact, (*args, *itertools.chain(*sorted(pairs)))))
     return (replace(domain, predicates=predicates, actions=actions),
             replace(problem, init=init))
+
+
+def _clearing_copy(schema, k: int, predicates: dict):
+    """``schema``'s copy for groundings excluded while ``k`` obstacles stand at their
+    places, and the name of the fact that lists them (added to ``predicates``)."""
+    pairs = [(Parameter(f"?oacplan_obstacle{i}", ROOT_TYPE),
+              Parameter(f"?oacplan_place{i}", ROOT_TYPE)) for i in range(k)]
+    extra = tuple(itertools.chain(*pairs))
+    fact = f"excluded_while{k}_{schema.name}"
+    predicates[fact] = Predicate(fact, (*schema.parameters, *extra))
+    names = tuple(p.name for p in (*schema.parameters, *extra))
+    copy = replace(
+        schema, name=f"{schema.name}{CLEAR_SUFFIX}{k}", parameters=(*schema.parameters, *extra),
+        precondition=(*schema.precondition, Atom(fact, names)),
+        negative_precondition=(*schema.negative_precondition,
+                               *(Atom("at", (b.name, p.name)) for b, p in pairs)))
+    return copy, fact
 
 
 def _groundings(args: tuple[str | None, ...], schema, domain: Domain,
@@ -123,6 +138,7 @@ def _groundings(args: tuple[str | None, ...], schema, domain: Domain,
 def original_step(step):
     """A plan step of an excluding domain as a step of the task's own (a copy's name
     and extra arguments dropped)."""
-    if not step.action.endswith(CLEAR_SUFFIX):
+    name, suffix, k = step.action.rpartition(CLEAR_SUFFIX)
+    if not (suffix and k.isdigit()):
         return step
-    return replace(step, action=step.action[:-len(CLEAR_SUFFIX)], args=step.args[:-2])
+    return replace(step, action=name, args=step.args[:len(step.args) - 2 * int(k)])

@@ -264,9 +264,9 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
 
 def _exclusions(run: _Run, steps, outcome, failed_in: frozenset, state: set,
                 why: str) -> list[Exclusion]:
-    """What the next plan may not do: the step predicted to be blocked, while its
-    obstacle stands where it does; any step that failed before in the state replanned
-    from now."""
+    """What the next plan may not do: every step predicted to be blocked so far, while
+    its obstacle stands where it stood (an obstacle moved away and back blocks it
+    again); any step that failed before in the state replanned from now."""
     if outcome.failed is not None and outcome.infeasible is None:
         step = steps[outcome.failed]
         run.failures[(step.action, tuple(step.args))] = Attempt(
@@ -274,14 +274,15 @@ def _exclusions(run: _Run, steps, outcome, failed_in: frozenset, state: set,
     now = frozenset(state)
     where = {name: tuple(run.perception.pose(name).position[:2]) for name in run.world.bodies}
     tolerance = run.options.parameters.chain.grasp_tolerance
-    # an obstacle's exclusion holds until it stands somewhere else (not while in the hand)
-    kept = [e for e in run.exclusions if e.place is None
-            or not any(f[0] == "at" and f[1] == e.obstacle and f[2] != e.place for f in state)]
+    kept = list(run.exclusions)
     if outcome.infeasible is not None:
         step, blocked = steps[outcome.failed], outcome.infeasible
         place = next((f[2] for f in state if f[0] == "at" and f[1] == blocked.blocker), None)
-        kept.append(Exclusion(step.action, outcome.excluded or tuple(step.args), why,
-                              blocked.blocker, place))
+        new = Exclusion(step.action, outcome.excluded or tuple(step.args), why,
+                        blocked.blocker, place)
+        if not any((e.action, e.args, e.obstacle, e.place) ==
+                   (new.action, new.args, new.obstacle, new.place) for e in kept):
+            kept.append(new)
     for (action, args), attempt in run.failures.items():
         if attempt.repeated_by(now, where, tolerance) and \
                 not any(e.action == action and e.args == args for e in kept):

@@ -1,14 +1,18 @@
 """Where a chain stopped before a blocked step ends: after the last step that leaves the
 hand empty (the planner's own grounding of pick_and_place: grasp, place, release); a
-place turned takes the grasp of its object along."""
+place turned takes the grasp of its object along; a place whose object could not be
+taken again from where it lands is ruled out from anywhere."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
 
 from oacplan.execution.approaches import Approach
-from oacplan.execution.chains import _empty_handed, _turned_with
+from oacplan.execution.chains import _empty_handed, _excluded, _turned_with
+from oacplan.execution.feasibility import StepGeometry
+from oacplan.execution.parameters import ExecutionParameters
 from oacplan.oac import load_task
 from oacplan.planning.planner import plan
 
@@ -48,3 +52,30 @@ def test_a_place_turned_takes_the_grasp_of_its_object_along():
     assert _turned_with(chain, 2, Approach(turn=40.0), 3) == {3: Approach(turn=40.0)}
     assert _turned_with(chain, 2, Approach(coupled=False), 3) == {}
     assert _turned_with(chain[1:], 1, Approach(turn=40.0), 4) == {}  # grasped before
+
+
+def test_a_place_whose_object_cannot_be_taken_again_is_ruled_out_from_anywhere():
+    retake = StepGeometry(6, margin=0.012, clearance=0.015, obstacle="cup3", part="hand",
+                          arrival=0.05, tolerance=0.015)
+    place = StepGeometry(4, margin=0.005, clearance=0.03, obstacle="cup3", part="bottle",
+                         goal_distance=0.3, retake=retake)
+    assert place.blocked and place.blocker == "cup3"
+    bound = SimpleNamespace(args=("bottle", "home", "spot_b"), carried="bottle",
+                            behaviour=SimpleNamespace(goal_alone=True),
+                            movement=SimpleNamespace(goal={"position": SimpleNamespace(
+                                variable="?to")}))
+    run = SimpleNamespace(options=SimpleNamespace(parameters=ExecutionParameters()),
+                          binder=SimpleNamespace(argument=lambda b, v: "spot_b"))
+    # its object comes from home here, but it could not be taken from spot_b whatever
+    # it came from (its own clearance, 30 cm from the goal, would rule out home alone)
+    assert _excluded(run, bound, place) == ("bottle", None, "spot_b")
+
+
+def test_clearing_with_room_takes_every_margin_that_many_times_over():
+    grasp = StepGeometry(0, margin=0.012, clearance=0.02, arrival=0.01, tolerance=0.015,
+                         touch=-0.008, touch_margin=0.02)
+    assert grasp.clears() and not grasp.blocked
+    assert not grasp.clears(2.0)                     # 20 mm < 24 mm
+    assert not replace(grasp, clearance=0.03).clears(2.0)      # arrival 10 mm > 7.5 mm
+    assert replace(grasp, clearance=0.03, arrival=0.007).clears(2.0)
+    assert not replace(grasp, clearance=0.03, arrival=0.007, touch=-0.011).clears(2.0)

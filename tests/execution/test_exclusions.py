@@ -1,6 +1,7 @@
 """Ground actions ruled out for the planner: an exclusion holds, one made while an
-obstacle stands at a place lapses when the obstacle has left it, and a failed step is
-the same attempt only in the same state with its objects where they stood."""
+obstacle stands at a place lapses when the obstacle has left it (every one of them,
+for several), and a failed step is the same attempt only in the same state with its
+objects where they stood."""
 
 from __future__ import annotations
 
@@ -78,3 +79,20 @@ def test_a_failed_attempt_repeats_only_with_its_objects_where_they_stood():
     nudged = {**here, "cup": (0.51, 0.00)}                 # 1 cm: another binding
     assert not attempt.repeated_by(state, nudged, tolerance=0.005)
     assert not attempt.repeated_by(state - {("hand_empty",)}, here, tolerance=0.005)
+
+
+def test_an_exclusion_while_either_of_two_obstacles_stands_lapses_only_when_both_left(task):
+    # blocked while the coaster stood at spot_b and, another time, while it stood at
+    # spot_a: moved from one to the other it still blocks (one copy per condition
+    # would have let the grasp through as soon as the coaster left spot_b)
+    exclusions = [Exclusion(*GRASP, "predicted to pass", "green_coaster", "spot_b"),
+                  Exclusion(*GRASP, "predicted to pass", "green_coaster", "spot_a")]
+    domain, problem = excluding(task.domain, task.problem, exclusions)
+    at_b = Atom("at", ("green_coaster", "spot_b"))
+    moved = replace(problem, init=(problem.init - {at_b})
+                    | {Atom("at", ("green_coaster", "spot_a"))})
+    with pytest.raises(NoPlan):
+        plan(domain, moved)
+    gone = replace(problem, init=problem.init - {at_b})
+    steps = [original_step(s) for s in plan(domain, gone).steps]
+    assert (steps[0].action, steps[0].args) == GRASP

@@ -1,5 +1,6 @@
 """``oacplan show`` on the check's predictions: each blocked step says why, with the
-approach it was bound with; a log with a malformed approach is refused by line."""
+approach it was bound with (a place, where the grasp that takes its object again
+would be blocked); a log with a malformed approach is refused by line."""
 
 from __future__ import annotations
 
@@ -26,6 +27,11 @@ FEASIBILITY = {
         {"step": 3, "obstacle": "bottle", "part": "hand", "clearance": 0.04, "margin": 0.005,
          "lag": 0.01, "lag_angle": 0.1, "touch": -0.004, "touched_by": "hand",
          "touch_margin": 0.005},
+        {"step": 4, "obstacle": "cup3", "part": "bottle", "clearance": 0.03, "margin": 0.005,
+         "lag": 0.01, "lag_angle": 0.1,
+         "retake": {"step": 6, "obstacle": "cup3", "part": "hand", "clearance": 0.015,
+                    "margin": 0.012, "lag": 0.01, "lag_angle": 0.1, "arrival": 0.05,
+                    "tolerance": 0.015}},
     ]}
 
 
@@ -35,7 +41,9 @@ def test_the_blocked_steps_say_why_with_their_approach():
     assert notes == [
         "predicted: step 1 turned +40 deg runs its leftfinger 11 mm into what it grasps",
         "predicted: step 2 uncoupled steered 28 mm off its goal by box1",
-        "predicted: step 3 passes -30 mm from bottle (cup1)"]      # step 4: within margin
+        "predicted: step 3 passes -30 mm from bottle (cup1)",      # step 4: within margin
+        "predicted: step 5 sets its object down where the next grasp steered 50 mm off its "
+        "goal by cup3"]
 
 
 def test_an_approach_is_logged_as_what_differs_from_the_taught_movement():
