@@ -20,7 +20,7 @@ import numpy as np
 from oacplan.execution.approaches import TAUGHT, Approach
 from oacplan.execution.binding import Binder, Goal
 from oacplan.execution.executor import ChainOutcome
-from oacplan.world.perception import Supposing
+from oacplan.execution.lookahead import look_ahead
 
 
 def bind_plan(binder: Binder, world, steps, expected: set, first: int = 0,
@@ -156,9 +156,9 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
 
     A blocked step is bound again with each of its behaviour's approaches (turned,
     uncoupled: :mod:`.approaches`), the steps after it bound from its new goal.  Of the
-    approaches with which the twin follows every step it sweeps (within ``turn_lag``
-    and ``turn_lag_angle``) and the step clears its margin, the one that gets the chain
-    farthest is kept, and of those the one with the most clearance; the first (the
+    approaches with which the twin follows every step it sweeps
+    (:meth:`StepGeometry.followed`) and the step clears its margin, the one that gets
+    the chain farthest is kept, and of those the one with the most clearance; the first (the
     nearest the taught movement) that gets the whole chain through with room (``room``
     times its margin) ends the search.  Then the next blocked step is tried likewise.
     """
@@ -177,7 +177,7 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
             step = prediction.steps[blocked.step - first]
             now = prediction.infeasible
             reach = now.step if now is not None else first + len(steps)
-            followed = all(_followed(g, p) for g in prediction.steps
+            followed = all(g.followed(p) for g in prediction.steps
                            if np.isfinite(g.clearance))
             if not step.blocked and followed and reach > blocked.step and \
                     (best is None or (reach, step.clearance) > best[0]):
@@ -188,12 +188,6 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
             break
         _, chosen, chain, blocked = best
     return chain, blocked
-
-
-def _followed(geometry, p) -> bool:
-    """Whether the twin followed the step's movement (within ``turn_lag`` and
-    ``turn_lag_angle``: a turned movement may ask what the arm cannot do)."""
-    return geometry.lag <= p.turn_lag and geometry.lag_angle <= p.turn_lag_angle
 
 
 def _turned_with(chain: list, k: int, approach: Approach, first: int) -> dict[int, Approach]:
@@ -220,41 +214,10 @@ def _prediction(run, chain: list, timing: dict,
     clock = time.perf_counter()
     prediction = run.feasibility.predict(chain)
     if following is not None and prediction.infeasible is None:
-        _look_ahead(run, chain, prediction, *following)
+        look_ahead(run, chain, prediction, *following)
     timing["feasibility"] = timing.get("feasibility", 0.0) + time.perf_counter() - clock
     run.log.write("feasibility", margin=prediction.margin,
                   steps=[g.to_json() for g in prediction.steps],
                   **({"approaches": {str(k): a.to_json() for k, a in approaches.items()}}
                      if approaches else {}))
     return prediction
-
-
-def _look_ahead(run, chain: list, prediction, index: int, step) -> None:
-    """When the next chain starts by grasping an object this chain sets down, predict
-    that grasp from the start posture with the object where the sweep leaves it, by
-    each of its approaches; if none clears with room (``room``: the object lands some
-    mm off where it is supposed), the place that set it down is blocked
-    (:attr:`StepGeometry.retake`): the check sweeps one chain, and a place is only
-    worth running if its object can be taken again from where it lands."""
-    if not prediction.left:
-        return
-    binder = run.binder.seeing(Supposing(run.perception, prediction.left))
-    posture = run.start_posture
-    start = Goal(posture.position, posture.orientation, posture.opening)
-    taught = binder.bind(index, step.action, step.args, start, None)
-    if taught.target not in prediction.left:
-        return
-    p = run.options.parameters.feasibility
-    nearest = None
-    for approach in (TAUGHT, *taught.behaviour.approaches()):
-        bound = taught if approach == TAUGHT else \
-            binder.bind(index, step.action, step.args, start, None, approach)
-        geometry = run.feasibility.predict([bound], posture, prediction.left).steps[0]
-        if geometry.clears(p.room) and _followed(geometry, p):
-            return
-        nearest = nearest or geometry
-    place = next((k for k in range(len(chain) - 1, -1, -1)
-                  if chain[k].carried == taught.target and chain[k].behaviour.goal_alone),
-                 None)
-    if place is not None:
-        prediction.steps[place].retake = nearest

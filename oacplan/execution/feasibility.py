@@ -76,6 +76,12 @@ class StepGeometry:
         """Under its margin, steered off its goal, or into the object it grasps."""
         return not self.clears()
 
+    def followed(self, parameters) -> bool:
+        """Whether the twin followed the step's movement (within the feasibility
+        ``parameters``' ``turn_lag`` and ``turn_lag_angle``: a turned movement may ask
+        what the arm cannot do)."""
+        return self.lag <= parameters.turn_lag and self.lag_angle <= parameters.turn_lag_angle
+
     def clears(self, room: float = 1.0) -> bool:
         """Whether the step clears its margins ``room`` times over (its arrival within
         its tolerance over ``room``) and its object can be taken again (a place's)."""

@@ -151,12 +151,13 @@ class FeasibilityParameters:
     # m: a place blocked with the hand this near its goal is blocked at the goal (a hand's
     # length, 10 cm: the descent onto the place), so from wherever the object comes
     goal_region: float = 0.10
-    # what clearing a step "with room" takes: its margins this many times over (its
-    # arrival within its tolerance over this).  The approach search stops at the first
-    # approach that clears the chain with room; the look-ahead's grasp must clear with
-    # room, its object being supposed where the sweep left it: a place lands 4-14 mm
-    # off that (the twin's lag, the release), what a grasp's 12 mm margin is about
+    # what clearing a step "with room" takes, its margin this many times over: the
+    # approach search stops at the first approach that clears the chain with room
     room: float = 2.0
+    # m: how much nearer what the next grasp of it passes closest the look-ahead
+    # supposes an object set down (:mod:`oacplan.execution.lookahead`): the arm's 5 mm
+    # lag (a place's landing, predicted and simulated, 5.5 mm apart in the test)
+    landing_error: float = 0.005
 
 
 @dataclass(frozen=True)
