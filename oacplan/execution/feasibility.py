@@ -6,8 +6,9 @@ kinematically -- the sequenced DMPs as bound, with the obstacle coupling they wi
 with (Pastor eq. 10), the arm following them by the controller's inverse kinematics on a
 twin (:class:`~oacplan.world.kinematics.KinematicTwin`) -- and the arm's links, the hand
 and the object it carries are swept through FCL against every object the step may not
-touch, at their perceived poses.  An object the
-hand grasps is carried from the end of its grasp; one it releases stays where it is.
+touch, at their perceived poses.  An object the hand grasps sits in it as it did when
+the fingers closed, and is swept from the end of its grasp; one it releases stays where
+it is.
 
 A step whose predicted clearance falls under a margin is infeasible (:class:`Prediction`):
 the runner then tries the step's alternatives, or tells the planner that this ground
@@ -166,6 +167,7 @@ class FeasibilityCheck:
                                         start_quaternion=arm.orientation,
                                         start_gripper=[arm.opening])
         held = self._attached(steps[0].carried) if steps[0].carried else {}
+        taken: dict[str, tuple[np.ndarray, np.ndarray]] = {}     # by a grasp of the chain
         prediction = Prediction([StepGeometry(b.index, b.behaviour.clearance_margin,
                                               tolerance=b.behaviour.arrival_tolerance,
                                               touch_margin=p.feasibility.touch_margin)
@@ -185,7 +187,7 @@ class FeasibilityCheck:
                               bound.behaviour.end_arrival(bound, state.cartesian))
                 if prediction.steps[k].blocked:
                     break       # the chain stops there: what follows is not swept
-                held = self._hand_over(steps[state.index], held, prediction.left)
+                held = self._hand_over(steps[state.index], held, taken, prediction.left)
             cs = state.cartesian
             twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                         float(cs.gripper[0]))
@@ -196,9 +198,11 @@ class FeasibilityCheck:
             record.lag_angle = max(record.lag_angle,
                                    float(np.degrees(angle_between(hand, cs.quaternion))))
             open_ = not fingers_closing(active, cs)
-            if not open_ and active.target is not None and active.target not in held:
-                # the fingers close on it: from here (the lift) it goes where the hand goes
-                held = {**held, **self._attached(active.target)}
+            if not open_ and active.target is not None and active.target not in taken:
+                # where it sits in the hand: where the hand is as the fingers close on it
+                # (swept from the next step: lifted off where it stands, it starts as
+                # near its neighbours as it stood)
+                taken.update(self._attached(active.target))
             clearances = self._sweep(active, held, record, (tcp, hand), open_)
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
                 self._steered(active, record, active.behaviour.end_arrival(active, cs))
@@ -221,17 +225,19 @@ class FeasibilityCheck:
         to_hand = to_matrix(hand).T
         return {name: (to_hand @ (pose.position - tcp), to_hand @ to_matrix(pose.orientation))}
 
-    def _hand_over(self, start: BoundStep, held: dict,
+    def _hand_over(self, start: BoundStep, held: dict, taken: dict,
                    left: dict[str, Pose]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        """What the hand carries when ``start`` begins: what it took (attached as the
-        fingers closed) or held when the chain began; nothing once it lets go (what it
-        held is ``left`` where it is, dropped the gap it was set down over)."""
+        """What the hand carries when ``start`` begins: what it held when the chain
+        began, or what a grasp took (as it sat in the hand when the fingers closed);
+        nothing once it lets go (what it held is ``left`` where it is, dropped the gap
+        it was set down over)."""
         if isinstance(start.behaviour, Release):
             for name, pose in self._carried(held).items():
                 left[name] = Pose(pose.position - [0.0, 0.0, PLACE_GAP], pose.orientation)
             return {}
         if start.carried is not None and start.carried not in held:
-            return self._attached(start.carried)
+            return {start.carried: taken[start.carried]} if start.carried in taken else \
+                self._attached(start.carried)
         return held
 
     def _carried(self, held: dict, pose: tuple[np.ndarray, np.ndarray] | None = None
