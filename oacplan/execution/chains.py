@@ -67,7 +67,7 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
         following = (first + end, steps[first + end]) if end < len(bound) else None
         timing["binding"] += time.perf_counter() - clock
         blocked = _predicted_block(run, chain, timing, following)
-        if blocked is not None and blocked.retake is None:
+        if blocked is not None and blocked.spoils is None:
             chain, blocked = _other_approaches(run, steps[first:first + end], first, chain,
                                                blocked, timing, following)
         if blocked is not None:
@@ -100,10 +100,10 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
 def _excluded(run, bound, blocked) -> tuple[str | None, ...]:
     """The arguments with which a blocked step is ruled out: its own; but a step whose
     goal is where it puts its object (:attr:`Behaviour.goal_alone`) blocked near that
-    goal, or because its object could not be taken again from there, is ruled out from
-    anywhere (its other arguments None)."""
+    goal, or where its object spoils the next step (:mod:`.lookahead`), is ruled out
+    from anywhere (its other arguments None)."""
     region = run.options.parameters.feasibility.goal_region
-    at_goal = blocked.retake is not None or (blocked.goal_distance is not None
+    at_goal = blocked.spoils is not None or (blocked.goal_distance is not None
                                              and blocked.goal_distance <= region)
     if not (bound.behaviour.goal_alone and at_goal):
         return bound.args
@@ -117,15 +117,19 @@ def _predicted(blocked) -> str:
 
 
 def _prediction_text(blocked) -> str:
-    if blocked.retake is not None:
-        return ("set its object down where the next grasp of it would "
-                + _prediction_text(blocked.retake))
+    if blocked.spoils is not None:
+        return (f"set its object down where step {blocked.spoils.step + 1} would "
+                + _prediction_text(blocked.spoils))
     if blocked.runs_into:
         return (f"run its {blocked.touched_by} {-1e3 * blocked.touch:.0f} mm "
                 "into the object it grasps before the fingers close")
     if blocked.clearance < blocked.margin:
         return (f"pass {1e3 * blocked.clearance:.0f} mm from "
                 f"{blocked.obstacle} (its {blocked.part})")
+    if blocked.arrival is None or blocked.arrival <= blocked.tolerance:
+        # a look-ahead's step that gets through only where the arm cannot follow it
+        return (f"have the arm trail it by {1e3 * blocked.lag:.0f} mm and "
+                f"{blocked.lag_angle:.0f} degrees")
     return (f"pass {1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} "
             f"(its {blocked.part}), steered {1e3 * blocked.arrival:.0f} mm off its goal")
 

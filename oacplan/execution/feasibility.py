@@ -62,10 +62,13 @@ class StepGeometry:
     touch: float = float("inf")
     touched_by: str | None = None
     touch_margin: float = float("inf")
-    # a place's: the grasp that is to take its object again from where it sets it down,
-    # predicted from the start posture (its nearest-taught approach, when none gets
-    # through: the place is only worth running if the object can be taken from there)
-    retake: StepGeometry | None = None
+    # a place's: the next chain's first step (a grasp), predicted from the start
+    # posture with this chain's objects where it leaves them, when no approach of it
+    # gets through because of where this place sets its object down (the nearest-taught
+    # approach's geometry; :mod:`.lookahead`), and the object while whose standing
+    # where it stands the place is blocked
+    spoils: StepGeometry | None = None
+    spoiled_for: str | None = None
 
     @property
     def runs_into(self) -> bool:
@@ -85,18 +88,19 @@ class StepGeometry:
 
     def clears(self, room: float = 1.0) -> bool:
         """Whether the step clears its margins ``room`` times over (its arrival within
-        its tolerance over ``room``) and its object can be taken again (a place's)."""
+        its tolerance over ``room``) and spoils no next step (a place)."""
         return self.clearance >= room * self.margin and \
             self.touch >= -self.touch_margin / room and \
             (self.arrival is None or self.arrival <= self.tolerance / room) and \
-            self.retake is None
+            self.spoils is None
 
     @property
     def blocker(self) -> str | None:
         """The obstacle that blocks the step (None: none, or it runs into what it grasps,
-        which no obstacle moved away would change); a place's retake's."""
-        if self.retake is not None:
-            return self.retake.blocker
+        which no obstacle moved away would change); for a place that spoils the next
+        step, what that step is blocked by or is to grasp (:attr:`spoiled_for`)."""
+        if self.spoils is not None:
+            return self.spoiled_for
         return None if self.runs_into else self.obstacle
 
     def to_json(self) -> dict:
@@ -109,7 +113,8 @@ class StepGeometry:
                    if self.arrival is not None else {}),
                 **({"touch": self.touch, "touched_by": self.touched_by,
                     "touch_margin": self.touch_margin} if np.isfinite(self.touch) else {}),
-                **({"retake": self.retake.to_json()} if self.retake is not None else {})}
+                **({"spoils": self.spoils.to_json(), "spoiled_for": self.spoiled_for}
+                   if self.spoils is not None else {})}
 
 
 @dataclass

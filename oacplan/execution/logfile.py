@@ -84,6 +84,14 @@ def _approach(value) -> bool:
         _number(value.get("turn", 0.0)) and value.get("coupled", False) is False
 
 
+def _geometry(g) -> bool:
+    """A step's predicted geometry: ``{step, clearance, ...}``, and the next step's it
+    spoils (``spoils``), likewise."""
+    return isinstance(g, dict) and _whole(g.get("step")) and \
+        (g.get("clearance") is None or _number(g.get("clearance"))) and \
+        ("spoils" not in g or _geometry(g["spoils"]))
+
+
 # record kind -> field -> (check, what is expected); the fields ``show`` reads (``?``:
 # checked where present).
 FIELDS = {
@@ -112,10 +120,8 @@ FIELDS = {
     "replan": {"count": (_whole, "a whole number"), "reason": (_text, "a text")},
     "perturb": {"fault": (_text, "a fault kind")},
     "feasibility": {"margin": (_number, "a distance (m)"),
-                    "steps": (lambda v: isinstance(v, list) and all(
-                        isinstance(g, dict) and _whole(g.get("step"))
-                        and (g.get("clearance") is None or _number(g.get("clearance")))
-                        for g in v), "a list of {step, clearance, obstacle, part}"),
+                    "steps": (lambda v: isinstance(v, list) and all(_geometry(g) for g in v),
+                              "a list of {step, clearance, obstacle, part}"),
                     "approaches?": (lambda v: isinstance(v, dict) and all(
                         _approach(a) for a in v.values()),
                         "a mapping step -> {turn: degrees, coupled: false}")},

@@ -86,9 +86,9 @@ def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
 
 def _what_blocks(g: dict, margin: float) -> str | None:
     """What blocks a step's predicted geometry ``g`` (None: nothing)."""
-    if "retake" in g:
-        return "sets its object down where the next grasp " + \
-            (_what_blocks(g["retake"], margin) or "is blocked")
+    if "spoils" in g:
+        return f"sets its object down where step {g['spoils']['step'] + 1} " + \
+            (_what_blocks(g["spoils"], margin) or _lag(g["spoils"]))
     close = g["clearance"] is not None and g["clearance"] < g.get("margin", margin)
     steered = all(isinstance(g.get(k), (int, float)) for k in ("arrival", "tolerance")) \
         and g["arrival"] > g["tolerance"]
@@ -101,6 +101,14 @@ def _what_blocks(g: dict, margin: float) -> str | None:
     if steered:
         return f"steered {1e3 * g['arrival']:.0f} mm off its goal by {g['obstacle']}"
     return None
+
+
+def _lag(g: dict) -> str:
+    """How far the twin trailed a step's movement (``g``: its geometry)."""
+    lag, angle = g.get("lag"), g.get("lag_angle")
+    if isinstance(lag, (int, float)) and isinstance(angle, (int, float)):
+        return f"has the arm trail it by {1e3 * lag:.0f} mm and {angle:.0f} degrees"
+    return "is blocked"
 
 
 def _note(record: dict, text: str, width: int) -> tuple[str, ...]:

@@ -58,7 +58,7 @@ def test_a_place_whose_object_cannot_be_taken_again_is_ruled_out_from_anywhere()
     retake = StepGeometry(6, margin=0.012, clearance=0.015, obstacle="cup3", part="hand",
                           arrival=0.05, tolerance=0.015)
     place = StepGeometry(4, margin=0.005, clearance=0.03, obstacle="cup3", part="bottle",
-                         goal_distance=0.3, retake=retake)
+                         goal_distance=0.3, spoils=retake, spoiled_for="cup3")
     assert place.blocked and place.blocker == "cup3"
     bound = SimpleNamespace(args=("bottle", "home", "spot_b"), carried="bottle",
                             behaviour=SimpleNamespace(goal_alone=True),

@@ -86,7 +86,7 @@ def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):
     retake = Step("grasp_bottle", ("bottle", "spot_b"), (), (), (), ())
     prediction, outcomes, poses, then = looked_ahead(task, turned, retake)
     place = prediction.steps[1]
-    assert place.clearance > place.margin and place.retake is not None
+    assert place.clearance > place.margin and place.spoils is not None
     assert prediction.infeasible is place and place.blocker == "cup3"
     # the simulator agrees: the place sets the bottle down upright within a few mm of
     # where the sweep left it ...
@@ -96,5 +96,5 @@ def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):
     assert abs(prediction.left["bottle"].position[2] - landed[2]) < 0.003
     # ... and the grasp bound from there is blocked by cup3 as the look-ahead predicted
     # (the nearest-taught approach: the coupling steers the hand off the grasp point)
-    assert then.blocked and then.obstacle == place.retake.obstacle == "cup3"
-    assert abs(then.clearance - place.retake.clearance) < 0.005
+    assert then.blocked and then.obstacle == place.spoils.obstacle == "cup3"
+    assert abs(then.clearance - place.spoils.clearance) < 0.005

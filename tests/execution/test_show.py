@@ -29,9 +29,13 @@ FEASIBILITY = {
          "touch_margin": 0.005},
         {"step": 4, "obstacle": "cup3", "part": "bottle", "clearance": 0.03, "margin": 0.005,
          "lag": 0.01, "lag_angle": 0.1,
-         "retake": {"step": 6, "obstacle": "cup3", "part": "hand", "clearance": 0.015,
+         "spoils": {"step": 6, "obstacle": "cup3", "part": "hand", "clearance": 0.015,
                     "margin": 0.012, "lag": 0.01, "lag_angle": 0.1, "arrival": 0.05,
-                    "tolerance": 0.015}},
+                    "tolerance": 0.015}, "spoiled_for": "cup3"},
+        {"step": 5, "obstacle": None, "part": None, "clearance": None, "margin": 0.005,
+         "lag": 0.0, "lag_angle": 0.0,
+         "spoils": {"step": 8, "obstacle": "cup1", "part": "hand", "clearance": 0.04,
+                    "margin": 0.012, "lag": 0.031, "lag_angle": 12.0}, "spoiled_for": "cup1"},
     ]}
 
 
@@ -42,8 +46,10 @@ def test_the_blocked_steps_say_why_with_their_approach():
         "predicted: step 1 turned +40 deg runs its leftfinger 11 mm into what it grasps",
         "predicted: step 2 uncoupled steered 28 mm off its goal by box1",
         "predicted: step 3 passes -30 mm from bottle (cup1)",      # step 4: within margin
-        "predicted: step 5 sets its object down where the next grasp steered 50 mm off its "
-        "goal by cup3"]
+        "predicted: step 5 sets its object down where step 7 steered 50 mm off its goal by "
+        "cup3",
+        "predicted: step 6 sets its object down where step 9 has the arm trail it by 31 mm "
+        "and 12 degrees"]
 
 
 def test_an_approach_is_logged_as_what_differs_from_the_taught_movement():
