@@ -1,3 +1,3 @@
-from oacplan.cli import main
+from oacplan.launch import main
 
 raise SystemExit(main())

@@ -4,6 +4,11 @@ movement, with obstacle avoidance, moving goals, monitoring and replanning.
 Modules
 -------
 binding       plan step -> DMP instance (start, goal from perception, orientation, tau)
+approaches    other ways to a step's goal: the movement turned, or uncoupled
+chains        a plan run as chains, each bound, its geometry checked, then executed
+feasibility   a chain's geometry predicted on a kinematic twin before it runs
+lookahead     whether what a chain sets down spoils the next chain's first grasp
+exclusions    ground actions ruled out (while an obstacle stands), told to the planner
 executor      the control loop: one sequenced movement, collision checks, effect checks
 avoidance     Pastor eq. 10 with FCL nearest points on the arm and the obstacles
 arm_geometry  the Panda's links (and what it holds) in python-fcl

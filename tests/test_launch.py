@@ -1,0 +1,35 @@
+"""The command's entry point: an interrupt while the interpreter is still importing the
+command line interface ends the run as one after it does (one line, 128 + the signal)."""
+
+from __future__ import annotations
+
+import builtins
+import signal
+
+import pytest
+
+from oacplan.execution.interrupts import Interrupted
+from oacplan.launch import main
+
+
+@pytest.mark.parametrize("interrupt, code", [(KeyboardInterrupt(), 130),
+                                             (Interrupted(signal.SIGTERM), 143)])
+def test_an_interrupt_while_the_cli_is_imported_is_one_line(monkeypatch, capsys,
+                                                            interrupt, code):
+    real = builtins.__import__
+
+    def importing(name, *args, **kwargs):
+        if name == "oacplan.cli":
+            raise interrupt
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", importing)
+    assert main(["--help"]) == code
+    captured = capsys.readouterr()
+    assert captured.err == "oacplan: interrupted\n" and captured.out == ""
+
+
+def test_the_entry_point_runs_the_cli(capsys):
+    with pytest.raises(SystemExit) as done:
+        main(["--help"])
+    assert done.value.code == 0 and capsys.readouterr().out.startswith("usage: oacplan")
