@@ -1,7 +1,7 @@
 """The geometry of a step, predicted before it runs: a grasp whose path runs through a
 standing cup is predicted to collide (and does, in the simulator), one that runs into
 its own object likewise, a place whose object cannot be taken again from where it
-lands is predicted so, and a task whose direct step is blocked is solved by moving the
+lands, or lands in the way of the next grasp, is predicted so, and a task whose direct step is blocked is solved by moving the
 blocker first."""
 
 from __future__ import annotations
@@ -98,3 +98,23 @@ def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):
     # (the nearest-taught approach: the coupling steers the hand off the grasp point)
     assert then.blocked and then.obstacle == place.spoils.obstacle == "cup3"
     assert abs(then.clearance - place.spoils.clearance) < 0.005
+
+
+def test_a_place_that_sets_its_cup_down_in_the_way_of_the_next_grasp_is_blocked(tmp_path):
+    # cup1 carried to spot_b, 9 cm beyond cup2 on the side cup2's grasp comes from:
+    # the place itself clears cup2, the grasp of cup2 after it would run through cup1
+    task = write_task(tmp_path, "spoil", "  cup1: {type: cup, at: spot_f}\n"
+                      "  cup2: {type: cup, position: [0.50, 0.06]}\n",
+                      "  - (at cup1 spot_b)\n  - hand_empty\n")
+    grasp = Step("grasp_cup", ("cup2", "cup2_stands"), (), (), (), ())
+    prediction, outcomes, poses, then = looked_ahead(task, {}, grasp)
+    place = prediction.steps[1]
+    assert place.clearance > place.margin and place.spoils is not None
+    assert place.spoils.obstacle == "cup1" and place.spoils.clearance < 0.0
+    assert place.blocker == "cup2"         # ruled out while cup2 stands where it does
+    # the simulator agrees: cup1 lands where the sweep left it, and the grasp bound
+    # from there runs into it as predicted
+    assert outcomes == ["ok", "ok", "ok"]
+    landed = poses["cup1"].position
+    assert np.linalg.norm(prediction.left["cup1"].position[:2] - landed[:2]) < 0.008
+    assert then.obstacle == "cup1" and abs(then.clearance - place.spoils.clearance) < 0.005
