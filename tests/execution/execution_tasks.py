@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from contextlib import contextmanager
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -15,42 +16,11 @@ def write_task(directory: Path, name: str, objects: str, goal: str, extra: str =
     return path
 
 
-def predicted_first_step(task: Path, approaches: dict | None = None):
-    """The plan of ``task`` (seed 0) and its first step's predicted geometry
-    (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``approaches``
-    (plan index -> :class:`~oacplan.execution.approaches.Approach`)."""
-    steps, geometry = predicted_steps(task, approaches)
-    return steps, geometry[0]
-
-
-def predicted_steps(task: Path, approaches: dict | None = None):
-    """The plan of ``task`` (seed 0) and its steps' predicted geometry, the plan bound as
-    one chain with ``approaches``."""
-    from oacplan.execution import RunOptions
-    from oacplan.execution.chains import bind_plan
-    from oacplan.execution.feasibility import FeasibilityCheck
-    from oacplan.execution.runlog import RunLog
-    from oacplan.execution.runner import _Run, prepare
-    from oacplan.planning.planner import plan
-    from oacplan.world import World
-
-    options = RunOptions(seed=0)
-    prepared = prepare(task, options)
-    with World(prepared.objects, scene=prepared.task.scene) as world:
-        run = _Run(prepared, world, RunLog(None))
-        steps = plan(prepared.task.domain, prepared.task.problem).steps
-        bound = bind_plan(run.binder, world, steps, run.monitor.expected, 0, approaches)
-        check = FeasibilityCheck(world, options.parameters)
-        try:
-            return steps, check.predict(bound).steps
-        finally:
-            check.close()
-            run.close()
-
-
-def executed_first_chain(task: Path, approaches: dict) -> list[dict]:
-    """The plan of ``task`` (seed 0) bound with ``approaches`` and run in the simulator
-    as one chain, unchecked: each step's summary (its ``step_end`` fields)."""
+@contextmanager
+def first_chain(task: Path, approaches: dict | None = None):
+    """A run of ``task`` (seed 0) set up in its world, its plan and the plan bound as one
+    chain with ``approaches`` (plan index -> :class:`~oacplan.execution.approaches.
+    Approach`): ``(run, steps, chain)``, the runner's :class:`_Run` closed after."""
     from oacplan.execution import RunOptions
     from oacplan.execution.chains import bind_plan
     from oacplan.execution.runlog import RunLog
@@ -63,10 +33,31 @@ def executed_first_chain(task: Path, approaches: dict) -> list[dict]:
         run = _Run(prepared, world, RunLog(None))
         try:
             steps = plan(prepared.task.domain, prepared.task.problem).steps
-            chain = bind_plan(run.binder, world, steps, run.monitor.expected, 0, approaches)
-            return [r.summary() for r in run.executor.run(chain, steps).records]
+            yield run, steps, bind_plan(run.binder, world, steps, run.monitor.expected, 0,
+                                        approaches)
         finally:
             run.close()
+
+
+def predicted_first_step(task: Path, approaches: dict | None = None):
+    """The plan of ``task`` (seed 0) and its first step's predicted geometry
+    (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``approaches``."""
+    steps, geometry = predicted_steps(task, approaches)
+    return steps, geometry[0]
+
+
+def predicted_steps(task: Path, approaches: dict | None = None):
+    """The plan of ``task`` (seed 0) and its steps' predicted geometry, the plan bound as
+    one chain with ``approaches``."""
+    with first_chain(task, approaches) as (run, steps, chain):
+        return steps, run.feasibility.predict(chain).steps
+
+
+def executed_first_chain(task: Path, approaches: dict) -> list[dict]:
+    """The plan of ``task`` (seed 0) bound with ``approaches`` and run in the simulator
+    as one chain, unchecked: each step's summary (its ``step_end`` fields)."""
+    with first_chain(task, approaches) as (run, steps, chain):
+        return [r.summary() for r in run.executor.run(chain, steps).records]
 
 
 def looked_ahead(task: Path, approaches: dict, following):
@@ -75,25 +66,13 @@ def looked_ahead(task: Path, approaches: dict, following):
     simulator, unchecked, and the arm taken to its start posture: the prediction, the
     chain's outcomes, the objects' poses then and ``following`` bound and predicted as
     it would be then (its :class:`~oacplan.execution.feasibility.StepGeometry`)."""
-    from oacplan.execution import RunOptions
     from oacplan.execution.chains import _prediction, bind_plan
-    from oacplan.execution.runlog import RunLog
-    from oacplan.execution.runner import _Run, prepare
-    from oacplan.planning.planner import plan
-    from oacplan.world import World
 
-    prepared = prepare(task, RunOptions(seed=0))
-    with World(prepared.objects, scene=prepared.task.scene) as world:
-        run = _Run(prepared, world, RunLog(None))
-        try:
-            steps = plan(prepared.task.domain, prepared.task.problem).steps
-            chain = bind_plan(run.binder, world, steps, run.monitor.expected, 0, approaches)
-            prediction = _prediction(run, chain, {}, approaches, (len(steps), following))
-            outcomes = [r.summary()["outcome"] for r in run.executor.run(chain, steps).records]
-            posture = run.start_posture
-            run.executor.go_to(posture.position, posture.orientation)
-            poses = run.perception.poses()
-            then = bind_plan(run.binder, world, [following], set(), len(steps))
-            return prediction, outcomes, poses, run.feasibility.predict(then).steps[0]
-        finally:
-            run.close()
+    with first_chain(task, approaches) as (run, steps, chain):
+        prediction = _prediction(run, chain, {}, approaches, (len(steps), following))
+        outcomes = [r.summary()["outcome"] for r in run.executor.run(chain, steps).records]
+        posture = run.start_posture
+        run.executor.go_to(posture.position, posture.orientation)
+        poses = run.perception.poses()
+        then = bind_plan(run.binder, run.world, [following], set(), len(steps))
+        return prediction, outcomes, poses, run.feasibility.predict(then).steps[0]
