@@ -77,22 +77,17 @@ class StepGeometry:
 
     @property
     def blocked(self) -> bool:
-        """Under its margin, steered off its goal, or into the object it grasps."""
-        return not self.clears()
+        """Under its margin, steered off its goal, into the object it grasps, or (a
+        place) spoiling the next step."""
+        return self.clearance < self.margin or self.runs_into or \
+            (self.arrival is not None and self.arrival > self.tolerance) or \
+            self.spoils is not None
 
     def followed(self, parameters) -> bool:
         """Whether the twin followed the step's movement (within the feasibility
         ``parameters``' ``turn_lag`` and ``turn_lag_angle``: a turned movement may ask
         what the arm cannot do)."""
         return self.lag <= parameters.turn_lag and self.lag_angle <= parameters.turn_lag_angle
-
-    def clears(self, room: float = 1.0) -> bool:
-        """Whether the step clears its margins ``room`` times over (its arrival within
-        its tolerance over ``room``) and spoils no next step (a place)."""
-        return self.clearance >= room * self.margin and \
-            self.touch >= -self.touch_margin / room and \
-            (self.arrival is None or self.arrival <= self.tolerance / room) and \
-            self.spoils is None
 
     @property
     def blocker(self) -> str | None:

@@ -5,7 +5,6 @@ taken again from where it lands is ruled out from anywhere."""
 
 from __future__ import annotations
 
-from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -69,13 +68,3 @@ def test_a_place_whose_object_cannot_be_taken_again_is_ruled_out_from_anywhere()
     # its object comes from home here, but it could not be taken from spot_b whatever
     # it came from (its own clearance, 30 cm from the goal, would rule out home alone)
     assert _excluded(run, bound, place) == ("bottle", None, "spot_b")
-
-
-def test_clearing_with_room_takes_every_margin_that_many_times_over():
-    grasp = StepGeometry(0, margin=0.012, clearance=0.02, arrival=0.01, tolerance=0.015,
-                         touch=-0.008, touch_margin=0.02)
-    assert grasp.clears() and not grasp.blocked
-    assert not grasp.clears(2.0)                     # 20 mm < 24 mm
-    assert not replace(grasp, clearance=0.03).clears(2.0)      # arrival 10 mm > 7.5 mm
-    assert replace(grasp, clearance=0.03, arrival=0.007).clears(2.0)
-    assert not replace(grasp, clearance=0.03, arrival=0.007, touch=-0.011).clears(2.0)
