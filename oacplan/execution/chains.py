@@ -117,6 +117,7 @@ def _predicted(blocked) -> str:
 
 
 def _prediction_text(blocked) -> str:
+    """``run ...``, ``pass ...``: what a blocked step's geometry would do."""
     if blocked.spoils is not None:
         return (f"set its object down where step {blocked.spoils.step + 1} would "
                 + _prediction_text(blocked.spoils))
@@ -162,9 +163,10 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
     uncoupled: :mod:`.approaches`), the steps after it bound from its new goal.  Of the
     approaches with which the twin follows every step it sweeps
     (:meth:`StepGeometry.followed`) and the step clears its margin, the one that gets
-    the chain farthest is kept, and of those the one with the most clearance; the first (the
-    nearest the taught movement) that gets the whole chain through with room (``room``
-    times its margin) ends the search.  Then the next blocked step is tried likewise.
+    the chain farthest is kept, and of those the one with the most clearance; the
+    first (the nearest the taught movement) that gets the whole chain through with room
+    (``room`` times its margin) ends the search.  Then the next blocked step is tried
+    likewise.
     """
     p = run.options.parameters.feasibility
     chosen: dict[int, Approach] = {}
