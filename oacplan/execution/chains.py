@@ -52,7 +52,7 @@ def far_below_taught_start(bound, reposition: float) -> bool:
     return bound.start.position[2] < bound.demo.position[0][2] - reposition
 
 
-def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
+def run_plan(run, steps, timing: dict) -> ChainOutcome:
     """Execute a plan as checked chains, applying each completed step to the monitor's
     expected state (``run``: the runner's :class:`~oacplan.execution.runner._Run`)."""
     done = ChainOutcome([])
@@ -93,7 +93,7 @@ def run_plan(run, steps, home, timing: dict) -> ChainOutcome:
             return done
         first += end
         if first < len(steps):
-            run.executor.go_to(*home)
+            run.executor.go_to(*run.home)
     return done
 
 

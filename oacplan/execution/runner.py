@@ -210,6 +210,12 @@ class _Run:
         # the arm as the movements were taught to start (each chain after the first does)
         self.start_posture = world.arm.state()
 
+    @property
+    def home(self) -> tuple:
+        """The start posture's hand pose (position, orientation): where each chain after
+        the first starts and where the hand backs off to before a replan."""
+        return self.start_posture.position, self.start_posture.orientation
+
     def close(self) -> None:
         if self.feasibility is not None:
             self.feasibility.close()
@@ -296,7 +302,6 @@ def _plan_and_execute(run: _Run) -> RunResult:
     timing = {"planning": 0.0, "binding": 0.0, "execution": 0.0}
     log, monitor = run.log, run.monitor
     success, reason, total_steps = False, "", 0
-    home = run.world.arm.tcp_pose()
     problem = task.problem
     while True:
         clock = time.perf_counter()
@@ -319,7 +324,7 @@ def _plan_and_execute(run: _Run) -> RunResult:
             success = all(values.values())
             reason = "" if success else "the plan is empty but the goal does not hold"
             break
-        outcome = run_plan(run, result.steps, home, timing)
+        outcome = run_plan(run, result.steps, timing)
         total_steps += len(outcome.records)
         values = monitor.goal_values()
         if outcome.failed is None and all(values.values()):
@@ -330,7 +335,7 @@ def _plan_and_execute(run: _Run) -> RunResult:
         if _budget_spent(run, outcome.infeasible is not None):
             reason = f"gave up after {run.replans} replans: {why}"
             break
-        problem = _replan(run, result.steps, outcome, why, home)
+        problem = _replan(run, result.steps, outcome, why)
     values = monitor.goal_values()
     log.write("done", success=success, reason=reason, goal=values, replans=run.replans,
               interrupted=False, timing=timing)
@@ -360,7 +365,7 @@ def _budget_spent(run: _Run, geometric: bool) -> bool:
     return run.replans - run.replans_geometric >= run.options.max_replans
 
 
-def _replan(run: _Run, steps, outcome, why: str, home) -> Problem:
+def _replan(run: _Run, steps, outcome, why: str) -> Problem:
     """Count and log a replan; the problem from the world's state now."""
     monitor = run.monitor
     run.replans += 1
@@ -368,7 +373,7 @@ def _replan(run: _Run, steps, outcome, why: str, home) -> Problem:
     failed_in = frozenset(monitor.expected)
     # Back off to the start posture: the movements were taught from there, and
     # a hand stuck at an obstacle must leave it before anything else.
-    run.executor.back_off(*home)
+    run.executor.back_off(*run.home)
     state = monitor.world_state()
     static, places = stand_in_places(run.world, run.task, state)
     if places:          # observed again: the new places' at and clear

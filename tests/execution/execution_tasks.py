@@ -71,8 +71,7 @@ def looked_ahead(task: Path, approaches: dict, following):
     with first_chain(task, approaches) as (run, steps, chain):
         prediction = _prediction(run, chain, {}, approaches, (len(steps), following))
         outcomes = [r.summary()["outcome"] for r in run.executor.run(chain, steps).records]
-        posture = run.start_posture
-        run.executor.go_to(posture.position, posture.orientation)
+        run.executor.go_to(*run.home)
         poses = run.perception.poses()
         then = bind_plan(run.binder, run.world, [following], set(), len(steps))
         return prediction, outcomes, poses, run.feasibility.predict(then).steps[0]
