@@ -10,6 +10,7 @@ feasibility   a chain's geometry predicted on a kinematic twin before it runs
 lookahead     whether what a chain sets down spoils the next chain's first grasp
 exclusions    ground actions ruled out (while an obstacle stands), told to the planner
 executor      the control loop: one sequenced movement, collision checks, effect checks
+correction    a grasp steered off its grasp point brought back onto it before it closes
 avoidance     Pastor eq. 10 with FCL nearest points on the arm and the obstacles
 arm_geometry  the Panda's links (and what it holds) in python-fcl
 monitor       OAC effects checked in the world; the state to replan from

@@ -22,16 +22,36 @@ from __future__ import annotations
 import numpy as np
 
 
+def _response(dmp, time: float, dt: float):
+    """The reproduction's position ``Y_h`` at ``time`` (s of the DMP's own duration),
+    its start ``X_0`` and goal ``G``, and its response ``B(t_h)`` to a unit goal shift."""
+    taught = dmp.rollout(dt=dt)
+    k = min(int(round(time / dt)), len(taught.t) - 1)
+    goal = dmp.linear.goal[:3]
+    unit = dmp.rollout(dt=dt, goal_position=goal + [1.0, 0.0, 0.0])
+    return (taught.position[k], taught.position[0], goal,
+            float(unit.position[k, 0] - taught.position[k, 0]))
+
+
 def goal_offset_at(dmp, time: float, start, point, dt: float = 0.01) -> np.ndarray:
     """``g - P`` (module docstring) for a movement of ``dmp`` from ``start`` whose pose at
     ``time`` (s of the DMP's own duration) is to be the reproduction's relative to
     ``point``; kept as the step's offset while perception moves ``point``."""
     start, point = np.asarray(start, dtype=float), np.asarray(point, dtype=float)
-    taught = dmp.rollout(dt=dt)
-    k = min(int(round(time / dt)), len(taught.t) - 1)
-    taught_goal = dmp.linear.goal[:3]
-    unit = dmp.rollout(dt=dt, goal_position=taught_goal + [1.0, 0.0, 0.0])
-    response = float(unit.position[k, 0] - taught.position[k, 0])
-    shift = start - taught.position[0]
+    _, taught_start, taught_goal, response = _response(dmp, time, dt)
+    shift = start - taught_start
     goal = taught_goal + shift + (point - taught_goal - shift) / response
+    return goal - point
+
+
+def goal_through(dmp, time: float, start, point, dt: float = 0.01) -> np.ndarray:
+    """``g - P`` for a movement of ``dmp`` from ``start`` that is *at* ``point`` at
+    ``time``: ``y(t_h) = P`` in the module docstring's relation, so
+    ``g = G + Δx_0 + (P - Y_h - Δx_0) / B(t_h)`` (a grasp at its grasp point, whatever
+    the taught movement did after it: an example library's blend need not lift as the
+    nearest example did)."""
+    start, point = np.asarray(start, dtype=float), np.asarray(point, dtype=float)
+    at, taught_start, taught_goal, response = _response(dmp, time, dt)
+    shift = start - taught_start
+    goal = taught_goal + shift + (point - at - shift) / response
     return goal - point

@@ -45,17 +45,14 @@ class BoundedAvoidance(CouplingTerm):
         return p if norm <= self.bound else p * (self.bound / norm)
 
 
-def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float,
+def coupling_terms(clearances: list[Clearance], tcp, tau: float, scale: float,
                    influence: float,
                    parameters: AvoidanceParameters = AvoidanceParameters()
                    ) -> list[CouplingTerm]:
-    """Eq. 10 terms for the obstacles within ``influence`` (m) of the arm (bounded).
-
-    The term fades with the phase (linearly below ``fade_phase``): near its goal the
-    movement must arrive where it was bound to (a grasp beside an obstacle), and the
-    collision check still guards that last part.
-    """
-    if influence <= 0.0:           # an uncoupled movement
+    """Eq. 10 terms for the obstacles within ``influence`` (m) of the arm (bounded),
+    times ``scale`` (the step's behaviour fades them near its goal:
+    :meth:`~oacplan.execution.behaviours.Behaviour.coupling_scale`)."""
+    if influence <= 0.0 or scale <= 0.0:           # an uncoupled movement
         return []
     p = parameters
     y = np.asarray(tcp, dtype=float)
@@ -68,5 +65,4 @@ def coupling_terms(clearances: list[Clearance], tcp, tau: float, phase: float,
             continue
         terms.append(ObstacleAvoidance(y + gap, gamma=p.gamma, beta=p.beta,
                                        falloff=p.falloff))
-    return [BoundedAvoidance(terms, tau, p.limit, min(1.0, phase / p.fade_phase))] \
-        if terms else []
+    return [BoundedAvoidance(terms, tau, p.limit, scale)] if terms else []

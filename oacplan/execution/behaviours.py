@@ -10,7 +10,9 @@ plain movement:
 ``move``   follows its movement, carrying what the hand holds (the default)
 ``grasp``  closes the fingers on its object where they were taught to close: the phase
            waits for a lagging hand (Pastor eq. 2), the obstacle coupling acts only very
-           near, and the goal is where the fingers close, not where the lift ends
+           near, a hand it steered off the grasp point is brought back onto it first
+           (:mod:`.correction`), and the goal is where the fingers close, not where the
+           lift ends
 ``place``  sets the carried object down upright as it sits in the hand now
            (:class:`~oacplan.execution.held.HeldPose`)
 ``release``opens the fingers
@@ -30,11 +32,11 @@ from dataclasses import replace
 import numpy as np
 
 from oacplan.execution.approaches import Approach
-from oacplan.execution.arrival import goal_offset_at
+from oacplan.execution.arrival import goal_offset_at, goal_through
 from oacplan.execution.held import HeldPose
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.execution.pouring import PourFeedback, full_tilt_time
-from oacplan.world.frames import angle_between
+from oacplan.world.frames import angle_between, to_matrix
 from oacplan.world.gripper import CLOSING, MAX_OPENING, grip_command, reach_end
 
 
@@ -87,8 +89,9 @@ class Behaviour:
         """The object the step closes the fingers on (None: none)."""
         return None
 
-    def goal_correction(self, dmp, demo, start_position, goal_position):
-        """An offset added to the bound goal, or None."""
+    def goal_offset(self, dmp, demo, start_position, point) -> np.ndarray | None:
+        """The goal's offset (m) from ``point``, where the movement of ``dmp`` from
+        ``start_position`` acts (None: what the taught movement did after it)."""
         return None
 
     def approaches(self) -> tuple[Approach, ...]:
@@ -100,22 +103,41 @@ class Behaviour:
         """The movement turned by each of the parameters' ``turns``."""
         return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
-    def turned_correction(self, dmp, demo, start_position, goal_position):
-        """An offset added to the bound goal of a turned movement, or None:
-        :meth:`goal_correction`'s unless the turn needs one of its own."""
-        return self.goal_correction(dmp, demo, start_position, goal_position)
-
     # -- running ---------------------------------------------------------------------
 
     def begin(self, executor, bound, start) -> None:
         """The step becomes the active one; ``start`` is the hand-over state (None for
-        the first step of a chain, which starts where it was bound from)."""
-        if start is not None:
-            bound.start = start
+        the first step of a chain, which starts where it was bound from).  Bound before
+        the chain ran, its start and the objects were predicted: the goal's offset is
+        bound again from where the hand and the objects are now."""
+        if start is None:
+            return
+        bound.start = start
+        point = executor.binder.goal_position(bound) - bound.offset
+        offset = self.goal_offset(bound.dmp, bound.demo, start.position, point)
+        if offset is not None:
+            bound.offset = offset
 
     def holds(self, phase: float, dt: float) -> bool:
         """Whether the movement's phase is held this tick."""
         return False
+
+    def acting_point(self, bound, state, goal) -> np.ndarray | None:
+        """Where (m) the movement in ``state`` is about to act, its goal being at
+        ``goal`` now (None: not yet, or nowhere in particular): a hand off it by more
+        than :attr:`arrival_tolerance` is brought back onto it first (:mod:`.correction`)."""
+        return None
+
+    def way_back(self, state, point) -> list[np.ndarray]:
+        """The via points (m) of the hand's way from where the movement in ``state`` has
+        it to ``point``, where it acts (:meth:`acting_point`): none, straight there."""
+        return []
+
+    def coupling_scale(self, bound, state) -> float:
+        """The share of the obstacle coupling for the movement in ``state``: it fades
+        linearly below phase ``fade_phase``, as near its goal the movement must arrive
+        where it was bound (the collision check still guards that last part)."""
+        return min(1.0, state.linear.phase / self.parameters.avoidance.fade_phase)
 
     def arrival(self, bound, state) -> float | None:
         """How far (m) from where it acts the movement in ``state`` has the hand, once it
@@ -236,13 +258,15 @@ class Grasp(Behaviour):
     def target(self, values: dict[str, str], movement) -> str | None:
         return values[movement.goal["gripper"].variable]
 
-    def turned_correction(self, dmp, demo, start_position, goal_position):
-        # Turned, the movement starts from a side it was not taught from: eq. 6's start
-        # term has not faded when the fingers close, and would close them off the grasp
-        # point (20-30 mm at 20 degrees); the goal is set so the hand is there then.
+    def goal_offset(self, dmp, demo, start_position, point) -> np.ndarray | None:
+        # The goal that has the hand at the grasp point when the fingers start to close
+        # (eq. 6's linearity, arrival.py): started elsewhere than taught (turned, or
+        # after a release), eq. 6's start term has not faded then (20-30 mm off at 20
+        # degrees), and a blend of examples beyond the grid (a bottle at spot_e) does
+        # not reach where its nearest example did (27 mm)
         taught = demo.t[self.goal_anchor(demo)] - demo.t[0]
-        return goal_offset_at(dmp, dmp.tau * taught / (demo.t[-1] - demo.t[0]),
-                              start_position, goal_position)
+        return goal_through(dmp, dmp.tau * taught / (demo.t[-1] - demo.t[0]),
+                            start_position, point)
 
     @property
     def influence(self) -> float:
@@ -256,9 +280,30 @@ class Grasp(Behaviour):
         super().__init__(parameters)
         self.closing_error: tuple[float, float] | None = None
 
+    def acting_point(self, bound, state, goal) -> np.ndarray | None:
+        # the grasp point, once the movement starts to close the fingers: the coupling
+        # may have steered the hand off it (a cup 14-17 mm beside the way: 28-31 mm)
+        return goal - bound.offset if fingers_closing(bound, state) else None
+
+    def way_back(self, state, point) -> list[np.ndarray]:
+        # as the teacher came in: along the hand's approach axis (its z) for the last
+        # part, so the open fingers do not sweep sideways through the object: first onto
+        # that line, backed off to ``correction_standoff`` if nearer
+        axis = to_matrix(state.quaternion)[:, 2]
+        offset = state.position - point
+        depth = max(-float(offset @ axis), self.parameters.chain.correction_standoff)
+        aside = offset - (offset @ axis) * axis
+        if np.linalg.norm(aside) <= self.arrival_tolerance:
+            return []
+        return [point - depth * axis]
+
+    def coupling_scale(self, bound, state) -> float:
+        # none once the fingers close: the hand is on the grasp point
+        return 0.0 if fingers_closing(bound, state) else super().coupling_scale(bound, state)
+
     def arrival(self, bound, state) -> float | None:
-        # the movement's hand when the fingers start to close, against the grasp point:
-        # the coupling may have steered it off (a cup 14-17 mm beside the way: 28-31 mm)
+        # the movement's hand when the fingers start to close, against the grasp point
+        # (brought back onto it if the coupling steered it off: :meth:`acting_point`)
         if not fingers_closing(bound, state):
             return None
         return float(np.linalg.norm(state.position - (bound.goal.position - bound.offset)))
@@ -369,17 +414,12 @@ class Pour(Behaviour):
         # taught start), eq. 6's start term dips and bends the carry into the cup.
         return set(args) - {values[movement.goal["position"].variable]}
 
-    def goal_correction(self, dmp, demo, start_position, goal_position):
+    def goal_offset(self, dmp, demo, start_position, point) -> np.ndarray | None:
+        # at the taught full tilt the pourer is where the taught one was, over the cup
         return goal_offset_at(dmp, full_tilt_time(demo.t, demo.orientation),
-                                start_position, goal_position)
+                              start_position, point)
 
     def begin(self, executor, bound, start) -> None:
-        if start is not None:
-            # a pour does not close the hand: its offset is the correction alone, from
-            # where it really starts
-            point = executor.binder.goal_position(bound) - bound.offset
-            hold = full_tilt_time(bound.demo.t, bound.demo.orientation)
-            bound.offset = goal_offset_at(bound.dmp, hold, start.position, point)
         super().begin(executor, bound, start)
         if bound.carried is not None:
             receptacle = executor.binder.argument(bound, bound.movement.goal["position"].variable)

@@ -17,7 +17,10 @@ to the objects.  Binding turns that into a DMP instance:
 
   with :math:`t_a` the instant the fingers start to close for a grasp, the end
   otherwise.  This is Pastor's generalization by the goal (section II): the goal moves
-  with the object;
+  with the object.  Where the hand must be at the point at :math:`t_a` although the
+  movement starts elsewhere than taught, the behaviour sets the offset instead by
+  eq. 6's linearity (:meth:`~oacplan.execution.behaviours.Behaviour.goal_offset`,
+  :mod:`oacplan.execution.arrival`: a grasp, a pour), once more when the step starts;
 - **goal orientation**: ``approach`` propagates the position DMP from the start to the
   goal and points the hand along the average of its velocity at the end of the reach
   (Pastor section IV-B); ``demo`` the demonstrated final one, ``start`` the current one;
@@ -305,14 +308,13 @@ class Binder:
         # the orientation first unless it is the approach.
         quaternion = self._orientation(orientation_binding, values, start, dmp)
         tau = max(float(movement.duration), shortest_tau(demo, self.parameters.speed))
-        position = self.point(movement.goal["position"], values,
-                              quaternion if quaternion is not None else start.quaternion,
-                              carried, start, demo) + offset
-        correction = (behaviour.turned_correction if approach.turn
-                      else behaviour.goal_correction)(
-            dmp, demo, start.position, position)
-        if correction is not None:
-            offset, position = offset + correction, position + correction
+        point = self.point(movement.goal["position"], values,
+                           quaternion if quaternion is not None else start.quaternion,
+                           carried, start, demo)
+        bound_offset = behaviour.goal_offset(dmp, demo, start.position, point)
+        if bound_offset is not None:
+            offset = bound_offset
+        position = point + offset
         if quaternion is None:     # approach: Pastor IV-B
             quaternion = self.approach(dmp, demo, start, position, tau)
         touched = behaviour.may_touch(args, values, movement)

@@ -31,6 +31,7 @@ import numpy as np
 from oacplan.dmp import Sequencer, SequenceState
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.binding import BoundStep, Goal
+from oacplan.execution.correction import Corrector
 from oacplan.execution.parameters import ChainParameters, ExecutionParameters
 from oacplan.execution.recorders import TickSample
 from oacplan.world.gripper import CLOSING, MAX_OPENING
@@ -52,6 +53,7 @@ class StepRecord:
     path: list[list[float]] = field(default_factory=list)
     clearance: list[list[float]] = field(default_factory=list)
     extra: dict = field(default_factory=dict)      # what its behaviour reports
+    correction: float | None = None     # m the hand was brought back (:mod:`.correction`)
 
     def summary(self) -> dict:
         e = np.asarray(self.errors) if self.errors else np.zeros(1)
@@ -62,7 +64,9 @@ class StepRecord:
                 else float(self.min_clearance),
                 "nearest_obstacle": self.nearest,
                 "duration": float((self.end_time or self.start_time) - self.start_time),
-                "path": self.path, "clearance": self.clearance, **self.extra}
+                "path": self.path, "clearance": self.clearance,
+                **({} if self.correction is None else {"correction": self.correction}),
+                **self.extra}
 
 
 @dataclass
@@ -101,7 +105,7 @@ class _Chain:
     record, the effects still to be checked."""
 
     def __init__(self, steps: list[BoundStep], plan_steps, sequencer: Sequencer,
-                 state: SequenceState):
+                 state: SequenceState, corrector: Corrector):
         self.steps, self.plan_steps = steps, plan_steps
         self.sequencer = sequencer
         self.state = state
@@ -109,6 +113,7 @@ class _Chain:
         self.pending: list[tuple[int, float]] = []       # (chain position, deadline)
         self.clearances: list = []
         self.next_check = 0.0
+        self.corrector = corrector
 
     @property
     def active(self) -> BoundStep:
@@ -180,7 +185,7 @@ class Executor:
         chain = _Chain(steps, plan_steps, sequencer, sequencer.initial_state(
             start_position=arm.position, start_quaternion=arm.orientation,
             start_gripper=[arm.opening], start_velocity=arm.linear_velocity,
-            start_angular_velocity=arm.angular_velocity))
+            start_angular_velocity=arm.angular_velocity), Corrector(self.parameters.chain))
         chain.outcome.records.append(StepRecord(steps[0].index, self.world.time))
         self._log_start(steps[0], chain.state.cartesian)
         self.motions.start()
@@ -193,33 +198,43 @@ class Executor:
         world = self.world
         k, bound, cs = chain.state.index, chain.active, chain.state.cartesian
         measured = world.arm.state()
-        held = bound.behaviour.holds(cs.linear.phase, world.dt)
+        goal = self.binder.goal_position(bound)       # perceived now (a moving goal)
+        held = chain.corrector.active is not None or \
+            bound.behaviour.holds(cs.linear.phase, world.dt)
         if not held:
-            self._advance(chain, k, measured)
+            self._advance(chain, k, measured, goal)
         if chain.state.index != k:
             self._switch(chain, k)
-        bound, cs = chain.active, chain.state.cartesian
+            goal = self.binder.goal_position(chain.active)
+        bound = chain.active
+        # brought back onto where it acts (the movement held: :mod:`.correction`)
+        chain.state, correcting = chain.corrector.held(chain.state, bound, goal, world.time)
+        chain.record.correction = chain.corrector.distances.get(chain.state.index)
+        cs = chain.state.cartesian
         # held: the phase waits, the hand stays where the movement is (at rest there)
         velocity = (np.zeros(3), np.zeros(3)) if held else (cs.velocity, cs.angular_velocity)
         position, quaternion = bound.behaviour.command(cs.position, cs.quaternion)
-        world.controller.tick(position, quaternion,
-                              bound.behaviour.finger_command(bound, cs), *velocity,
-                              state=measured)
+        fingers = bound.behaviour.finger_command(bound, cs)
+        if correcting is not None:          # the fingers stay as the step began
+            position, velocity = correcting[0], (correcting[1], np.zeros(3))
+            fingers = bound.start.gripper
+        world.controller.tick(position, quaternion, fingers, *velocity, state=measured)
         world.step()
         self.ticks += 1
-        bound.behaviour.observe(self, bound, cs, measured)
+        if correcting is None:
+            bound.behaviour.observe(self, bound, cs, measured)
         self.motions.tick()
         if self.perturber is not None:
             self.perturber.tick(bound.index, world.time - chain.record.start_time)
         return self._observe(chain, bound, Pose(position, quaternion))
 
-    def _advance(self, chain: _Chain, k: int, measured) -> None:
-        """The sequencer's step: goal from perception now, obstacle coupling, phase
+    def _advance(self, chain: _Chain, k: int, measured, goal: np.ndarray) -> None:
+        """The sequencer's step: ``goal`` from perception now, obstacle coupling, phase
         stopping on the measured hand."""
         bound, cs = chain.steps[k], chain.state.cartesian
         behaviour = bound.behaviour
-        goal = self.binder.goal_position(bound)
-        terms = coupling_terms(chain.clearances, cs.position, bound.tau, cs.linear.phase,
+        terms = coupling_terms(chain.clearances, cs.position, bound.tau,
+                               behaviour.coupling_scale(bound, cs),
                                bound.influence, self.parameters.avoidance) \
             if self.avoid else []
         if k + 1 < len(chain.steps) and chain.steps[k + 1].follows_hand:

@@ -26,6 +26,7 @@ import numpy as np
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.behaviours import Release, fingers_closing
 from oacplan.execution.binding import BoundStep
+from oacplan.execution.correction import Corrector
 from oacplan.execution.executor import sequence
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.world.arm import ArmState
@@ -174,40 +175,60 @@ class FeasibilityCheck:
                                  for b in steps], p.feasibility.margin)
         limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
         clearances = self._sweep(steps[0], held, prediction.steps[0])
-        for _ in range(limit):
-            k, cs = state.index, state.cartesian
+        corrector = Corrector(p.chain)
+        for tick in range(limit):
+            k = state.index
             bound = steps[k]
-            # the obstacle coupling acts as it will when the step runs (Pastor eq. 10)
-            terms = coupling_terms(clearances, cs.position, bound.tau, cs.linear.phase,
-                                   bound.influence, p.avoidance) \
-                if self.avoid else []
-            state = sequencer.step(state, self.dt, coupling=terms or None)
-            if state.index != k:
-                self._steered(bound, prediction.steps[k],
-                              bound.behaviour.end_arrival(bound, state.cartesian))
-                if prediction.steps[k].blocked:
-                    break       # the chain stops there: what follows is not swept
-                held = self._hand_over(steps[state.index], held, taken, prediction.left)
+            if corrector.active is None:
+                cs = state.cartesian
+                # the obstacle coupling acts as it will when the step runs (Pastor eq. 10)
+                terms = coupling_terms(clearances, cs.position, bound.tau,
+                                       bound.behaviour.coupling_scale(bound, cs),
+                                       bound.influence, p.avoidance) \
+                    if self.avoid else []
+                state = sequencer.step(state, self.dt, coupling=terms or None)
+                if state.index != k:
+                    self._steered(bound, prediction.steps[k],
+                                  bound.behaviour.end_arrival(bound, state.cartesian))
+                    if prediction.steps[k].blocked:
+                        break       # the chain stops there: what follows is not swept
+                    held = self._hand_over(steps[state.index], held, taken, prediction.left)
+            active = steps[state.index]
+            state, correcting = corrector.held(state, active, active.goal.position,
+                                               tick * self.dt)
             cs = state.cartesian
-            twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
-                        float(cs.gripper[0]))
-            record, active = prediction.steps[state.index], steps[state.index]
-            self._steered(active, record, active.behaviour.arrival(active, cs))
-            tcp, hand = twin.tcp_pose()
-            record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
-            record.lag_angle = max(record.lag_angle,
-                                   float(np.degrees(angle_between(hand, cs.quaternion))))
-            open_ = not fingers_closing(active, cs)
-            if not open_ and active.target is not None and active.target not in taken:
-                # where it sits in the hand: where the hand is as the fingers close on it
-                # (swept from the next step: lifted off where it stands, it starts as
-                # near its neighbours as it stood)
-                taken.update(self._attached(active.target))
-            clearances = self._sweep(active, held, record, (tcp, hand), open_)
+            if correcting is not None:
+                # held while the hand is brought back onto where it acts, uncoupled
+                twin.follow(correcting[0], cs.quaternion, correcting[1], np.zeros(3),
+                            active.start.gripper)
+                clearances = self._sweep(active, held, prediction.steps[state.index])
+                continue
+            record = prediction.steps[state.index]
+            clearances = self._follow(active, cs, record, held, taken)
             if state.index + 1 == len(steps) and cs.linear.phase <= p.chain.end_phase:
                 self._steered(active, record, active.behaviour.end_arrival(active, cs))
                 break
         return prediction
+
+    def _follow(self, active: BoundStep, cs, record: StepGeometry, held: dict,
+                taken: dict) -> list:
+        """The twin follows the movement in ``cs`` of step ``active`` (predicted in
+        ``record``) for a tick: its arrival and lag, what its fingers take
+        (``taken``), its clearances."""
+        self.twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
+                         float(cs.gripper[0]))
+        self._steered(active, record, active.behaviour.arrival(active, cs))
+        tcp, hand = self.twin.tcp_pose()
+        record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
+        record.lag_angle = max(record.lag_angle,
+                               float(np.degrees(angle_between(hand, cs.quaternion))))
+        open_ = not fingers_closing(active, cs)
+        if not open_ and active.target is not None and active.target not in taken:
+            # where it sits in the hand: where the hand is as the fingers close on it
+            # (swept from the next step: lifted off where it stands, it starts as near
+            # its neighbours as it stood)
+            taken.update(self._attached(active.target))
+        return self._sweep(active, held, record, (tcp, hand), open_)
 
     def _steered(self, bound: BoundStep, record: StepGeometry, arrival: float | None) -> None:
         """Keep ``arrival`` (m off where the step acts) as the step's if it is the first

@@ -40,6 +40,15 @@ class ChainParameters:
     # m from its grasp point at which a hand closing the fingers is off target: an open
     # Panda hand is 8 cm wide and a cup 5.5 cm, 5 mm off either way still centres it
     grasp_tolerance: float = 0.005
+    # m/s and s: a grasp the coupling steered off its grasp point is brought back onto
+    # it before the fingers close (:mod:`oacplan.execution.correction`) at the taught
+    # grasps' final pace: the teacher's last 5 cm take 0.52-0.63 s, its last 2 cm 0.36-0.41 s
+    correction_speed: float = 0.095
+    correction_time: float = 0.38
+    # m back along its approach from the grasp point at which a grasp brought back
+    # comes onto its approach line: the fingertips, 1 cm past the TCP, then clear a
+    # bottle's 32.5 mm radius by 7 mm (the teacher slid in from 12 cm)
+    correction_standoff: float = 0.05
     # m from its place at which a set-down object is off target: a place's 4 cm radius
     # (beyond it the object is at no place) less the arm's 5 mm lag
     place_tolerance: float = 0.035

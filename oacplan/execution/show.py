@@ -34,7 +34,8 @@ def table(records: list[dict]) -> str:
             rows.append((str(r["step"] + 1), f"{r['time']:.2f}",
                          "(" + " ".join((r["action"], *r["arguments"])) + ")"
                          + (f" {other[r['step']]}" if other.get(r["step"]) else ""),
-                         r["outcome"],
+                         r["outcome"] + ("" if r.get("correction") is None else
+                                         f" (brought back {1e3 * r['correction']:.0f} mm)"),
                          "-" if goal is None else
                          f"{goal['position_mm']:.1f}/{goal['angle_deg']:.1f}",
                          f"{1e3 * e['rms']:.1f}/{1e3 * e['max']:.1f}",

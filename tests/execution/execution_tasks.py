@@ -17,10 +17,12 @@ def write_task(directory: Path, name: str, objects: str, goal: str, extra: str =
 
 
 @contextmanager
-def first_chain(task: Path, approaches: dict | None = None):
+def first_chain(task: Path, approaches: dict | None = None, parameters=None):
     """A run of ``task`` (seed 0) set up in its world, its plan and the plan bound as one
     chain with ``approaches`` (plan index -> :class:`~oacplan.execution.approaches.
-    Approach`): ``(run, steps, chain)``, the runner's :class:`_Run` closed after."""
+    Approach`): ``(run, steps, chain)``, the runner's :class:`_Run` closed after;
+    ``parameters``: the run's :class:`~oacplan.execution.parameters.ExecutionParameters`
+    (None: the defaults)."""
     from oacplan.execution import RunOptions
     from oacplan.execution.chains import bind_plan
     from oacplan.execution.runlog import RunLog
@@ -28,7 +30,9 @@ def first_chain(task: Path, approaches: dict | None = None):
     from oacplan.planning.planner import plan
     from oacplan.world import World
 
-    prepared = prepare(task, RunOptions(seed=0))
+    options = RunOptions(seed=0) if parameters is None else \
+        RunOptions(seed=0, parameters=parameters)
+    prepared = prepare(task, options)
     with World(prepared.objects, scene=prepared.task.scene) as world:
         run = _Run(prepared, world, RunLog(None))
         try:
@@ -39,24 +43,26 @@ def first_chain(task: Path, approaches: dict | None = None):
             run.close()
 
 
-def predicted_first_step(task: Path, approaches: dict | None = None):
+def predicted_first_step(task: Path, approaches: dict | None = None, parameters=None):
     """The plan of ``task`` (seed 0) and its first step's predicted geometry
-    (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``approaches``."""
-    steps, geometry = predicted_steps(task, approaches)
+    (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``approaches``
+    (with ``parameters``: see :func:`first_chain`)."""
+    steps, geometry = predicted_steps(task, approaches, parameters)
     return steps, geometry[0]
 
 
-def predicted_steps(task: Path, approaches: dict | None = None):
+def predicted_steps(task: Path, approaches: dict | None = None, parameters=None):
     """The plan of ``task`` (seed 0) and its steps' predicted geometry, the plan bound as
-    one chain with ``approaches``."""
-    with first_chain(task, approaches) as (run, steps, chain):
+    one chain with ``approaches`` (with ``parameters``: see :func:`first_chain`)."""
+    with first_chain(task, approaches, parameters) as (run, steps, chain):
         return steps, run.feasibility.predict(chain).steps
 
 
-def executed_first_chain(task: Path, approaches: dict) -> list[dict]:
+def executed_first_chain(task: Path, approaches: dict, parameters=None) -> list[dict]:
     """The plan of ``task`` (seed 0) bound with ``approaches`` and run in the simulator
-    as one chain, unchecked: each step's summary (its ``step_end`` fields)."""
-    with first_chain(task, approaches) as (run, steps, chain):
+    as one chain, unchecked (with ``parameters``: see :func:`first_chain`): each step's
+    summary (its ``step_end`` fields)."""
+    with first_chain(task, approaches, parameters) as (run, steps, chain):
         return [r.summary() for r in run.executor.run(chain, steps).records]
 
 

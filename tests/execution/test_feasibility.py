@@ -69,18 +69,19 @@ def test_a_grasp_that_runs_into_its_own_object_is_predicted_and_knocks_it(tmp_pa
     _, taught = predicted_first_step(task)
     assert not taught.blocked and taught.touch > 0.0
     # the simulator agrees: run unchecked, the arm is held up by the bottle it pushes
-    # and the grasp closes off target
+    # (brought back onto its grasp point, the hand closes on it turned 24 degrees off)
     end = executed_first_chain(task, turned)[0]
-    assert end["outcome"] == "off target" and end["tracking_error"]["max"] > 0.05
+    assert end["tracking_error"]["max"] > 0.05 and end["goal_error"]["angle_deg"] > 10.0
 
 
 def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):
-    # serve_far's layout at seed 1000: the bottle is to go from home to spot_b, and be
-    # grasped again from there with cup3 14 cm beyond it.  Turned +40 degrees the place
-    # itself clears cup3; the grasp from where it leaves the bottle does not.
+    # serve_far's layout at seed 1000, cup3 a centimetre nearer: the bottle is to go
+    # from home to spot_b, and be grasped again from there with cup3 13 cm beyond it.
+    # Turned +40 degrees the place itself clears cup3; the grasp from where it leaves
+    # the bottle runs into it.
     task = write_task(tmp_path, "retake", "  bottle: {type: bottle, at: home}\n"
                       "  cup1: {type: cup, at: spot_f}\n"
-                      "  cup3: {type: cup, position: [0.450, 0.288]}\n",
+                      "  cup3: {type: cup, position: [0.455, 0.280]}\n",
                       "  - (at bottle spot_b)\n  - hand_empty\n")
     turned = {0: Approach(turn=40.0), 1: Approach(turn=40.0)}
     retake = Step("grasp_bottle", ("bottle", "spot_b"), (), (), (), ())
@@ -94,10 +95,10 @@ def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):
     landed = poses["bottle"].position
     assert np.linalg.norm(prediction.left["bottle"].position[:2] - landed[:2]) < 0.008
     assert abs(prediction.left["bottle"].position[2] - landed[2]) < 0.003
-    # ... and the grasp bound from there is blocked by cup3 as the look-ahead predicted
-    # (the nearest-taught approach: the coupling steers the hand off the grasp point)
+    # ... and the grasp bound from there runs into cup3 as the look-ahead predicted,
+    # with the same link (the nearest-taught approach; how deep depends on the landing)
     assert then.blocked and then.obstacle == place.spoils.obstacle == "cup3"
-    assert abs(then.clearance - place.spoils.clearance) < 0.005
+    assert then.part == place.spoils.part and then.clearance < 0.0 > place.spoils.clearance
 
 
 def test_a_place_that_sets_its_cup_down_in_the_way_of_the_next_grasp_is_blocked(tmp_path):

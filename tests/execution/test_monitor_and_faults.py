@@ -11,7 +11,7 @@ import pytest
 from execution_tasks import write_task
 from oacplan.errors import InputError
 from oacplan.execution import RunOptions, run_task
-from oacplan.execution.parameters import AvoidanceParameters
+from oacplan.execution.parameters import AvoidanceParameters, ChainParameters
 from oacplan.execution.perturb import Fault
 from oacplan.execution.simulation import read_simulation
 from oacplan.oac import load_task
@@ -82,18 +82,22 @@ def test_avoidance_keeps_a_carried_cup_clear_of_a_ball_in_its_way(tmp_path):
 
 
 @pytest.mark.sim
-def test_a_grasp_couples_only_what_it_is_about_to_touch(tmp_path):
-    # A ball 0.14 m across 2.8 mm from the arm on the cup grasp's way in: the grasp's
-    # coupling (within the grasp's influence) keeps it 10 mm clear, and the cup is still
-    # held; an obstacle it passes farther off does not turn its approach.
+def test_a_grasp_turned_aside_by_its_coupling_still_closes_on_its_grasp_point(tmp_path):
+    # A ball 0.14 m across 2.8 mm from the arm at the cup's grasp point: the grasp's
+    # coupling (within the grasp's influence) turns the hand aside on its way in (12 mm
+    # clear where the blind one passes 5 mm), and before the fingers close the hand is
+    # brought back onto the grasp point (correction.py): the cup is held, closed on as
+    # the blind grasp closes on it
     def grasp(avoid):
         task = write_task(tmp_path, "near", "  cup: {type: cup, at: spot_a}\n"
                           "  ball: {type: ball, position: [0.425, -0.075], size: [0.14], "
                           "mass: 0.0}\n", "  - (holding cup)\n")
         result = run_task(task, RunOptions(seed=0, max_replans=0, avoid=avoid, feasibility=False))
-        end = next(r for r in result.records if r["record"] == "step_end")
-        return result, end["min_clearance"]
+        return result, next(r for r in result.records if r["record"] == "step_end")
     _, blind = grasp(False)
     result, coupled = grasp(True)
-    assert blind < AvoidanceParameters().grasp_influence and coupled > blind + 0.005
+    assert blind["min_clearance"] < AvoidanceParameters().grasp_influence
+    assert "correction" not in blind
+    assert coupled["correction"] > ChainParameters().grasp_tolerance
+    assert coupled["goal_error"]["position_mm"] < 1e3 * ChainParameters().grasp_tolerance
     assert result.success

@@ -68,3 +68,13 @@ def test_a_log_with_a_malformed_approach_is_refused_by_line(tmp_path, approach):
     with pytest.raises(InputError) as error:
         read_log(log)
     assert ":2:" in str(error.value) and "approaches" in str(error.value)
+
+
+def test_a_grasp_brought_back_onto_its_grasp_point_says_by_how_much():
+    end = {"record": "step_end", "time": 4.2, "step": 0, "action": "grasp_cup",
+           "arguments": ["cup1", "spot_a"], "outcome": "ok",
+           "tracking_error": {"rms": 0.001, "max": 0.002}, "min_clearance": 0.016,
+           "nearest_obstacle": "ball", "tau": 3.5, "duration": 4.8, "path": [],
+           "clearance": [], "goal_error": {"position_mm": 0.1, "angle_deg": 0.3}}
+    assert "ok (brought back 7 mm)" in table([{**end, "correction": 0.0068}])
+    assert "brought back" not in table([end])

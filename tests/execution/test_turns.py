@@ -1,8 +1,11 @@
 """Other approaches: a grasp whose taught approach is blocked is bound turned about the
 vertical through its goal, and the turned movement still closes on the grasp point; what
-the coupling does to a grasp or a place is predicted."""
+the coupling does to a grasp or a place is predicted, and a grasp it steers off its
+grasp point is brought back onto it."""
 
 from __future__ import annotations
+
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -17,6 +20,7 @@ from execution_tasks import (
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.approaches import TAUGHT, Approach
 from oacplan.execution.chains import bind_plan
+from oacplan.execution.parameters import ExecutionParameters
 from oacplan.execution.runlog import RunLog
 from oacplan.execution.runner import _Run, prepare
 from oacplan.planning.planner import plan
@@ -31,6 +35,7 @@ pytestmark = pytest.mark.sim
 BESIDE = ("  coaster: {type: coaster, at: spot_e}\n  cup1: {type: cup, at: spot_a}\n"
           "  cup2: {type: cup, position: [0.56, 0.18]}\n")
 GOAL = "  - (at cup1 coaster)\n  - hand_empty\n"
+PARAMETERS = ExecutionParameters()
 
 
 def _heading(quaternion) -> float:
@@ -86,18 +91,29 @@ def test_a_blocked_grasp_runs_turned_and_the_simulator_agrees(tmp_path):
                for r in blind.records)
 
 
-def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_predicted_and_misses(tmp_path):
-    # cup2 16 cm beside cup1, turned 40 degrees: the hand passes it 18 mm off (over the
-    # margin) but within the grasp's coupling, which steers the movement off the grasp
-    # point (and a finger into cup1): predicted blocked; run anyway, the fingers close
-    # off target
-    task = write_task(tmp_path, "steered", BESIDE.replace("[0.56, 0.18]", "[0.55, 0.16]"),
-                      GOAL)
-    turned = {0: Approach(turn=40.0)}
-    _, grasp = predicted_first_step(task, turned)
-    assert grasp.clearance > grasp.margin and grasp.arrival > 0.01 and grasp.blocked
-    end = executed_first_chain(task, turned)[0]
-    assert end["outcome"] == "off target" and end["goal_error"]["position_mm"] > 10.0
+def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_brought_back_onto_it(tmp_path):
+    # cup2 15 cm behind and 13 cm beside cup1, by the way the taught grasp comes in: the
+    # hand passes it 16-19 mm off (over the margin) but within the grasp's coupling,
+    # which steers the movement 6-9 mm off the grasp point; held as the fingers start to
+    # close, the hand is brought back onto it (correction.py), predicted and simulated
+    task = write_task(tmp_path, "steered", "  coaster: {type: coaster, at: spot_e}\n"
+                      "  cup1: {type: cup, at: spot_a}\n"
+                      "  cup2: {type: cup, position: [0.35, 0.13]}\n", GOAL)
+    never = replace(PARAMETERS, chain=replace(PARAMETERS.chain, grasp_tolerance=1.0))
+    _, steered = predicted_first_step(task, parameters=never)
+    assert steered.arrival > PARAMETERS.chain.grasp_tolerance      # would close off it
+    _, grasp = predicted_first_step(task)
+    assert grasp.clearance > grasp.margin and grasp.arrival < grasp.tolerance
+    assert not grasp.blocked
+    end = executed_first_chain(task, {})[0]
+    assert end["correction"] > PARAMETERS.chain.grasp_tolerance
+    # the measured hand as the fingers start to close, against the grasp point
+    assert end["outcome"] == "ok" and end["goal_error"]["position_mm"] < 1.0
+    # the same movement never brought back (any miss tolerated) closes beyond the
+    # tolerance (6.5 mm off)
+    missed = executed_first_chain(task, {}, never)[0]
+    assert "correction" not in missed
+    assert missed["goal_error"]["position_mm"] > 1e3 * PARAMETERS.chain.grasp_tolerance
 
 
 def test_where_the_coupling_steers_a_place_is_predicted_and_the_object_lands_there(tmp_path):
