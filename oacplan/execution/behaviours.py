@@ -124,7 +124,7 @@ class Behaviour:
 
     def acting_point(self, bound, state, goal) -> np.ndarray | None:
         """Where (m) the movement in ``state`` is about to act, its goal being at
-        ``goal`` now (None: not yet, or nowhere in particular): a hand off it by more
+        ``goal()`` now (None: not yet, or nowhere in particular): a hand off it by more
         than :attr:`arrival_tolerance` is brought back onto it first (:mod:`.correction`)."""
         return None
 
@@ -283,7 +283,7 @@ class Grasp(Behaviour):
     def acting_point(self, bound, state, goal) -> np.ndarray | None:
         # the grasp point, once the movement starts to close the fingers: the coupling
         # may have steered the hand off it (a cup 14-17 mm beside the way: 28-31 mm)
-        return goal - bound.offset if fingers_closing(bound, state) else None
+        return goal() - bound.offset if fingers_closing(bound, state) else None
 
     def way_back(self, state, point) -> list[np.ndarray]:
         # as the teacher came in: along the hand's approach axis (its z) for the last

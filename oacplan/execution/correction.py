@@ -92,20 +92,18 @@ class Correction:
 
 class Corrector:
     """The corrections of one chain's steps, as it runs (or is rolled out): each step is
-    checked once, when its movement first comes to where it acts; ``distances`` has how
-    far (m) each corrected step (by its place in the chain) was brought back."""
+    checked once, when its movement first comes to where it acts."""
 
     def __init__(self, parameters: ChainParameters):
         self.parameters = parameters
         self.active: Correction | None = None
         self.acted: int | None = None       # the last step that came to where it acts
-        self.distances: dict[int, float] = {}
 
     def held(self, state: SequenceState, bound, goal, now: float
              ) -> tuple[SequenceState, tuple[np.ndarray, np.ndarray] | None]:
         """The state to go on from, and the hand's position and velocity at ``now``
         while the movement is held for a correction (None: it is not); ``bound`` is the
-        active step, its goal at ``goal`` now."""
+        active step, ``goal()`` its goal now."""
         if self.active is None and self.acted != state.index:
             point = bound.behaviour.acting_point(bound, state.cartesian, goal)
             if point is not None:
@@ -114,7 +112,6 @@ class Corrector:
                         bound.behaviour.arrival_tolerance:
                     via = bound.behaviour.way_back(state.cartesian, point)
                     self.active = Correction.toward(state, via, point, now, self.parameters)
-                    self.distances[state.index] = self.active.distance
         if self.active is None:
             return state, None
         if self.active.done(now):

@@ -198,18 +198,24 @@ class Executor:
         world = self.world
         k, bound, cs = chain.state.index, chain.active, chain.state.cartesian
         measured = world.arm.state()
-        goal = self.binder.goal_position(bound)       # perceived now (a moving goal)
         held = chain.corrector.active is not None or \
             bound.behaviour.holds(cs.linear.phase, world.dt)
+        goal = None
         if not held:
+            goal = self.binder.goal_position(bound)       # perceived now (a moving goal)
             self._advance(chain, k, measured, goal)
         if chain.state.index != k:
             self._switch(chain, k)
-            goal = self.binder.goal_position(chain.active)
+            goal = None
         bound = chain.active
-        # brought back onto where it acts (the movement held: :mod:`.correction`)
-        chain.state, correcting = chain.corrector.held(chain.state, bound, goal, world.time)
-        chain.record.correction = chain.corrector.distances.get(chain.state.index)
+        # brought back onto where it acts (the movement held: :mod:`.correction`); the
+        # goal read only if the behaviour asks for it
+        chain.state, correcting = chain.corrector.held(
+            chain.state, bound,
+            lambda: goal if goal is not None else self.binder.goal_position(bound),
+            world.time)
+        if chain.corrector.active is not None:
+            chain.record.correction = chain.corrector.active.distance
         cs = chain.state.cartesian
         # held: the phase waits, the hand stays where the movement is (at rest there)
         velocity = (np.zeros(3), np.zeros(3)) if held else (cs.velocity, cs.angular_velocity)

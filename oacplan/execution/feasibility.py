@@ -194,8 +194,8 @@ class FeasibilityCheck:
                         break       # the chain stops there: what follows is not swept
                     held = self._hand_over(steps[state.index], held, taken, prediction.left)
             active = steps[state.index]
-            state, correcting = corrector.held(state, active, active.goal.position,
-                                               tick * self.dt)
+            state, correcting = corrector.held(state, active,
+                                               lambda g=active.goal.position: g, tick * self.dt)
             cs = state.cartesian
             if correcting is not None:
                 # held while the hand is brought back onto where it acts, uncoupled
