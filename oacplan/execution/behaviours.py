@@ -51,7 +51,8 @@ class Behaviour:
 
     name = "move"
     changes_gripper = False     # the fingers open or close: the step before stops first
-    turns_its_grasp = False     # turned, the grasp that took the object turns with it
+    # turned, the grasp that took the object turns with it, and turns with that grasp
+    turns_its_grasp = False
     # its goal is where it puts the object, wherever that came from: blocked at its goal,
     # it is blocked from anywhere
     goal_alone = False

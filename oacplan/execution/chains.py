@@ -122,8 +122,10 @@ def _prediction_text(blocked) -> str:
         return (f"set its object down where step {blocked.spoils.step + 1} would "
                 + _prediction_text(blocked.spoils))
     if blocked.runs_into:
+        back = "" if blocked.correction is None else \
+            f", brought back {1e3 * blocked.correction:.0f} mm"
         return (f"run its {blocked.touched_by} {-1e3 * blocked.touch:.0f} mm "
-                "into the object it grasps before the fingers close")
+                f"into the object it grasps before the fingers close{back}")
     if blocked.clearance < blocked.margin:
         return (f"pass {1e3 * blocked.clearance:.0f} mm from "
                 f"{blocked.obstacle} (its {blocked.part})")
@@ -160,7 +162,8 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
     blocked (or None).
 
     A blocked step is bound again with each of its behaviour's approaches (turned,
-    uncoupled: :mod:`.approaches`), the steps after it bound from its new goal.  Of the
+    uncoupled: :mod:`.approaches`) and the steps that turn with it (:func:`_trials`),
+    the steps after it bound from its new goal.  Of the
     approaches with which the twin follows every step it sweeps
     (:meth:`StepGeometry.followed`) and the step clears its margin, the one that gets
     the chain farthest is kept, and of those the one with the most clearance; the
@@ -172,9 +175,8 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
     chosen: dict[int, Approach] = {}
     while blocked is not None and blocked.step not in chosen:
         best = None
-        for approach in chain[blocked.step - first].behaviour.approaches():
-            trial = {**chosen, **_turned_with(chain, blocked.step - first, approach, first),
-                     blocked.step: approach}
+        for approaches in _trials(chain, blocked.step - first, first):
+            trial = {**chosen, **approaches}
             clock = time.perf_counter()
             candidate = bind_plan(run.binder, run.world, steps, run.monitor.expected, first,
                                   trial)
@@ -196,14 +198,42 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
     return chain, blocked
 
 
-def _turned_with(chain: list, k: int, approach: Approach, first: int) -> dict[int, Approach]:
-    """The other steps of ``chain`` that take ``approach``'s turn with its step ``k``: the
-    grasp of the object a turned place carries, if it is in the chain (by plan index)."""
-    carried = chain[k].carried
-    if not (approach.turn and chain[k].behaviour.turns_its_grasp and carried is not None):
-        return {}
-    grasp = next((j for j in range(k - 1, -1, -1) if chain[j].target == carried), None)
-    return {} if grasp is None else {first + grasp: Approach(turn=approach.turn)}
+def _trials(chain: list, k: int, first: int):
+    """The approaches to try for step ``k`` of ``chain`` (plan index ``first + k``), in
+    order, each with the other steps that turn with it (by plan index): each of its
+    behaviour's approaches; turned, a place takes the grasp of the object it carries
+    along (:attr:`Behaviour.turns_its_grasp`), and a grasp is tried alone (the carry
+    turns the wrist back to the place's taught side), then with the places of its object
+    turned with it, when those are in the chain."""
+    step = chain[k]
+    grasp = next((j for j in range(k - 1, -1, -1) if chain[j].target == step.carried),
+                 None) if step.behaviour.turns_its_grasp and step.carried else None
+    places = _places_of(chain, k)
+    for approach in step.behaviour.approaches():
+        own = {first + k: approach}
+        if not approach.turn:
+            yield own
+        elif grasp is not None:
+            yield {first + grasp: Approach(turn=approach.turn), **own}
+        else:
+            yield own
+            if places:
+                yield {**own, **{first + j: Approach(turn=approach.turn) for j in places}}
+
+
+def _places_of(chain: list, k: int) -> list[int]:
+    """The steps of ``chain`` after a grasp ``k`` that set its object down and turn with
+    their grasp, up to its next grasp."""
+    target = chain[k].target
+    if target is None:
+        return []
+    places = []
+    for j in range(k + 1, len(chain)):
+        if chain[j].target == target:
+            break       # grasped again: the later places are that grasp's
+        if chain[j].carried == target and chain[j].behaviour.turns_its_grasp:
+            places.append(j)
+    return places
 
 
 def _predicted_block(run, chain: list, timing: dict, following=None):

@@ -63,6 +63,8 @@ class StepGeometry:
     touch: float = float("inf")
     touched_by: str | None = None
     touch_margin: float = float("inf")
+    # m, a grasp's: how far it is brought back onto its grasp point (None: it is not)
+    correction: float | None = None
     # a place's: the next chain's first step (a grasp), predicted from the start
     # posture with this chain's objects where it leaves them, when no approach of it
     # gets through because of where this place sets its object down (the nearest-taught
@@ -93,11 +95,12 @@ class StepGeometry:
     @property
     def blocker(self) -> str | None:
         """The obstacle that blocks the step (None: none, or it runs into what it grasps,
-        which no obstacle moved away would change); for a place that spoils the next
-        step, what that step is blocked by or is to grasp (:attr:`spoiled_for`)."""
+        which no obstacle moved away would change, unless it was steered into it); for a
+        place that spoils the next step, what that step is blocked by or is to grasp
+        (:attr:`spoiled_for`)."""
         if self.spoils is not None:
             return self.spoiled_for
-        return None if self.runs_into else self.obstacle
+        return None if self.runs_into and self.correction is None else self.obstacle
 
     def to_json(self) -> dict:
         return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
@@ -109,6 +112,7 @@ class StepGeometry:
                    if self.arrival is not None else {}),
                 **({"touch": self.touch, "touched_by": self.touched_by,
                     "touch_margin": self.touch_margin} if np.isfinite(self.touch) else {}),
+                **({"correction": self.correction} if self.correction is not None else {}),
                 **({"spoils": self.spoils.to_json(), "spoiled_for": self.spoiled_for}
                    if self.spoils is not None else {})}
 
@@ -198,6 +202,11 @@ class FeasibilityCheck:
                                                lambda g=active.goal.position: g, tick * self.dt)
             cs = state.cartesian
             if correcting is not None:
+                record = prediction.steps[state.index]
+                if record.correction is None and corrector.active is not None:
+                    # what the steered hand or its way back touches is pushed off the
+                    # point it is brought back to: it may not touch it at all
+                    record.correction, record.touch_margin = corrector.active.distance, 0.0
                 # held while the hand is brought back onto where it acts, uncoupled
                 twin.follow(correcting[0], cs.quaternion, correcting[1], np.zeros(3),
                             active.start.gripper)

@@ -136,7 +136,8 @@ class FeasibilityParameters:
     # m the arm may be predicted to run into the object it is to grasp before the
     # fingers close: a finger grazing it pushes it aside, and the grasp closes off its
     # point but holds it (8 mm into a cup: closed 16 mm off, held); the hand running
-    # 5-7 cm into a bottle knocks it over
+    # 5-7 cm into a bottle knocks it over.  A grasp brought back onto its grasp point may
+    # not touch it at all: steered off, a finger pushes it aside of where the hand goes back
     touch_margin: float = 0.02
     # physics ticks per step of the kinematic rollout: 30 Hz, at which the IK's
     # feedback (40/s, 1.3 per step) still converges and the hand moves at most 5 cm per
@@ -149,8 +150,10 @@ class FeasibilityParameters:
     # out, its movement turned about the vertical through its goal.  A neighbour blocks
     # the taught approach when it stands in the hand's and wrist's way, within ~20 cm of
     # the goal on the side the hand comes from: 20 degrees moves the wrist 5-7 cm aside,
-    # 40 degrees 10-14 cm; 90 degrees comes in from the robot's side or the far side
-    turns: tuple[float, ...] = (20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0)
+    # 40 degrees 10-14 cm; 90 degrees comes in from the robot's side or the far side, and
+    # beyond, 30 degrees apart, from the side opposite the taught one
+    turns: tuple[float, ...] = (20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0,
+                                120.0, -120.0, 150.0, -150.0, 180.0)
     # m and degrees: the twin's largest lag behind a chain with a turned movement for it
     # to count: the twin follows the taught movements within 8-19 mm and 5.5 degrees at
     # the rollout's 30 Hz; more, a joint is at its limit and the hand would not reach

@@ -98,7 +98,10 @@ def _what_blocks(g: dict, margin: float) -> str | None:
     if close:
         return f"passes {1e3 * g['clearance']:.0f} mm from {g['obstacle']} ({g['part']})"
     if into:
-        return f"runs its {g['touched_by']} {-1e3 * g['touch']:.0f} mm into what it grasps"
+        back = f", brought back {1e3 * g['correction']:.0f} mm" \
+            if isinstance(g.get("correction"), (int, float)) else ""
+        return f"runs its {g['touched_by']} {-1e3 * g['touch']:.0f} mm into what it grasps" \
+            + back
     if steered:
         return f"steered {1e3 * g['arrival']:.0f} mm off its goal by {g['obstacle']}"
     return None

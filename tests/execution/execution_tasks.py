@@ -66,15 +66,16 @@ def executed_first_chain(task: Path, approaches: dict, parameters=None) -> list[
         return [r.summary() for r in run.executor.run(chain, steps).records]
 
 
-def looked_ahead(task: Path, approaches: dict, following):
+def looked_ahead(task: Path, approaches: dict, following, parameters=None):
     """The plan of ``task`` (seed 0) bound with ``approaches`` as one chain, predicted
     with a look-ahead to ``following`` (a plan step, after the chain), then run in the
     simulator, unchecked, and the arm taken to its start posture: the prediction, the
     chain's outcomes, the objects' poses then and ``following`` bound and predicted as
-    it would be then (its :class:`~oacplan.execution.feasibility.StepGeometry`)."""
+    it would be then (its :class:`~oacplan.execution.feasibility.StepGeometry`; with
+    ``parameters``: see :func:`first_chain`)."""
     from oacplan.execution.chains import _prediction, bind_plan
 
-    with first_chain(task, approaches) as (run, steps, chain):
+    with first_chain(task, approaches, parameters) as (run, steps, chain):
         prediction = _prediction(run, chain, {}, approaches, (len(steps), following))
         outcomes = [r.summary()["outcome"] for r in run.executor.run(chain, steps).records]
         run.executor.go_to(*run.home)

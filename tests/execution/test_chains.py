@@ -5,11 +5,12 @@ taken again from where it lands is ruled out from anywhere."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 from types import SimpleNamespace
 
 from oacplan.execution.approaches import Approach
-from oacplan.execution.chains import _empty_handed, _excluded, _turned_with
+from oacplan.execution.chains import _empty_handed, _excluded, _trials
 from oacplan.execution.feasibility import StepGeometry
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.oac import load_task
@@ -39,18 +40,35 @@ def test_a_chain_that_starts_holding_runs_its_prefix():
     assert _empty_handed(steps[1:2], holding) == 1
 
 
+UNCOUPLED, LEFT, RIGHT = Approach(coupled=False), Approach(turn=40.0), Approach(turn=-120.0)
+
+
+def _step(target=None, carried=None, turns_its_grasp=False):
+    behaviour = SimpleNamespace(turns_its_grasp=turns_its_grasp,
+                                approaches=lambda: (UNCOUPLED, LEFT, RIGHT))
+    return SimpleNamespace(target=target, carried=carried, behaviour=behaviour)
+
+
 def test_a_place_turned_takes_the_grasp_of_its_object_along():
-    grasp = SimpleNamespace(target="cup1", carried=None,
-                            behaviour=SimpleNamespace(turns_its_grasp=False))
-    other = SimpleNamespace(target="cup2", carried=None,
-                            behaviour=SimpleNamespace(turns_its_grasp=False))
-    place = SimpleNamespace(target=None, carried="cup1",
-                            behaviour=SimpleNamespace(turns_its_grasp=True))
     # plan steps 3, 4, 5: the grasp of cup1, one of cup2 (not this place's), the place
-    chain = [grasp, other, place]
-    assert _turned_with(chain, 2, Approach(turn=40.0), 3) == {3: Approach(turn=40.0)}
-    assert _turned_with(chain, 2, Approach(coupled=False), 3) == {}
-    assert _turned_with(chain[1:], 1, Approach(turn=40.0), 4) == {}  # grasped before
+    chain = [_step(target="cup1"), _step(target="cup2"),
+             _step(carried="cup1", turns_its_grasp=True)]
+    assert list(_trials(chain, 2, 3)) == [{5: UNCOUPLED}, {3: LEFT, 5: LEFT},
+                                            {3: RIGHT, 5: RIGHT}]
+    # grasped before the chain: the place turns alone
+    assert list(_trials(chain[1:], 1, 4)) == [{5: UNCOUPLED}, {5: LEFT}, {5: RIGHT}]
+
+
+def test_a_grasp_turned_is_tried_alone_then_with_the_place_of_its_object():
+    grasp, place = _step(target="cup1"), _step(carried="cup1", turns_its_grasp=True)
+    release = _step(carried="cup1")
+    # plan steps 2-7: grasp cup1, place it, release it; grasp it again, place, release
+    chain = [grasp, place, release, grasp, place, release]
+    assert list(_trials(chain, 0, 2)) == [{2: UNCOUPLED}, {2: LEFT}, {2: LEFT, 3: LEFT},
+                                            {2: RIGHT}, {2: RIGHT, 3: RIGHT}]
+    assert list(_trials(chain, 3, 2))[3:] == [{5: RIGHT}, {5: RIGHT, 6: RIGHT}]
+    # placed in a later chain: the grasp turns alone
+    assert list(_trials(chain[:1], 0, 2)) == [{2: UNCOUPLED}, {2: LEFT}, {2: RIGHT}]
 
 
 def test_a_place_whose_object_cannot_be_taken_again_is_ruled_out_from_anywhere():
@@ -68,3 +86,16 @@ def test_a_place_whose_object_cannot_be_taken_again_is_ruled_out_from_anywhere()
     # its object comes from home here, but it could not be taken from spot_b whatever
     # it came from (its own clearance, 30 cm from the goal, would rule out home alone)
     assert _excluded(run, bound, place) == ("bottle", None, "spot_b")
+
+
+def test_a_grasp_brought_back_may_not_touch_its_object_and_is_blocked_by_what_steered_it():
+    # serve_far's bottle re-grasp beside cup3 (tuning seed 9): 13 mm from cup3, a
+    # finger 5 mm into the bottle; steered 18 mm off and brought back, the bottle pushed
+    # 5.5 mm before and 6.5 mm while it was, and the grasp closed 6.5 mm off
+    taught = StepGeometry(3, margin=0.012, clearance=0.0134, obstacle="cup3", part="hand",
+                          touch=-0.0053, touched_by="rightfinger", touch_margin=0.02)
+    assert not taught.blocked
+    brought_back = replace(taught, correction=0.018, touch_margin=0.0)
+    assert brought_back.blocked and brought_back.blocker == "cup3"
+    # run into, not steered: no neighbour moved away would change it
+    assert replace(taught, touch=-0.03).blocker is None

@@ -6,12 +6,15 @@ step is blocked is solved by moving the blocker first."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from execution_tasks import executed_first_chain, looked_ahead, predicted_first_step, write_task
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.approaches import Approach
+from oacplan.execution.parameters import ExecutionParameters
 from oacplan.planning.planner import Step
 
 pytestmark = pytest.mark.sim
@@ -21,6 +24,11 @@ pytestmark = pytest.mark.sim
 BLOCKED = ("  coaster: {type: coaster, at: spot_b}\n  cup1: {type: cup, at: spot_f}\n"
            "  cup2: {type: cup, position: [0.65, 0.04]}\n")
 GOAL = "  - (at cup1 coaster)\n  - hand_empty\n"
+PARAMETERS = ExecutionParameters()
+# the approaches turned at most 90 degrees: from the robot's side round to the far side
+WITHIN_90 = replace(PARAMETERS, feasibility=replace(
+    PARAMETERS.feasibility,
+    turns=tuple(t for t in PARAMETERS.feasibility.turns if abs(t) <= 90.0)))
 
 
 def test_a_grasp_through_a_standing_cup_is_predicted_and_collides(tmp_path):
@@ -42,7 +50,9 @@ def test_a_grasp_through_a_standing_cup_is_predicted_and_collides(tmp_path):
 
 def test_a_blocked_step_is_solved_by_moving_the_blocker_first(tmp_path):
     task = write_task(tmp_path, "blocked", BLOCKED, GOAL)
-    result = run_task(task, RunOptions(seed=0))
+    # turned more than 90 degrees the grasp comes in from the side away from cup2 and
+    # gets through; within 90 degrees every approach is blocked
+    result = run_task(task, RunOptions(seed=0, parameters=WITHIN_90))
     assert result.success, result.reason
     replans = [r for r in result.records if r["record"] == "replan"]
     assert replans[0]["excluded"][0] == {
@@ -78,14 +88,15 @@ def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):
     # serve_far's layout at seed 1000, cup3 a centimetre nearer: the bottle is to go
     # from home to spot_b, and be grasped again from there with cup3 13 cm beyond it.
     # Turned +40 degrees the place itself clears cup3; the grasp from where it leaves
-    # the bottle runs into it.
+    # the bottle runs into it, by every approach within 90 degrees (from beyond, the
+    # hand comes in from the side away from cup3).
     task = write_task(tmp_path, "retake", "  bottle: {type: bottle, at: home}\n"
                       "  cup1: {type: cup, at: spot_f}\n"
                       "  cup3: {type: cup, position: [0.455, 0.280]}\n",
                       "  - (at bottle spot_b)\n  - hand_empty\n")
     turned = {0: Approach(turn=40.0), 1: Approach(turn=40.0)}
     retake = Step("grasp_bottle", ("bottle", "spot_b"), (), (), (), ())
-    prediction, outcomes, poses, then = looked_ahead(task, turned, retake)
+    prediction, outcomes, poses, then = looked_ahead(task, turned, retake, WITHIN_90)
     place = prediction.steps[1]
     assert place.clearance > place.margin and place.spoils is not None
     assert prediction.infeasible is place and place.blocker == "cup3"
@@ -104,11 +115,12 @@ def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):
 def test_a_place_that_sets_its_cup_down_in_the_way_of_the_next_grasp_is_blocked(tmp_path):
     # cup1 carried to spot_b, 9 cm beyond cup2 on the side cup2's grasp comes from:
     # the place itself clears cup2, the grasp of cup2 after it would run through cup1
+    # by every approach within 90 degrees
     task = write_task(tmp_path, "spoil", "  cup1: {type: cup, at: spot_f}\n"
                       "  cup2: {type: cup, position: [0.50, 0.06]}\n",
                       "  - (at cup1 spot_b)\n  - hand_empty\n")
     grasp = Step("grasp_cup", ("cup2", "cup2_stands"), (), (), (), ())
-    prediction, outcomes, poses, then = looked_ahead(task, {}, grasp)
+    prediction, outcomes, poses, then = looked_ahead(task, {}, grasp, WITHIN_90)
     place = prediction.steps[1]
     assert place.clearance > place.margin and place.spoils is not None
     assert place.spoils.obstacle == "cup1" and place.spoils.clearance < 0.0

@@ -91,6 +91,29 @@ def test_a_blocked_grasp_runs_turned_and_the_simulator_agrees(tmp_path):
                for r in blind.records)
 
 
+# a ball 15 cm beside cup1 on the taught approach's side: within 90 degrees of it every
+# approach passes through the ball or asks the wrist more than it can give
+BALL_BESIDE = ("  coaster: {type: coaster, at: spot_f}\n  cup1: {type: cup, at: spot_a}\n"
+               "  ball: {type: ball, at: spot_b}\n")
+
+
+def test_a_grasp_blocked_from_its_side_comes_from_the_other_and_its_place_turns_with_it(
+        tmp_path):
+    task = write_task(tmp_path, "ball_beside", BALL_BESIDE, GOAL)
+    # the grasp turned alone: the carry to the coaster would have to turn the wrist
+    # as far, and the twin trails the place (the feasibility's turn_lag, 2 cm)
+    _, alone = predicted_steps(task, {0: Approach(turn=120.0)})
+    assert not alone[0].blocked and alone[1].lag > PARAMETERS.feasibility.turn_lag
+    result = run_task(task, RunOptions(seed=0))
+    assert result.success and result.replans == 0, result.reason
+    starts = [r for r in result.records if r["record"] == "step_start"]
+    ends = [r for r in result.records if r["record"] == "step_end"]
+    turn = starts[0]["approach"]["turn"]
+    assert abs(turn) > 90.0 and starts[1]["approach"]["turn"] == turn
+    assert ends[0]["outcome"] == "ok" and ends[0]["goal_error"]["position_mm"] < 5.0
+    assert min(e["min_clearance"] for e in ends) > PARAMETERS.feasibility.margin
+
+
 def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_brought_back_onto_it(tmp_path):
     # cup2 15 cm behind and 13 cm beside cup1, by the way the taught grasp comes in: the
     # hand passes it 16-19 mm off (over the margin) but within the grasp's coupling,
@@ -114,6 +137,24 @@ def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_brought_back_onto_it
     missed = executed_first_chain(task, {}, never)[0]
     assert "correction" not in missed
     assert missed["goal_error"]["position_mm"] > 1e3 * PARAMETERS.chain.grasp_tolerance
+
+
+def test_a_grasp_steered_into_its_object_is_not_brought_back_and_the_simulator_agrees(
+        tmp_path):
+    # cup3 12 mm from the hand of the bottle grasp at spot_b steers it 11 mm off, and a
+    # finger 3 mm into the bottle: brought back, it would close on a point the finger has
+    # pushed the bottle off
+    task = write_task(tmp_path, "steered_into",
+                      "  bottle: {type: bottle, at: spot_b, contains: water}\n"
+                      "  cup3: {type: cup, position: [0.39, 0.07]}\n",
+                      "  - (at bottle spot_e)\n  - hand_empty\n")
+    _, grasp = predicted_first_step(task)
+    assert grasp.clearance > grasp.margin and grasp.correction > grasp.tolerance
+    assert grasp.touch < 0.0 and grasp.runs_into and grasp.blocker == "cup3"
+    # run anyway: brought back, it closes off the grasp point all the same (9 mm)
+    end = executed_first_chain(task, {})[0]
+    assert end["correction"] > PARAMETERS.chain.grasp_tolerance
+    assert end["goal_error"]["position_mm"] > 1e3 * PARAMETERS.chain.grasp_tolerance
 
 
 def test_where_the_coupling_steers_a_place_is_predicted_and_the_object_lands_there(tmp_path):
