@@ -210,7 +210,8 @@ class FeasibilityCheck:
                 # held while the hand is brought back onto where it acts, uncoupled
                 twin.follow(correcting[0], cs.quaternion, correcting[1], np.zeros(3),
                             active.start.gripper)
-                clearances = self._sweep(active, held, prediction.steps[state.index])
+                pose = self._lagged(record, correcting[0], cs.quaternion)
+                clearances = self._sweep(active, held, record, pose)
                 continue
             record = prediction.steps[state.index]
             clearances = self._follow(active, cs, record, held, taken)
@@ -227,10 +228,7 @@ class FeasibilityCheck:
         self.twin.follow(cs.position, cs.quaternion, cs.velocity, cs.angular_velocity,
                          float(cs.gripper[0]))
         self._steered(active, record, active.behaviour.arrival(active, cs))
-        tcp, hand = self.twin.tcp_pose()
-        record.lag = max(record.lag, float(np.linalg.norm(tcp - cs.position)))
-        record.lag_angle = max(record.lag_angle,
-                               float(np.degrees(angle_between(hand, cs.quaternion))))
+        tcp, hand = self._lagged(record, cs.position, cs.quaternion)
         open_ = not fingers_closing(active, cs)
         if not open_ and active.target is not None and active.target not in taken:
             # where it sits in the hand: where the hand is as the fingers close on it
@@ -238,6 +236,16 @@ class FeasibilityCheck:
             # its neighbours as it stood)
             taken.update(self._attached(active.target))
         return self._sweep(active, held, record, (tcp, hand), open_)
+
+    def _lagged(self, record: StepGeometry, position, quaternion
+                ) -> tuple[np.ndarray, np.ndarray]:
+        """The twin's hand pose now, its lag behind ``position`` and ``quaternion`` kept
+        in ``record`` if the largest."""
+        tcp, hand = self.twin.tcp_pose()
+        record.lag = max(record.lag, float(np.linalg.norm(tcp - position)))
+        record.lag_angle = max(record.lag_angle,
+                               float(np.degrees(angle_between(hand, quaternion))))
+        return tcp, hand
 
     def _steered(self, bound: BoundStep, record: StepGeometry, arrival: float | None) -> None:
         """Keep ``arrival`` (m off where the step acts) as the step's if it is the first
