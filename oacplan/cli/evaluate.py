@@ -1,7 +1,8 @@
 """``oacplan evaluate``: run generated (or the shipped) tasks over seeds; count failures.
 
 Exit codes: 0 every run has its record (whatever the success rate); 2 bad input;
-130 interrupted (the table of the runs done so far is printed).
+130 / 143 stopped by SIGINT / SIGTERM (the table of the runs done so far is printed,
+the workers are stopped).
 """
 
 from __future__ import annotations
@@ -114,6 +115,7 @@ def run(args: argparse.Namespace) -> int:
         table,
     )
     from oacplan.evaluation.evaluate import RESULTS, TASKS, Interrupted
+    from oacplan.execution.interrupts import terminate_as_interrupt
 
     fault = f"a {args.perturb} at a random step" if args.perturb else "no fault"
     poses = "poses jittered within their places" if args.randomize else "poses as written"
@@ -126,7 +128,9 @@ def run(args: argparse.Namespace) -> int:
         workers = args.workers or 1
         backend = LocalBackend(workers)
         where = f"{workers} local worker" + ("s" if workers > 1 else "")
-    with backend:                # a Ray cluster it cannot reach fails before any file
+    # SIGTERM (a job stopped, ``timeout``) stops the runs as Ctrl-C does: the workers
+    # are terminated, not left running without the process that collects their records
+    with terminate_as_interrupt(), backend:  # a Ray cluster it cannot reach: no file
         print(f"{seed_range(list(seeds), args.shipped)}; {fault}; {poses}; {where}",
               flush=True)
         specs = shipped_runs(seeds, args.perturb, args.randomize) if args.shipped else \

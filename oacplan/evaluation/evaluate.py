@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -22,6 +23,7 @@ from oacplan.evaluation.generator import SHIPPED_LIBRARY, SHIPPED_SCENE, TaskGen
 from oacplan.evaluation.progress import Progress
 from oacplan.evaluation.report import table
 from oacplan.evaluation.runs import SHIPPED_TASKS, RunSpec
+from oacplan.execution.interrupts import signal_number
 
 RESULTS = "results.jsonl"
 REPORT = "report.txt"
@@ -29,11 +31,12 @@ TASKS = "tasks"
 
 
 class Interrupted(KeyboardInterrupt):
-    """Ctrl-C during :func:`evaluate`; ``records`` are those that had arrived (run order)."""
+    """Ctrl-C (or SIGTERM: ``signum``) during :func:`evaluate`; ``records`` are those
+    that had arrived (run order)."""
 
-    def __init__(self, records: list[dict]):
+    def __init__(self, records: list[dict], signum: int = int(signal.SIGINT)):
         super().__init__()
-        self.records = records
+        self.records, self.signum = records, signum
 
 
 def _relative(path: Path, start: Path) -> str:
@@ -96,8 +99,9 @@ def evaluate(specs: list[RunSpec], backend, out: str | Path,
         queue = sorted(specs, key=lambda s: -len(s.generated.plan) if s.generated else 0)
         try:
             backend.run(queue, deliver)
-        except KeyboardInterrupt:
-            raise Interrupted(sorted(records, key=lambda r: r["run"])) from None
+        except KeyboardInterrupt as interrupt:
+            raise Interrupted(sorted(records, key=lambda r: r["run"]),
+                              signal_number(interrupt)) from None
         finally:
             progress.close()
     records.sort(key=lambda r: r["run"])

@@ -210,8 +210,8 @@ class FeasibilityCheck:
                 # held while the hand is brought back onto where it acts, uncoupled
                 twin.follow(correcting[0], cs.quaternion, correcting[1], np.zeros(3),
                             active.start.gripper)
-                pose = self._lagged(record, correcting[0], cs.quaternion)
-                clearances = self._sweep(active, held, record, pose)
+                clearances = self._sweep(active, held, record,
+                                         self._lagged(record, correcting[0], cs.quaternion))
                 continue
             record = prediction.steps[state.index]
             clearances = self._follow(active, cs, record, held, taken)

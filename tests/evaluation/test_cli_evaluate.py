@@ -1,10 +1,16 @@
 """``oacplan evaluate`` from the command line: bad arguments, the seeds' range, a tiny
-evaluation whose task files rerun as their records say."""
+evaluation whose task files rerun as their records say, SIGTERM stopping its workers."""
 
 from __future__ import annotations
 
 import importlib.util
 import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
 
 import pytest
 
@@ -85,3 +91,44 @@ def test_a_tiny_evaluation_and_its_reruns(tmp_path, capsys, monkeypatch):
         capsys.readouterr()
         assert code == (0 if record["success"] else 2 if record["failure"] == "rejected"
                         else 1), record
+
+
+def _session(sid: int) -> list[int]:
+    """The processes of session ``sid`` (Linux's /proc)."""
+    pids = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:             # gone meanwhile
+            continue
+        if int(fields[3]) == sid and fields[0] != "Z":      # session; not a zombie
+            pids.append(int(stat.parent.name))
+    return pids
+
+
+@pytest.mark.sim
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux's /proc")
+def test_sigterm_stops_the_workers_too(tmp_path):
+    # a job stopped with SIGTERM (timeout, CI): the evaluation stops as with Ctrl-C,
+    # and no worker goes on running (and burning a core) without it
+    command = [sys.executable, "-m", "oacplan", "evaluate", "--first", "24", "--count",
+               "2", "--workers", "2", "--out", str(tmp_path / "ev")]
+    process = subprocess.Popen(command, start_new_session=True, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, text=True)
+    try:
+        # the parent, its fork server and two workers
+        deadline = time.monotonic() + 60.0
+        while len(_session(process.pid)) < 4 and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert len(_session(process.pid)) >= 4
+        process.send_signal(signal.SIGTERM)
+        _, err = process.communicate(timeout=30)
+        assert process.returncode == 128 + signal.SIGTERM and "interrupted" in err
+        assert "Traceback" not in err
+        deadline = time.monotonic() + 10.0
+        while _session(process.pid) and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert _session(process.pid) == []
+    finally:
+        for pid in _session(process.pid):       # failed: leave nothing running
+            os.kill(pid, signal.SIGKILL)
