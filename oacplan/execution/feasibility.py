@@ -26,7 +26,7 @@ import numpy as np
 from oacplan.execution.avoidance import coupling_terms
 from oacplan.execution.behaviours import Release, fingers_closing
 from oacplan.execution.binding import BoundStep
-from oacplan.execution.correction import Corrector
+from oacplan.execution.correction import Correction, Corrector
 from oacplan.execution.executor import sequence
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.world.arm import ArmState
@@ -202,16 +202,8 @@ class FeasibilityCheck:
                                                lambda g=active.goal.position: g, tick * self.dt)
             cs = state.cartesian
             if correcting is not None:
-                record = prediction.steps[state.index]
-                if record.correction is None and corrector.active is not None:
-                    # what the steered hand or its way back touches is pushed off the
-                    # point it is brought back to: it may not touch it at all
-                    record.correction, record.touch_margin = corrector.active.distance, 0.0
-                # held while the hand is brought back onto where it acts, uncoupled
-                twin.follow(correcting[0], cs.quaternion, correcting[1], np.zeros(3),
-                            active.start.gripper)
-                clearances = self._sweep(active, held, record,
-                                         self._lagged(record, correcting[0], cs.quaternion))
+                clearances = self._brought_back(active, cs, correcting, corrector.active,
+                                                prediction.steps[state.index], held)
                 continue
             record = prediction.steps[state.index]
             clearances = self._follow(active, cs, record, held, taken)
@@ -236,6 +228,19 @@ class FeasibilityCheck:
             # its neighbours as it stood)
             taken.update(self._attached(active.target))
         return self._sweep(active, held, record, (tcp, hand), open_)
+
+    def _brought_back(self, active: BoundStep, cs, way: tuple[np.ndarray, np.ndarray],
+                      correction: Correction | None, record: StepGeometry,
+                      held: dict) -> list:
+        """The twin follows the ``way`` back (the hand's position and velocity on it now)
+        of step ``active`` onto where it acts for a tick, its phase held in ``cs``,
+        uncoupled: its lag and its clearances."""
+        if record.correction is None and correction is not None:
+            # what the steered hand or its way back touches is pushed off the point it is
+            # brought back to: it may not touch it at all
+            record.correction, record.touch_margin = correction.distance, 0.0
+        self.twin.follow(way[0], cs.quaternion, way[1], np.zeros(3), active.start.gripper)
+        return self._sweep(active, held, record, self._lagged(record, way[0], cs.quaternion))
 
     def _lagged(self, record: StepGeometry, position, quaternion
                 ) -> tuple[np.ndarray, np.ndarray]:
