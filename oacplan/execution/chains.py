@@ -206,9 +206,7 @@ def _trials(chain: list, k: int, first: int):
     turns the wrist back to the place's taught side), then with the places of its object
     turned with it, when those are in the chain."""
     step = chain[k]
-    grasp = next((j for j in range(k - 1, -1, -1) if chain[j].target == step.carried),
-                 None) if step.behaviour.turns_its_grasp and step.carried else None
-    places = _places_of(chain, k)
+    grasp, places = _grasp_of(chain, k), _places_of(chain, k)
     for approach in step.behaviour.approaches():
         own = {first + k: approach}
         if not approach.turn:
@@ -219,6 +217,15 @@ def _trials(chain: list, k: int, first: int):
             yield own
             if places:
                 yield {**own, **{first + j: Approach(turn=approach.turn) for j in places}}
+
+
+def _grasp_of(chain: list, k: int) -> int | None:
+    """The step of ``chain`` that took the object a place ``k`` turning with its grasp
+    carries (None: it is not one, or the grasp is before the chain)."""
+    step = chain[k]
+    if not (step.behaviour.turns_its_grasp and step.carried):
+        return None
+    return next((j for j in range(k - 1, -1, -1) if chain[j].target == step.carried), None)
 
 
 def _places_of(chain: list, k: int) -> list[int]:
