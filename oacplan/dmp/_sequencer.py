@@ -31,7 +31,7 @@ from ._handover import Target, linear_part, linear_state, start_of, take_over
 from ._integrators import DEFAULT_INTEGRATOR
 from ._state import DMPState
 from ._trajectory import CartesianTrajectory, Trajectory
-from ._validation import positive
+from ._validation import as_quaternion, as_vector, positive
 
 #: Keyword names of a segment's goal, per kind of DMP (the names of the core's rollouts).
 _GOAL_NAMES = {DMP: ("goal",), CartesianDMP: ("goal_position", "goal_quaternion",
@@ -199,8 +199,8 @@ class Sequencer:
         if unknown:
             raise ValueError(f"{unknown[0]}: not a goal of a {_kind_name(segment.dmp)}; "
                              f"expected {', '.join(names)}")
-        # The DMP checks shapes; do it now, not at the switch in the middle of a movement.
-        _initial(segment.dmp, segment.tau, {**segment.goal, **goal}, {})
+        # Checked now, not at the switch in the middle of a movement.
+        _check_goal(segment.dmp, goal)
         segment.goal.update({k: np.array(v, dtype=float) for k, v in goal.items()
                              if v is not None})
 
@@ -324,6 +324,23 @@ def _step(dmp: DMP | CartesianDMP, state: DMPState | CartesianState, dt: float,
 def _kind_name(dmp) -> str:
     kind = _kind(dmp)
     return f"{kind.__name__} with {linear_part(dmp).n_dims} linear DOFs"
+
+
+def _check_goal(dmp, goal: dict) -> None:
+    """Raise the ValueError the DMP's ``initial_state`` would for these goal keywords.
+
+    Called every tick for a successor that follows the hand, so only the given values
+    are checked (as the DMP checks them), no state is built.
+    """
+    if isinstance(dmp, CartesianDMP):
+        checks = {"goal_position": lambda v: as_vector(v, 3, "goal_position"),
+                  "goal_quaternion": lambda v: as_quaternion(v, "goal_quaternion"),
+                  "goal_gripper": lambda v: as_vector(v, dmp.n_gripper, "goal_gripper")}
+    else:
+        checks = {"goal": lambda v: as_vector(v, dmp.n_dims, "goal")}
+    for name, value in goal.items():
+        if value is not None:
+            checks[name](value)
 
 
 def _initial(dmp, tau, goal: dict, start: dict) -> DMPState | CartesianState:

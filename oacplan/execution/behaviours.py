@@ -36,7 +36,7 @@ from oacplan.execution.arrival import goal_offset_at, goal_through
 from oacplan.execution.held import HeldPose
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.execution.pouring import PourFeedback, full_tilt_time
-from oacplan.world.frames import angle_between, to_matrix
+from oacplan.world.frames import angle_between, z_axis
 from oacplan.world.gripper import CLOSING, MAX_OPENING, grip_command, reach_end
 
 
@@ -290,7 +290,7 @@ class Grasp(Behaviour):
         # as the teacher came in: along the hand's approach axis (its z) for the last
         # part, so the open fingers do not sweep sideways through the object: first onto
         # that line, backed off to ``correction_standoff`` if nearer
-        axis = to_matrix(state.quaternion)[:, 2]
+        axis = z_axis(state.quaternion)
         offset = state.position - point
         depth = max(-float(offset @ axis), self.parameters.chain.correction_standoff)
         aside = offset - (offset @ axis) * axis

@@ -50,7 +50,7 @@ from oacplan.oac.demonstration import Demonstration
 from oacplan.oac.kinds import read_kind
 from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.movement import Binding, Movement
-from oacplan.world.frames import from_axis_angle, multiply, to_matrix
+from oacplan.world.frames import from_axis_angle, multiply, to_matrix, z_axis
 from oacplan.world.grasp import approach_direction, grasp_point
 from oacplan.world.gripper import MAX_OPENING, reach_end
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
@@ -257,7 +257,7 @@ class Binder:
         if attribute == "top":
             top = pose_position.copy()
             if body is not None:
-                top = top + to_matrix(pose.orientation)[:, 2] * body.height
+                top = top + z_axis(pose.orientation) * body.height
             if carried is not None:      # the carried object's bottom goes there
                 lift = grasp_point(self.world.bodies[carried], np.zeros(3))
                 top = top + lift + [0.0, 0.0, PLACE_GAP]
@@ -265,7 +265,7 @@ class Binder:
         if attribute == "pour_point":
             # The pourer is held with the hand's z axis horizontal; tilting it about that
             # axis pours along u = e_z x z_hand (as the teacher poured).
-            z_hand = to_matrix(orientation)[:, 2]
+            z_hand = z_axis(orientation)
             u = np.cross([0.0, 0.0, 1.0], z_hand)
             u = u / np.linalg.norm(u)
             point = np.array([pose_position[0], pose_position[1], POUR_HEIGHT])

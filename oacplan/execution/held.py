@@ -21,7 +21,7 @@ import math
 
 import numpy as np
 
-from oacplan.world.frames import from_axis_angle, multiply, to_matrix
+from oacplan.world.frames import from_axis_angle, multiply, to_matrix, z_axis
 from oacplan.world.grasp import grasp_point
 from oacplan.world.perception import Perception
 
@@ -46,7 +46,7 @@ class HeldPose:
         self.taught_axis = to_matrix(upright).T @ np.array([0.0, 0.0, 1.0])
         self.taught_bottom = -grasp_point(world.bodies[name], np.zeros(3))[2] \
             * self.taught_axis
-        held = to_hand @ to_matrix(pose.orientation)[:, 2]
+        held = to_hand @ z_axis(pose.orientation)
         self.held_bottom = to_hand @ (pose.position - tcp)
         normal = np.cross(held, self.taught_axis)
         size = float(np.linalg.norm(normal))

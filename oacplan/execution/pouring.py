@@ -31,7 +31,7 @@ import numpy as np
 
 from oacplan.execution.held import HeldPose
 from oacplan.execution.parameters import PourParameters
-from oacplan.world.frames import error_vector, from_axis_angle, multiply, to_matrix
+from oacplan.world.frames import error_vector, from_axis_angle, multiply, to_matrix, z_axis
 
 
 def full_tilt_time(t: np.ndarray, quaternions: np.ndarray,
@@ -86,7 +86,7 @@ class PourFeedback:
         # held with that axis horizontal and tilted about it)
         hold = int(np.searchsorted(demo.t, t_back))
         turn = error_vector(demo.orientation[hold], demo.orientation[0])
-        self.sense = float(np.sign(turn @ to_matrix(demo.orientation[0])[:, 2])) or 1.0
+        self.sense = float(np.sign(turn @ z_axis(demo.orientation[0]))) or 1.0
         self.extra = self.extra_at_release = 0.0    # rad of tilt beyond the movement's
         self.tilting_back = False                   # from the release to its quick tilt back
         self.last_poured, self.stalled = 0, 0.0
@@ -96,7 +96,7 @@ class PourFeedback:
 
     def _tilt(self) -> float:
         """Degrees between the pourer's axis and the vertical."""
-        axis = to_matrix(self.world.pose(self.pourer).orientation)[:, 2]
+        axis = z_axis(self.world.pose(self.pourer).orientation)
         return float(np.degrees(np.arccos(np.clip(axis[2], -1.0, 1.0))))
 
     def poured(self) -> int:
@@ -159,7 +159,7 @@ class PourFeedback:
         self.shift = moved - np.asarray(position, dtype=float)
         if self.extra == 0.0:
             return moved, q
-        axis = to_matrix(q)[:, 2] * self.sense
+        axis = z_axis(q) * self.sense
         return moved, multiply(from_axis_angle(axis, self.extra), q)
 
     def summary(self) -> dict:

@@ -131,22 +131,36 @@ class ArmGeometry:
             # getLinkState reports first).
             self.local[link] = (np.asarray(shape[5]), to_matrix(from_pybullet(shape[6])))
             self.radius[link] = float(np.max(np.linalg.norm(vertices, axis=1)))
-        self.centres = np.zeros((len(self.links), 3))      # collision frames, world
         self.sizes = np.array([self.radius[k] for k in self.links])
+        self.centres = np.zeros((len(self.links), 3))      # collision frames, world
+        self._rotations = np.zeros((len(self.links), 3, 3))   # inertial frames, world
         self.parts = [(self.names[k], self.objects[k]) for k in self.links]
         self.update()
 
     def update(self) -> None:
-        """Move every mirrored link to its pose in the simulator now."""
+        """Move every mirrored link to its pose in the simulator now.
+
+        The links' centres (their bounding spheres) are placed at once; a link's FCL
+        transform only when a distance to it is asked for (:meth:`_placed`): most ticks
+        measure two or three of the seven.
+        """
         states = pybullet.getLinkStates(self.arm.body, self.links,
                                         computeForwardKinematics=True,
                                         physicsClientId=self.arm.client)
         for i, (link, state) in enumerate(zip(self.links, states, strict=True)):
             rotation = to_matrix(from_pybullet(state[1]))
-            offset, local = self.local[link]
-            centre = np.asarray(state[0]) + rotation @ offset
-            self.objects[link].setTransform(fcl.Transform(rotation @ local, centre))
-            self.centres[i] = centre
+            self.centres[i] = np.asarray(state[0]) + rotation @ self.local[link][0]
+            self._rotations[i] = rotation
+        self._stale = set(range(len(self.links)))
+
+    def _placed(self, i: int):
+        """Part ``i``'s FCL object, its transform set to the last :meth:`update`."""
+        if i in self._stale:
+            self._stale.discard(i)
+            local = self.local[self.links[i]][1]
+            self.parts[i][1].setTransform(fcl.Transform(self._rotations[i] @ local,
+                                                        self.centres[i]))
+        return self.parts[i][1]
 
     def clearances(self, mirror: GeometryMirror, obstacles, held=(), within: float = 0.25,
                    couple: float = 0.10) -> list[Clearance]:
@@ -186,8 +200,7 @@ class ArmGeometry:
         return [found[o] for o in sorted(found)
                 if found[o].distance < couple or found[o].distance == nearest]
 
-    @staticmethod
-    def _nearest_part(target, name: str, parts, gaps: np.ndarray,
+    def _nearest_part(self, target, name: str, parts, gaps: np.ndarray,
                       within: float) -> Clearance | None:
         """The part nearest to obstacle ``target`` among those whose bound ``gaps`` is
         within ``within`` (None if none is)."""
@@ -196,6 +209,8 @@ class ArmGeometry:
             if gaps[i] > within or (best is not None and gaps[i] >= best.distance):
                 break
             part, obj = parts[i]
+            if i < len(self.links):
+                obj = self._placed(i)
             out = fcl.DistanceResult()
             d = float(fcl.distance(obj, target, _REQUEST, out))
             if best is None or d < best.distance:

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from oacplan.world.frames import to_matrix
+from oacplan.world.frames import to_matrix, z_axis
 from oacplan.world.perception import Perception
 
 UPRIGHT = np.radians(15.0)     # largest tilt (rad) of a standing object
@@ -80,7 +80,7 @@ def on(world, name: str, support: str) -> bool:
     top = perception.true_pose(support)
     pose = perception.true_pose(name)
     base = world.bodies[support]
-    surface = top.position + to_matrix(top.orientation)[:, 2] * base.height
+    surface = top.position + z_axis(top.orientation) * base.height
     near = np.linalg.norm(pose.position[:2] - surface[:2]) <= base.radius
     level = abs(pose.position[2] - surface[2]) <= STACK_TOLERANCE
     return bool(near and level and upright(world, name) and world.touching(name, support))

@@ -94,6 +94,13 @@ def to_matrix(q) -> np.ndarray:
                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
 
 
+def z_axis(q) -> np.ndarray:
+    """The third column of :func:`to_matrix` (where the frame's z axis points), alone."""
+    q = np.asarray(q, dtype=float)
+    w, x, y, z = (q / math.sqrt(q.dot(q))).tolist()
+    return np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+
+
 def from_axis_angle(axis, angle: float) -> np.ndarray:
     """Rotation by ``angle`` (rad) about ``axis``."""
     axis = np.asarray(axis, dtype=float)

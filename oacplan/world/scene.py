@@ -26,7 +26,7 @@ from oacplan.world.assets import Body, build_body, build_particles, build_table
 from oacplan.world.bullet import pybullet
 from oacplan.world.control import TaskSpaceController
 from oacplan.world.filling import fill_positions
-from oacplan.world.frames import from_pybullet, to_matrix, to_pybullet
+from oacplan.world.frames import from_pybullet, to_matrix, to_pybullet, z_axis
 from oacplan.world.objects import SIM_DIR, ObjectSpec
 from oacplan.world.particles import RESTING, count_inside, inside, positions
 from oacplan.world.perception import Pose
@@ -172,7 +172,7 @@ class World:
         position, orientation = pybullet.getBasePositionAndOrientation(
             body.id, physicsClientId=self.client)
         q = from_pybullet(orientation)
-        return Pose(np.asarray(position) - to_matrix(q)[:, 2] * body.com_height, q)
+        return Pose(np.asarray(position) - z_axis(q) * body.com_height, q)
 
     def move_object(self, name: str, base_position, orientation, velocity=(0.0, 0.0, 0.0),
                     water: bool = False) -> None:

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from oacplan.world.frames import conjugate, from_axis_angle, multiply, slerp, to_matrix
+from oacplan.world.frames import conjugate, from_axis_angle, multiply, slerp, z_axis
 from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
 from oacplan.world.gripper import MAX_OPENING
 from oacplan.world.perception import Perception
@@ -131,7 +131,7 @@ def pour_waypoints(orientation, cup, side: float = 1.0, short: float = 0.12,
     for the shipped bottle held at mid-height and a 110 degree tilt over 1.5 s: all 30
     particles in the cup; 0.135 m: 27; 0.18 m: none).
     """
-    z_hand = to_matrix(orientation)[:, 2]
+    z_hand = z_axis(orientation)
     u = side * np.cross([0.0, 0.0, 1.0], z_hand)
     u /= np.linalg.norm(u)
     over = np.array([cup[0], cup[1], height]) - short * u

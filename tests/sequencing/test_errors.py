@@ -45,3 +45,20 @@ def test_empty_chain_and_bad_start():
         seq.rollout(0.002, start=[0.0, 0.0], start_acceleration=[1.0])
     with pytest.raises(ValueError, match="dt: expected a finite positive"):
         seq.rollout(0.0, start=[0.0, 0.0])
+
+
+@pytest.mark.parametrize("goal, match", [
+    (dict(goal_position=[0.1, 0.2]), "goal_position: expected a vector of length 3"),
+    (dict(goal_quaternion=[0.0, 0.0, 0.0, 0.0]), "goal_quaternion: expected a non-zero"),
+    (dict(goal_quaternion=[1.0, float("nan"), 0.0, 0.0]), "goal_quaternion: expected finite"),
+    (dict(goal=[1.0, 0.0]), "goal: not a goal of a CartesianDMP"),
+])
+def test_a_later_segments_bad_goal_is_refused_and_its_goal_kept(goal, match):
+    """set_goal checks a goal as the DMP's initial_state would, before the switch."""
+    seq = Sequencer()
+    seq.append(cartesian_primitive())
+    seq.append(cartesian_primitive(), goal_position=[0.3, 0.0, 0.2])
+    with pytest.raises(ValueError, match=match):
+        seq.set_goal(1, **goal)
+    assert seq.segments[1].goal.keys() == {"goal_position"}
+    assert seq.segments[1].goal["goal_position"].tolist() == [0.3, 0.0, 0.2]
