@@ -129,12 +129,12 @@ def _prediction_text(blocked) -> str:
     if blocked.clearance < blocked.margin:
         return (f"pass {1e3 * blocked.clearance:.0f} mm from "
                 f"{blocked.obstacle} (its {blocked.part})")
-    if blocked.arrival is None or blocked.arrival <= blocked.tolerance:
-        # a look-ahead's step that gets through only where the arm cannot follow it
-        return (f"have the arm trail it by {1e3 * blocked.lag:.0f} mm and "
-                f"{blocked.lag_angle:.0f} degrees")
-    return (f"pass {1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} "
-            f"(its {blocked.part}), steered {1e3 * blocked.arrival:.0f} mm off its goal")
+    if blocked.steered:
+        return (f"pass {1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} "
+                f"(its {blocked.part}), steered {1e3 * blocked.arrival:.0f} mm off its goal")
+    # trailing (or a look-ahead's step that gets through only where the arm cannot follow)
+    return (f"have the arm trail it by {1e3 * blocked.lag:.0f} mm and "
+            f"{blocked.lag_angle:.0f} degrees")
 
 
 def _empty_handed(prefix, expected: set) -> int:

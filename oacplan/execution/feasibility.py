@@ -43,7 +43,7 @@ class StepGeometry:
     part that made it (``margin``): clearance (m), to which obstacle, by which part of
     the arm (``link5``, ``hand``, a carried object); and
     ``lag`` and ``lag_angle``, the largest distance (m) and angle (degrees) by which the
-    twin's hand trailed the movement."""
+    twin's hand trailed the movement, ``lag_limit`` the most it may (m)."""
 
     step: int
     margin: float = 0.0             # m: the nearest part's (its behaviour's for it)
@@ -52,6 +52,7 @@ class StepGeometry:
     part: str | None = None
     lag: float = 0.0
     lag_angle: float = 0.0
+    lag_limit: float = float("inf")
     goal_distance: float | None = None     # m, from the hand to the goal there
     # m, a grasp's: how far from its grasp point the movement (coupled) has the hand
     # when the fingers start to close; ``tolerance`` the most it may be
@@ -79,12 +80,23 @@ class StepGeometry:
         return self.touch < -self.touch_margin
 
     @property
+    def steered(self) -> bool:
+        """Whether the coupling has a grasp's hand off its grasp point (more than its
+        tolerance) when the fingers start to close."""
+        return self.arrival is not None and self.arrival > self.tolerance
+
+    @property
+    def trails(self) -> bool:
+        """Whether the twin trailed the movement by more than ``lag_limit``: a joint at
+        its limit, the arm does not follow (the run would time out)."""
+        return self.lag > self.lag_limit
+
+    @property
     def blocked(self) -> bool:
-        """Under its margin, steered off its goal, into the object it grasps, or (a
-        place) spoiling the next step."""
-        return self.clearance < self.margin or self.runs_into or \
-            (self.arrival is not None and self.arrival > self.tolerance) or \
-            self.spoils is not None
+        """Under its margin, steered off its goal, into the object it grasps, trailing
+        its movement, or (a place) spoiling the next step."""
+        return self.clearance < self.margin or self.runs_into or self.steered or \
+            self.trails or self.spoils is not None
 
     def followed(self, parameters) -> bool:
         """Whether the twin followed the step's movement (within the feasibility
@@ -100,12 +112,18 @@ class StepGeometry:
         (:attr:`spoiled_for`)."""
         if self.spoils is not None:
             return self.spoiled_for
-        return None if self.runs_into and self.correction is None else self.obstacle
+        if self.runs_into and self.correction is None:
+            return None
+        if self.trails and not (self.clearance < self.margin or self.runs_into or
+                                self.steered):
+            return None     # the arm's own reach, whatever stands beside
+        return self.obstacle
 
     def to_json(self) -> dict:
         return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
                 "clearance": None if not np.isfinite(self.clearance) else self.clearance,
                 "margin": self.margin, "lag": self.lag, "lag_angle": self.lag_angle,
+                **({"lag_limit": self.lag_limit} if np.isfinite(self.lag_limit) else {}),
                 **({"goal_distance": self.goal_distance}
                    if self.goal_distance is not None else {}),
                 **({"arrival": self.arrival, "tolerance": self.tolerance}
@@ -175,7 +193,8 @@ class FeasibilityCheck:
         taken: dict[str, tuple[np.ndarray, np.ndarray]] = {}     # by a grasp of the chain
         prediction = Prediction([StepGeometry(b.index, b.behaviour.clearance_margin,
                                               tolerance=b.behaviour.arrival_tolerance,
-                                              touch_margin=p.feasibility.touch_margin)
+                                              touch_margin=p.feasibility.touch_margin,
+                                              lag_limit=p.feasibility.follow_lag)
                                  for b in steps], p.feasibility.margin)
         limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
         clearances = self._sweep(steps[0], held, prediction.steps[0])

@@ -160,6 +160,11 @@ class FeasibilityParameters:
     # its goal as bound (a bottle grasp turned 60 degrees closed 14.5 degrees over)
     turn_lag: float = 0.02
     turn_lag_angle: float = 8.0
+    # m: the twin's largest lag behind any step for it to run.  The taught steps the
+    # arm followed were predicted to trail by at most 47 mm, those it did not follow
+    # (timed out, or ended 5-17 cm off) by 73-125 mm: beyond, the arm does not reach
+    # the movement's poses
+    follow_lag: float = 0.06
     # m: a place blocked with the hand this near its goal is blocked at the goal (a hand's
     # length, 10 cm: the descent onto the place), so from wherever the object comes
     goal_region: float = 0.10

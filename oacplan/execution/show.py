@@ -104,6 +104,8 @@ def _what_blocks(g: dict, margin: float) -> str | None:
             + back
     if steered:
         return f"steered {1e3 * g['arrival']:.0f} mm off its goal by {g['obstacle']}"
+    if isinstance(g.get("lag_limit"), (int, float)) and g["lag"] > g["lag_limit"]:
+        return _lag(g)
     return None
 
 

@@ -10,7 +10,7 @@ from pathlib import Path
 from types import SimpleNamespace
 
 from oacplan.execution.approaches import Approach
-from oacplan.execution.chains import _empty_handed, _excluded, _trials
+from oacplan.execution.chains import _empty_handed, _excluded, _prediction_text, _trials
 from oacplan.execution.feasibility import StepGeometry
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.oac import load_task
@@ -99,3 +99,15 @@ def test_a_grasp_brought_back_may_not_touch_its_object_and_is_blocked_by_what_st
     assert brought_back.blocked and brought_back.blocker == "cup3"
     # run into, not steered: no neighbour moved away would change it
     assert replace(taught, touch=-0.03).blocker is None
+
+
+def test_a_step_the_arm_cannot_follow_is_blocked_by_no_obstacle():
+    # the pour from the robot's right front to a cup at home (test_feasibility): the
+    # twin trails it by 98 mm, with the cup 63 mm from the bottle
+    pour = StepGeometry(1, margin=0.005, clearance=0.063, obstacle="cup", part="bottle",
+                        lag=0.098, lag_angle=13.3, lag_limit=0.06)
+    assert pour.trails and pour.blocked and pour.blocker is None
+    assert "trail it by 98 mm" in _prediction_text(pour)
+    # trailing and too near the cup as well: moving the cup may help
+    assert replace(pour, clearance=0.001).blocker == "cup"
+    assert not replace(pour, lag=0.047).blocked

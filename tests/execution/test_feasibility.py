@@ -1,8 +1,9 @@
 """The geometry of a step, predicted before it runs: a grasp whose path runs through a
 standing cup is predicted to collide (and does, in the simulator), one that runs into
 its own object likewise, a place whose object cannot be taken again from where it
-lands, or lands in the way of the next grasp, is predicted so, and a task whose direct
-step is blocked is solved by moving the blocker first."""
+lands, or lands in the way of the next grasp, is predicted so, a pour the arm cannot
+follow is predicted (and times out), and a task whose direct step is blocked is solved
+by moving the blocker first."""
 
 from __future__ import annotations
 
@@ -11,7 +12,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from execution_tasks import executed_first_chain, looked_ahead, predicted_first_step, write_task
+from execution_tasks import (
+    executed_first_chain,
+    looked_ahead,
+    predicted_first_step,
+    predicted_steps,
+    write_task,
+)
 from oacplan.execution import RunOptions, run_task
 from oacplan.execution.approaches import Approach
 from oacplan.execution.parameters import ExecutionParameters
@@ -131,3 +138,30 @@ def test_a_place_that_sets_its_cup_down_in_the_way_of_the_next_grasp_is_blocked(
     landed = poses["cup1"].position
     assert np.linalg.norm(prediction.left["cup1"].position[:2] - landed[:2]) < 0.008
     assert then.obstacle == "cup1" and abs(then.clearance - place.spoils.clearance) < 0.005
+
+
+def test_a_pour_the_arm_cannot_follow_is_predicted_and_the_bottle_moved_first(tmp_path):
+    # the bottle at the robot's right front, the cup at home: the taught pour from there
+    # asks for poses the arm does not reach, and the twin trails it by 10 cm
+    task = write_task(tmp_path, "far",
+                      "  bottle: {type: bottle, position: [0.343, -0.243], contains: water}\n"
+                      "  cup: {type: cup, at: home}\n", "  - (filled cup)\n  - hand_empty\n")
+    steps, geometry = predicted_steps(task)
+    assert str(steps[1]) == "(pour bottle cup bottle_stands home)"
+    grasp, pour = geometry[:2]
+    limit = PARAMETERS.feasibility.follow_lag
+    assert not grasp.blocked and grasp.lag < limit
+    assert pour.trails and pour.lag > 1.5 * limit and pour.blocker is None
+    assert pour.clearance > pour.margin             # nothing stands in its way
+    # the simulator agrees: run unchecked, the arm does not follow the pour
+    ends = executed_first_chain(task, {})
+    assert [e["outcome"] for e in ends] == ["ok", "timeout"]
+    # checked, the pour is ruled out wherever the cup stands, and the run sets the
+    # bottle down elsewhere first and pours from there
+    result = run_task(task, RunOptions(seed=0))
+    assert result.success, result.reason
+    replan = next(r for r in result.records if r["record"] == "replan")
+    assert replan["excluded"][0]["action"] == "pour" and replan["excluded"][0]["while"] is None
+    pours = [r["arguments"] for r in result.records
+             if r["record"] == "step_start" and r["action"] == "pour"]
+    assert len(pours) == 1 and pours[0][2] != "bottle_stands"

@@ -36,6 +36,10 @@ FEASIBILITY = {
          "lag": 0.0, "lag_angle": 0.0,
          "spoils": {"step": 8, "obstacle": "cup1", "part": "hand", "clearance": 0.04,
                     "margin": 0.012, "lag": 0.031, "lag_angle": 12.0}, "spoiled_for": "cup1"},
+        {"step": 6, "obstacle": "cup", "part": "bottle", "clearance": 0.063, "margin": 0.005,
+         "lag": 0.098, "lag_angle": 13.3, "lag_limit": 0.06},
+        {"step": 7, "obstacle": "cup", "part": "hand", "clearance": 0.06, "margin": 0.005,
+         "lag": 0.047, "lag_angle": 7.3, "lag_limit": 0.06},
     ]}
 
 
@@ -49,7 +53,8 @@ def test_the_blocked_steps_say_why_with_their_approach():
         "predicted: step 5 sets its object down where step 7 steered 50 mm off its goal by "
         "cup3",
         "predicted: step 6 sets its object down where step 9 has the arm trail it by 31 mm "
-        "and 12 degrees"]
+        "and 12 degrees",
+        "predicted: step 7 has the arm trail it by 98 mm and 13 degrees"]   # step 8: within
 
 
 def test_an_approach_is_logged_as_what_differs_from_the_taught_movement():
