@@ -104,6 +104,11 @@ class Behaviour:
         """The movement turned by each of the parameters' ``turns``."""
         return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
+    def _pitched(self) -> tuple[Approach, ...]:
+        """The movement pitched by the parameters' ``pitch``, as taught and turned."""
+        p = self.parameters.feasibility
+        return tuple(Approach(turn=a, pitch=p.pitch) for a in (0.0, *p.turns))
+
     # -- running ---------------------------------------------------------------------
 
     def begin(self, executor, bound, start) -> None:
@@ -244,9 +249,9 @@ class Grasp(Behaviour):
 
     def approaches(self) -> tuple[Approach, ...]:
         # as taught without the coupling, if it would steer the hand off the grasp point
-        # (an arm link passing 1-2 cm from a neighbour); or from another side: the grasp
-        # point does not depend on where the hand comes from
-        return (Approach(coupled=False),) + self._turned()
+        # (an arm link passing 1-2 cm from a neighbour); or from another side, or from
+        # higher up: the grasp point does not depend on where the hand comes from
+        return (Approach(coupled=False),) + self._turned() + self._pitched()
 
     def goal_anchor(self, demo) -> int:
         # the demonstration goes on after the fingers close (the lift): its goal is the
