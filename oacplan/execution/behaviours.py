@@ -372,8 +372,8 @@ class Place(Behaviour):
 
     def approaches(self) -> tuple[Approach, ...]:
         # as taught without the coupling, if it would steer the object off its place; or
-        # set down from another side
-        return (Approach(coupled=False),) + self._turned()
+        # set down from another side, or with the wrist higher (its grasp pitched too)
+        return (Approach(coupled=False),) + self._turned() + self._pitched()
 
     def begin(self, executor, bound, start) -> None:
         super().begin(executor, bound, start)
