@@ -188,7 +188,7 @@ def test_a_grasp_whose_wrist_meets_a_ball_comes_in_pitched_and_the_cup_is_placed
     assert taught.blocked and (taught.obstacle, taught.part) == ("ball1", "link7")
     assert taught.clearance < -0.03
     # pitched as taught, the wrist passes over the ball: the chain clears its margins
-    pitched = Approach(pitch=PARAMETERS.feasibility.pitch)
+    pitched = Approach(pitch=PARAMETERS.feasibility.pitches[0])
     _, geometry = predicted_steps(task, {0: pitched})
     assert not any(g.blocked for g in geometry)
     assert all(g.followed(PARAMETERS.feasibility) for g in geometry)
@@ -215,7 +215,7 @@ def test_a_place_whose_wrist_meets_a_ball_pitches_with_its_grasp(tmp_path):
                       "  ball1: {type: ball, position: [0.684, -0.083]}\n"
                       "  ball2: {type: ball, position: [0.599, 0.099]}\n",
                       "  - (at cup2 spot_g)\n  - hand_empty\n")
-    pitch = PARAMETERS.feasibility.pitch
+    pitch = PARAMETERS.feasibility.pitches[0]
     for approaches in ({}, {0: Approach(pitch=pitch)}):
         place = predicted_steps(task, approaches)[1][1]
         assert place.blocked and (place.obstacle, place.part) == ("ball1", "link7")
