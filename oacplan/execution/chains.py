@@ -201,24 +201,22 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
 def _trials(chain: list, k: int, first: int):
     """The approaches to try for step ``k`` of ``chain`` (plan index ``first + k``), in
     order, each with the other steps that turn with it (by plan index): each of its
-    behaviour's approaches; turned or pitched, a place takes the grasp of the object it
-    carries along, turned and pitched alike (:attr:`Behaviour.turns_its_grasp`), and a
-    grasp is tried alone (the carry turns the wrist back to the place's taught side),
-    then with the places of its object turned and pitched with it, when those are in
-    the chain."""
+    behaviour's approaches; turned, a place takes the grasp of the object it carries
+    along (:attr:`Behaviour.turns_its_grasp`), and a grasp is tried alone (the carry
+    turns the wrist back to the place's taught side), then with the places of its object
+    turned with it, when those are in the chain."""
     step = chain[k]
     grasp, places = _grasp_of(chain, k), _places_of(chain, k)
     for approach in step.behaviour.approaches():
         own = {first + k: approach}
-        along = Approach(turn=approach.turn, pitch=approach.pitch)
-        if along == TAUGHT:
+        if not approach.turn:
             yield own
         elif grasp is not None:
-            yield {first + grasp: along, **own}
+            yield {first + grasp: Approach(turn=approach.turn), **own}
         else:
             yield own
             if places:
-                yield {**own, **{first + j: along for j in places}}
+                yield {**own, **{first + j: Approach(turn=approach.turn) for j in places}}
 
 
 def _grasp_of(chain: list, k: int) -> int | None:

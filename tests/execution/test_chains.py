@@ -71,17 +71,15 @@ def test_a_grasp_turned_is_tried_alone_then_with_the_place_of_its_object():
     assert list(_trials(chain[:1], 0, 2)) == [{2: UNCOUPLED}, {2: LEFT}, {2: RIGHT}]
 
 
-def test_a_pitched_grasp_and_its_place_pitch_together_as_turned_ones_turn():
+def test_a_grasp_pitched_is_tried_alone_then_with_its_place_turned_as_it_is():
+    # a pitched grasp's object sits pitched in the hand, and its place sets it down
+    # upright from there (set_down_upright): the place turns with it, unpitched
     pitched, pitched_left = Approach(pitch=35.0), Approach(turn=40.0, pitch=35.0)
     grasp = _step(target="cup1")
     grasp.behaviour.approaches = lambda: (UNCOUPLED, pitched, pitched_left)
-    place = _step(carried="cup1", turns_its_grasp=True)
-    place.behaviour.approaches = lambda: (Approach(pitch=35.0, coupled=False),)
-    chain = [grasp, place]
-    assert list(_trials(chain, 0, 2)) == [{2: UNCOUPLED}, {2: pitched}, {2: pitched, 3: pitched},
-                                            {2: pitched_left}, {2: pitched_left, 3: pitched_left}]
-    # a place pitched takes its grasp pitched along (its own coupling is its own)
-    assert list(_trials(chain, 1, 2)) == [{2: pitched, 3: Approach(pitch=35.0, coupled=False)}]
+    chain = [grasp, _step(carried="cup1", turns_its_grasp=True)]
+    assert list(_trials(chain, 0, 2)) == [{2: UNCOUPLED}, {2: pitched}, {2: pitched_left},
+                                            {2: pitched_left, 3: LEFT}]
     assert pitched_left.to_json() == {"turn": 40.0, "pitch": 35.0}
     assert pitched_left.describe() == "turned +40 deg, pitched 35 deg"
 

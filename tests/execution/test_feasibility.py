@@ -32,11 +32,10 @@ BLOCKED = ("  coaster: {type: coaster, at: spot_b}\n  cup1: {type: cup, at: spot
            "  cup2: {type: cup, position: [0.65, 0.04]}\n")
 GOAL = "  - (at cup1 coaster)\n  - hand_empty\n"
 PARAMETERS = ExecutionParameters()
-# the approaches turned at most 90 degrees (from the robot's side round to the far
-# side), none pitched
+# the approaches turned at most 90 degrees: from the robot's side round to the far side
 WITHIN_90 = replace(PARAMETERS, feasibility=replace(
     PARAMETERS.feasibility,
-    turns=tuple(t for t in PARAMETERS.feasibility.turns if abs(t) <= 90.0), pitches=()))
+    turns=tuple(t for t in PARAMETERS.feasibility.turns if abs(t) <= 90.0)))
 
 
 def test_a_grasp_through_a_standing_cup_is_predicted_and_collides(tmp_path):

@@ -188,7 +188,7 @@ def test_a_grasp_whose_wrist_meets_a_ball_comes_in_pitched_and_the_cup_is_placed
     assert taught.blocked and (taught.obstacle, taught.part) == ("ball1", "link7")
     assert taught.clearance < -0.03
     # pitched as taught, the wrist passes over the ball: the chain clears its margins
-    pitched = Approach(pitch=PARAMETERS.feasibility.pitches[0])
+    pitched = Approach(pitch=PARAMETERS.feasibility.pitch)
     _, geometry = predicted_steps(task, {0: pitched})
     assert not any(g.blocked for g in geometry)
     assert all(g.followed(PARAMETERS.feasibility) for g in geometry)
@@ -202,33 +202,5 @@ def test_a_grasp_whose_wrist_meets_a_ball_comes_in_pitched_and_the_cup_is_placed
     ends = [r for r in result.records if r["record"] == "step_end"]
     assert [e["outcome"] for e in ends] == ["ok", "ok", "ok"]
     assert ends[0]["goal_error"]["position_mm"] < 5.0
-    assert min(e["min_clearance"] for e in ends) > PARAMETERS.feasibility.margin
-    assert not any(r["record"] == "collision" for r in result.records)
-
-
-def test_a_place_whose_wrist_meets_a_ball_pitches_with_its_grasp(tmp_path):
-    # tuning seed 8's second cup, alone: carried from (0.52, -0.22) to spot_g with a ball
-    # 14 cm from spot_g on the side the place comes in from; link 7 runs into it, the
-    # grasp pitched alone does not lift it (the carry brings the wrist back down)
-    task = write_task(tmp_path, "pitch_place",
-                      "  cup2: {type: cup, position: [0.517, -0.222]}\n"
-                      "  ball1: {type: ball, position: [0.684, -0.083]}\n"
-                      "  ball2: {type: ball, position: [0.599, 0.099]}\n",
-                      "  - (at cup2 spot_g)\n  - hand_empty\n")
-    pitch = PARAMETERS.feasibility.pitches[0]
-    for approaches in ({}, {0: Approach(pitch=pitch)}):
-        place = predicted_steps(task, approaches)[1][1]
-        assert place.blocked and (place.obstacle, place.part) == ("ball1", "link7")
-    both = {0: Approach(pitch=pitch), 1: Approach(pitch=pitch)}
-    geometry = predicted_steps(task, both)[1]
-    assert not any(g.blocked for g in geometry) and geometry[1].clearance > 0.015
-    # the simulator agrees: checked, the run pitches both and sets the cup down upright
-    # at spot_g, touching nothing
-    result = run_task(task, RunOptions(seed=0))
-    assert result.success, result.reason
-    starts = [r for r in result.records if r["record"] == "step_start"]
-    assert all("pitch" in s["approach"] for s in starts[:2])
-    ends = [r for r in result.records if r["record"] == "step_end"]
-    assert [e["outcome"] for e in ends] == ["ok", "ok", "ok"]
     assert min(e["min_clearance"] for e in ends) > PARAMETERS.feasibility.margin
     assert not any(r["record"] == "collision" for r in result.records)

@@ -75,10 +75,9 @@ class Behaviour:
         return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
     def _pitched(self) -> tuple[Approach, ...]:
-        """The movement pitched by each of the parameters' ``pitches``, as taught and
-        turned by each of its ``turns``."""
+        """The movement pitched by the parameters' ``pitch``, as taught and turned."""
         p = self.parameters.feasibility
-        return tuple(Approach(turn=a, pitch=b) for b in p.pitches for a in (0.0, *p.turns))
+        return tuple(Approach(turn=a, pitch=p.pitch) for a in (0.0, *p.turns))
 
     # -- running ---------------------------------------------------------------------
 
