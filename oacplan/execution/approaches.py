@@ -1,12 +1,11 @@
-"""Other ways to the same goal: a bound movement turned, pitched, or uncoupled.
+"""Other ways to the same goal: a bound movement turned, or uncoupled.
 
 When the geometric check rules a bound step out (:mod:`.feasibility`), the step's
 behaviour offers other approaches (:meth:`~oacplan.execution.behaviours.Behaviour.
 approaches`): a grasp, a place or a pour comes in from another side (the movement
-turned about the vertical through its goal); a grasp comes in from higher up (pitched
-about the fingers' closing axis, the wrist above what stands beside); a grasp the
-coupling would steer off its grasp point runs without it.  All keep the goal, so the
-step's effects are the planner's.
+turned about the vertical through its goal); a grasp the coupling would steer off its
+grasp point runs without it.  All keep the goal, so the step's effects are the
+planner's.
 """
 
 from __future__ import annotations
@@ -22,13 +21,11 @@ from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matr
 @dataclass(frozen=True)
 class Approach:
     """How a step's movement differs from its taught one: turned by ``turn`` degrees
-    about the vertical through its goal, then pitched by ``pitch`` degrees about the
-    fingers' closing axis there (the approach tipped down), and ``coupled`` to the
-    obstacles (Pastor eq. 10) or not."""
+    about the vertical through its goal, and ``coupled`` to the obstacles (Pastor eq.
+    10) or not."""
 
     turn: float = 0.0
     coupled: bool = True
-    pitch: float = 0.0
 
     def apply(self, dmp: CartesianDMP, offset: np.ndarray) -> tuple[CartesianDMP, np.ndarray]:
         """``dmp`` and its goal ``offset`` (what the taught movement did after its goal
@@ -36,25 +33,15 @@ class Approach:
         if self.turn:
             vertical = to_matrix(from_axis_angle([0.0, 0.0, 1.0], np.radians(self.turn)))
             dmp, offset = turned(dmp, vertical), vertical @ offset
-        if self.pitch:
-            # about the fingers' closing axis (the hand's y) at the goal, the approach
-            # (its z) tipped down: the wrist comes in higher
-            axes = to_matrix(dmp.goal_quaternion)
-            tip = to_matrix(from_axis_angle(axes[:, 1], np.radians(self.pitch)))
-            if (tip @ axes[:, 2])[2] > axes[2, 2]:
-                tip = tip.T
-            dmp, offset = turned(dmp, tip), tip @ offset
         return dmp, offset
 
     def to_json(self) -> dict:
         """The fields that differ from the taught movement's."""
         return {**({"turn": self.turn} if self.turn else {}),
-                **({"pitch": self.pitch} if self.pitch else {}),
                 **({} if self.coupled else {"coupled": False})}
 
     def describe(self) -> str:
-        """``turned +40 deg``, ``pitched 35 deg``, ``uncoupled`` (empty for the taught
-        movement)."""
+        """``turned +40 deg``, ``uncoupled`` (empty for the taught movement)."""
         return describe(self.to_json())
 
 
@@ -63,8 +50,6 @@ def describe(fields: dict) -> str:
     parts = []
     if fields.get("turn"):
         parts.append(f"turned {fields['turn']:+.0f} deg")
-    if fields.get("pitch"):
-        parts.append(f"pitched {fields['pitch']:.0f} deg")
     if fields.get("coupled") is False:
         parts.append("uncoupled")
     return ", ".join(parts)

@@ -80,9 +80,8 @@ def _seen(value) -> bool:
 
 
 def _approach(value) -> bool:
-    return isinstance(value, dict) and set(value) <= {"turn", "pitch", "coupled"} and \
-        _number(value.get("turn", 0.0)) and _number(value.get("pitch", 0.0)) and \
-        value.get("coupled", False) is False
+    return isinstance(value, dict) and set(value) <= {"turn", "coupled"} and \
+        _number(value.get("turn", 0.0)) and value.get("coupled", False) is False
 
 
 def _geometry(g) -> bool:
@@ -104,7 +103,7 @@ FIELDS = {
                    "arguments?": (_texts, "a list of object names"),
                    "goal?": (_start, "{position: [x, y, z], ...}"),
                    "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}"),
-                   "approach?": (_approach, "{turn: degrees, pitch: degrees, coupled: false}")},
+                   "approach?": (_approach, "{turn: degrees, coupled: false}")},
     "step_end": {"step": (_whole, "a whole number"), "action": (_text, "a schema name"),
                  "arguments": (_texts, "a list of object names"),
                  "outcome": (_text, "an outcome"),
@@ -126,7 +125,7 @@ FIELDS = {
                               "a list of {step, clearance, obstacle, part}"),
                     "approaches?": (lambda v: isinstance(v, dict) and all(
                         _approach(a) for a in v.values()),
-                        "a mapping step -> {turn: degrees, pitch: degrees, coupled: false}")},
+                        "a mapping step -> {turn: degrees, coupled: false}")},
     "done": {"success": (lambda v: isinstance(v, bool), "true or false"),
              "reason": (_text, "a text"), "goal": (_goal, "a mapping fact -> true/false"),
              "replans": (_whole, "a whole number")},

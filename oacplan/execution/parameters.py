@@ -154,12 +154,6 @@ class FeasibilityParameters:
     # beyond, 30 degrees apart, from the side opposite the taught one
     turns: tuple[float, ...] = (20.0, -20.0, 40.0, -40.0, 60.0, -60.0, 90.0, -90.0,
                                 120.0, -120.0, 150.0, -150.0, 180.0)
-    # degrees: a grasp's approach tipped down about the fingers' closing axis, tried
-    # after every turn (as taught, then turned by each): link 7 trails the grasp point
-    # by 12-15 cm on the approach, so it comes in 7-9 cm higher, above a ball or cup
-    # standing beside; 20 left it 5 mm from a ball 15 cm beside a cup, 50 put a finger
-    # 14 mm into the cup
-    pitch: float = 35.0
     # m and degrees: the twin's largest lag behind a chain with a turned movement for it
     # to count: the twin follows the taught movements within 8-19 mm and 5.5 degrees at
     # the rollout's 30 Hz; more, a joint is at its limit and the hand would not reach

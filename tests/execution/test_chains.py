@@ -71,19 +71,6 @@ def test_a_grasp_turned_is_tried_alone_then_with_the_place_of_its_object():
     assert list(_trials(chain[:1], 0, 2)) == [{2: UNCOUPLED}, {2: LEFT}, {2: RIGHT}]
 
 
-def test_a_grasp_pitched_is_tried_alone_then_with_its_place_turned_as_it_is():
-    # a pitched grasp's object sits pitched in the hand, and its place sets it down
-    # upright from there (set_down_upright): the place turns with it, unpitched
-    pitched, pitched_left = Approach(pitch=35.0), Approach(turn=40.0, pitch=35.0)
-    grasp = _step(target="cup1")
-    grasp.behaviour.approaches = lambda: (UNCOUPLED, pitched, pitched_left)
-    chain = [grasp, _step(carried="cup1", turns_its_grasp=True)]
-    assert list(_trials(chain, 0, 2)) == [{2: UNCOUPLED}, {2: pitched}, {2: pitched_left},
-                                            {2: pitched_left, 3: LEFT}]
-    assert pitched_left.to_json() == {"turn": 40.0, "pitch": 35.0}
-    assert pitched_left.describe() == "turned +40 deg, pitched 35 deg"
-
-
 def test_a_place_whose_object_cannot_be_taken_again_is_ruled_out_from_anywhere():
     retake = StepGeometry(6, margin=0.012, clearance=0.015, obstacle="cup3", part="hand",
                           arrival=0.05, tolerance=0.015)

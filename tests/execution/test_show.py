@@ -15,7 +15,7 @@ from oacplan.execution.show import table
 
 FEASIBILITY = {
     "record": "feasibility", "time": 0.25, "wall": 0.1, "margin": 0.005,
-    "approaches": {"0": {"turn": 40.0}, "1": {"coupled": False}, "2": {"pitch": 35.0}},
+    "approaches": {"0": {"turn": 40.0}, "1": {"coupled": False}},
     "steps": [
         {"step": 0, "obstacle": "cup2", "part": "link6", "clearance": 0.02, "margin": 0.012,
          "lag": 0.01, "lag_angle": 3.0, "touch": -0.011, "touched_by": "leftfinger",
@@ -49,7 +49,7 @@ def test_the_blocked_steps_say_why_with_their_approach():
     assert notes == [
         "predicted: step 1 turned +40 deg runs its leftfinger 11 mm into what it grasps",
         "predicted: step 2 uncoupled steered 28 mm off its goal by box1",
-        "predicted: step 3 pitched 35 deg passes -30 mm from bottle (cup1)",  # 4: within
+        "predicted: step 3 passes -30 mm from bottle (cup1)",      # step 4: within margin
         "predicted: step 5 sets its object down where step 7 steered 50 mm off its goal by "
         "cup3",
         "predicted: step 6 sets its object down where step 9 has the arm trail it by 31 mm "

@@ -172,35 +172,3 @@ def test_where_the_coupling_steers_a_place_is_predicted_and_the_object_lands_the
     assert place.arrival > 0.02
     end = executed_first_chain(task, turned)[1]
     assert end["goal_error"]["position_mm"] == pytest.approx(1e3 * place.arrival, abs=8.0)
-
-
-# tuning seed 20's first grasp, alone: cup1 at spot_d, a ball 15 cm beside it on the
-# side the taught grasp comes from and another 10 cm behind it; link 7 runs through the
-# first ball, and no turn clears both
-PITCH = ("  coaster2: {type: coaster, at: spot_c}\n  cup1: {type: cup, at: spot_d}\n"
-         "  ball1: {type: ball, position: [0.605, 0.324]}\n"
-         "  ball2: {type: ball, position: [0.548, 0.103]}\n")
-
-
-def test_a_grasp_whose_wrist_meets_a_ball_comes_in_pitched_and_the_cup_is_placed(tmp_path):
-    task = write_task(tmp_path, "pitch", PITCH, "  - (at cup1 coaster2)\n  - hand_empty\n")
-    _, taught = predicted_first_step(task)
-    assert taught.blocked and (taught.obstacle, taught.part) == ("ball1", "link7")
-    assert taught.clearance < -0.03
-    # pitched as taught, the wrist passes over the ball: the chain clears its margins
-    pitched = Approach(pitch=PARAMETERS.feasibility.pitch)
-    _, geometry = predicted_steps(task, {0: pitched})
-    assert not any(g.blocked for g in geometry)
-    assert all(g.followed(PARAMETERS.feasibility) for g in geometry)
-    assert geometry[0].clearance > 0.015 and geometry[0].part != "link7"
-    # the simulator agrees: checked, the run takes a pitched grasp (no turn alone gets
-    # through), closes on cup1 and sets it down upright on the coaster, touching nothing
-    result = run_task(task, RunOptions(seed=0))
-    assert result.success, result.reason
-    starts = [r for r in result.records if r["record"] == "step_start"]
-    assert starts[0]["action"] == "grasp_cup" and "pitch" in starts[0]["approach"]
-    ends = [r for r in result.records if r["record"] == "step_end"]
-    assert [e["outcome"] for e in ends] == ["ok", "ok", "ok"]
-    assert ends[0]["goal_error"]["position_mm"] < 5.0
-    assert min(e["min_clearance"] for e in ends) > PARAMETERS.feasibility.margin
-    assert not any(r["record"] == "collision" for r in result.records)

@@ -74,11 +74,6 @@ class Behaviour:
         """The movement turned by each of the parameters' ``turns``."""
         return tuple(Approach(turn=a) for a in self.parameters.feasibility.turns)
 
-    def _pitched(self) -> tuple[Approach, ...]:
-        """The movement pitched by the parameters' ``pitch``, as taught and turned."""
-        p = self.parameters.feasibility
-        return tuple(Approach(turn=a, pitch=p.pitch) for a in (0.0, *p.turns))
-
     # -- running ---------------------------------------------------------------------
 
     def begin(self, executor, bound, start) -> None:

@@ -27,9 +27,9 @@ class Grasp(Behaviour):
 
     def approaches(self) -> tuple[Approach, ...]:
         # as taught without the coupling, if it would steer the hand off the grasp point
-        # (an arm link passing 1-2 cm from a neighbour); or from another side, or from
-        # higher up: the grasp point does not depend on where the hand comes from
-        return (Approach(coupled=False),) + self._turned() + self._pitched()
+        # (an arm link passing 1-2 cm from a neighbour); or from another side: the grasp
+        # point does not depend on where the hand comes from
+        return (Approach(coupled=False),) + self._turned()
 
     def goal_anchor(self, demo) -> int:
         # the demonstration goes on after the fingers close (the lift): its goal is the

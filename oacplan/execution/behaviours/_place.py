@@ -43,8 +43,8 @@ class Place(Behaviour):
 
     def approaches(self) -> tuple[Approach, ...]:
         # as taught without the coupling, if it would steer the object off its place; or
-        # set down from another side, or with the wrist higher (its grasp pitched too)
-        return (Approach(coupled=False),) + self._turned() + self._pitched()
+        # set down from another side
+        return (Approach(coupled=False),) + self._turned()
 
     def begin(self, executor, bound, start) -> None:
         super().begin(executor, bound, start)
