@@ -87,8 +87,8 @@ class StepGeometry:
 
     @property
     def trails(self) -> bool:
-        """Whether the twin trailed the movement by more than ``lag_limit``: a joint at
-        its limit, the arm does not follow (the run would time out)."""
+        """Whether the twin trailed the movement by more than ``lag_limit``: the arm
+        does not reach the movement's poses (run, the step times out)."""
         return self.lag > self.lag_limit
 
     @property

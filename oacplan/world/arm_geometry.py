@@ -141,8 +141,8 @@ class ArmGeometry:
         """Move every mirrored link to its pose in the simulator now.
 
         The links' centres (their bounding spheres) are placed at once; a link's FCL
-        transform only when a distance to it is asked for (:meth:`_placed`): most ticks
-        measure two or three of the seven.
+        transform only when a distance to it is asked for (:meth:`_placed`): a tick
+        measures only the links whose sphere comes near an obstacle.
         """
         states = pybullet.getLinkStates(self.arm.body, self.links,
                                         computeForwardKinematics=True,
