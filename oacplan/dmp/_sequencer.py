@@ -332,15 +332,17 @@ def _check_goal(dmp, goal: dict) -> None:
     Called every tick for a successor that follows the hand, so only the given values
     are checked (as the DMP checks them), no state is built.
     """
-    if isinstance(dmp, CartesianDMP):
-        checks = {"goal_position": lambda v: as_vector(v, 3, "goal_position"),
-                  "goal_quaternion": lambda v: as_quaternion(v, "goal_quaternion"),
-                  "goal_gripper": lambda v: as_vector(v, dmp.n_gripper, "goal_gripper")}
-    else:
-        checks = {"goal": lambda v: as_vector(v, dmp.n_dims, "goal")}
     for name, value in goal.items():
-        if value is not None:
-            checks[name](value)
+        if value is None:
+            continue
+        if name == "goal_quaternion":
+            as_quaternion(value, name)
+        elif name == "goal_position":
+            as_vector(value, 3, name)
+        elif name == "goal_gripper":
+            as_vector(value, dmp.n_gripper, name)
+        else:                       # a DMP's goal (the names are checked before)
+            as_vector(value, dmp.n_dims, name)
 
 
 def _initial(dmp, tau, goal: dict, start: dict) -> DMPState | CartesianState:

@@ -92,11 +92,16 @@ class StepGeometry:
         return self.lag > self.lag_limit
 
     @property
+    def meets(self) -> bool:
+        """Whether the sweep meets something: under its margin, steered off its goal or
+        into the object it grasps."""
+        return self.clearance < self.margin or self.runs_into or self.steered
+
+    @property
     def blocked(self) -> bool:
-        """Under its margin, steered off its goal, into the object it grasps, trailing
-        its movement, or (a place) spoiling the next step."""
-        return self.clearance < self.margin or self.runs_into or self.steered or \
-            self.trails or self.spoils is not None
+        """Meeting something (:attr:`meets`), trailing its movement, or (a place)
+        spoiling the next step."""
+        return self.meets or self.trails or self.spoils is not None
 
     def followed(self, parameters) -> bool:
         """Whether the twin followed the step's movement (within the feasibility
@@ -114,8 +119,7 @@ class StepGeometry:
             return self.spoiled_for
         if self.runs_into and self.correction is None:
             return None
-        if self.trails and not (self.clearance < self.margin or self.runs_into or
-                                self.steered):
+        if self.trails and not self.meets:
             return None     # the arm's own reach, whatever stands beside
         return self.obstacle
 

@@ -83,12 +83,17 @@ def from_matrix(rotation) -> np.ndarray:
     return unit if unit[0] >= 0.0 else -unit
 
 
+def _unit(q) -> list[float]:
+    """``q`` normalized, as Python floats: the same IEEE operations as numpy scalars at
+    half the cost (a tick converts every link and object); the norm is
+    np.linalg.norm's sqrt(q . q)."""
+    q = np.asarray(q, dtype=float)
+    return (q / math.sqrt(q.dot(q))).tolist()
+
+
 def to_matrix(q) -> np.ndarray:
     """Unit quaternion ``(w, x, y, z)`` -> rotation matrix (3, 3)."""
-    # Python floats: the same IEEE operations as numpy scalars at half the cost (a tick
-    # converts every link and object); the norm is np.linalg.norm's sqrt(q . q).
-    q = np.asarray(q, dtype=float)
-    w, x, y, z = (q / math.sqrt(q.dot(q))).tolist()
+    w, x, y, z = _unit(q)
     return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
                      [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
                      [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
@@ -96,8 +101,7 @@ def to_matrix(q) -> np.ndarray:
 
 def z_axis(q) -> np.ndarray:
     """The third column of :func:`to_matrix` (where the frame's z axis points), alone."""
-    q = np.asarray(q, dtype=float)
-    w, x, y, z = (q / math.sqrt(q.dot(q))).tolist()
+    w, x, y, z = _unit(q)
     return np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
 
 
