@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from oacplan.world.assets import Body
-from oacplan.world.frames import from_matrix
+from oacplan.world.frames import from_matrix, z_axis
 
 
 def approach_direction(velocities, window: int | None = None) -> np.ndarray:
@@ -86,12 +86,35 @@ def orientation_from_approach(direction, closing=(0.0, 1.0, 0.0)) -> np.ndarray:
     return from_matrix(np.column_stack([x, y, z]))
 
 
-def grasp_point(body: Body, position, height: float = 0.5) -> np.ndarray:
+# m below an object's top where the TCP closes in a grasp from above: the Panda's palm
+# is 46.6 mm above the TCP (the fingers sit on the hand at 58.4 mm, the TCP at 105 mm),
+# so the palm stays 11 mm clear of the rim and the pads hold the upper wall, well above
+# a cup's centre of mass (held at half its height, the palm met the rim and the cup
+# hung 38 degrees tilted)
+FROM_ABOVE_DEPTH = 0.036
+
+
+def grasp_point(body: Body, position, height: float = 0.5,
+                from_above: bool = False) -> np.ndarray:
     """Where the TCP closes on ``body`` standing at ``position`` (its bottom centre).
 
-    ``height`` is the fraction of the object's height; containers are held below the
-    rim, balls and boxes at their centre by default.
+    ``height`` is the fraction of the object's height for a side grasp; containers are
+    held below the rim, balls and boxes at their centre by default.  A grasp
+    ``from_above`` closes :data:`FROM_ABOVE_DEPTH` below the object's top.
     """
     p = np.asarray(position, dtype=float).copy()
-    p[2] += height * body.height
+    p[2] += body.height - FROM_ABOVE_DEPTH if from_above else height * body.height
     return p
+
+
+def from_above(approach) -> bool:
+    """Whether an approach direction comes down from above (within 10 degrees of
+    vertical, as :func:`orientation_from_approach` tells them)."""
+    d = np.asarray(approach, dtype=float)
+    return bool(d[2] < -np.cos(np.radians(10.0)) * np.linalg.norm(d))
+
+
+def taught_from_above(demo) -> bool:
+    """Whether a taught movement that carries an object held it from above: its hand
+    points down at the end (a place's set-down pose)."""
+    return from_above(z_axis(demo.orientation[-1]))

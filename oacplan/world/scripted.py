@@ -18,7 +18,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from oacplan.world.frames import conjugate, from_axis_angle, multiply, slerp, z_axis
-from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.grasp import (
+    approach_direction,
+    from_above,
+    grasp_point,
+    orientation_from_approach,
+)
 from oacplan.world.gripper import MAX_OPENING
 from oacplan.world.perception import Perception
 
@@ -149,7 +154,8 @@ def grasp(world, name: str, approach, lift: float = 0.15, opening: float = MAX_O
     direction of its final velocities gives the orientation
     (:func:`oacplan.world.grasp.approach_direction`).  The object's pose is perceived.
     """
-    g = grasp_point(world.bodies[name], Perception(world).pose(name).position)
+    g = grasp_point(world.bodies[name], Perception(world).pose(name).position,
+                    from_above=from_above(approach))
     p0, q0 = world.arm.tcp_pose()
     path = Script(p0, q0, opening, grasp_waypoints(g, q0, approach, opening)[:3])
     velocities = [path(t).velocity for t in np.arange(0.0, path.duration, world.dt)]

@@ -27,7 +27,12 @@ from oacplan.errors import InputError
 from oacplan.oac.demonstration import COLUMNS, read_demonstration
 from oacplan.world.bullet import pybullet
 from oacplan.world.facts import filled, hand_empty, holding
-from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.grasp import (
+    approach_direction,
+    from_above,
+    grasp_point,
+    orientation_from_approach,
+)
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
 from oacplan.world.objects import ObjectSpec
 from oacplan.world.particles import count_inside
@@ -47,6 +52,10 @@ TEMPO = (0.9, 1.1)              # segment duration scale
 # (0.58, 0.0)); tilted, 17.8 mm of clearance and 0.1-0.3 mm tracking.
 CUP_APPROACH = np.array([0.0, -1.0, -0.15]) / np.hypot(1.0, 0.15)
 BOTTLE_APPROACH = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
+# A cup is also taken straight down from above (oacplan.world.grasp.FROM_ABOVE_DEPTH:
+# the pads on its upper wall, the palm over the rim), the fingers closing along world y:
+# the hand and wrist stay above what stands beside it (balls, boxes, other cups).
+FROM_ABOVE = np.array([0.0, 0.0, -1.0])
 BOTTLE_HOME = (0.55, -0.30)
 # The pour is a partial one (three cups from one bottle): the bottle is tilted just past
 # level, 94 degrees, so its water rolls out along the wall as a stream, not in one
@@ -157,7 +166,8 @@ class Teacher:
     def grasp(self, kind: str, xy, approach, name: str) -> Demo:
         """Reach for a ``kind`` standing at ``xy``, close on it, lift it clear."""
         with self._world([ObjectSpec("obj", kind, tuple(xy))]) as world:
-            g = grasp_point(world.bodies["obj"], Perception(world).pose("obj").position)
+            g = grasp_point(world.bodies["obj"], Perception(world).pose("obj").position,
+                            from_above=from_above(approach))
             p0, q0 = world.arm.tcp_pose()
             path = Script(p0, q0, 0.08, grasp_waypoints(g, q0, approach, 0.08)[:3])
             velocities = [path(t).velocity for t in np.arange(0.0, path.duration, world.dt)]
@@ -174,7 +184,8 @@ class Teacher:
         with self._world([ObjectSpec("obj", kind, tuple(start))]) as world:
             orientation = grasp(world, "obj", approach)
             body = world.bodies["obj"]
-            down = grasp_point(body, [goal[0], goal[1], 0.0]) + [0.0, 0.0, PLACE_GAP]
+            down = grasp_point(body, [goal[0], goal[1], 0.0],
+                               from_above=from_above(approach)) + [0.0, 0.0, PLACE_GAP]
             waypoints = self._vary([Waypoint(down + [0.0, 0.0, 0.12], orientation, 0.0, 1.5),
                                     Waypoint(down, orientation, 0.0, 1.0)])
             demo = self._record(world, waypoints, name, query=tuple(goal))
@@ -327,6 +338,7 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
     demos += [bottles.place("bottle", BOTTLE_HOME, xy, BOTTLE_APPROACH, f"place_bottle_{i}")
               for i, xy in enumerate(BOTTLE_GRID)]
     demos += outer_demonstrations(seed)
+    demos += from_above_demonstrations(seed)
     for demo in demos:
         write_csv(directory / f"{demo.name}.csv", demo)
     return demos
@@ -344,6 +356,18 @@ def outer_demonstrations(seed: int = 0) -> list[Demo]:
             demos.append(outer.grasp(kind, xy, APPROACH[kind], f"grasp_{kind}_{i}"))
             demos.append(outer.place(kind, start, xy, APPROACH[kind], f"place_{kind}_{i}"))
     return demos
+
+
+def from_above_demonstrations(seed: int = 0) -> list[Demo]:
+    """The cup grasped from above at every point of :data:`GRID` and :data:`CUP_OUTER`,
+    and set down from above there (lifted at home as by that grasp); their own stream."""
+    above = Teacher(seed + 4)
+    home = SINGLE["grasp_cup"]
+    points = GRID + CUP_OUTER
+    return ([above.grasp("cup", xy, FROM_ABOVE, f"grasp_cup_from_above_{i}")
+             for i, xy in enumerate(points)]
+            + [above.place("cup", home, xy, FROM_ABOVE, f"place_cup_from_above_{i}")
+               for i, xy in enumerate(points)])
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,5 +1,7 @@
 """Grasps by finger contact and friction: orientation from the approach, lift, hold, place."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pybullet
 import pytest
@@ -7,7 +9,13 @@ import pytest
 from oacplan.world import ObjectSpec, World
 from oacplan.world.facts import at, hand_empty, holding, on
 from oacplan.world.frames import to_matrix
-from oacplan.world.grasp import approach_direction, grasp_point, orientation_from_approach
+from oacplan.world.grasp import (
+    FROM_ABOVE_DEPTH,
+    approach_direction,
+    from_above,
+    grasp_point,
+    orientation_from_approach,
+)
 from oacplan.world.perception import Perception
 from oacplan.world.scripted import Script, Waypoint, grasp, run
 
@@ -78,3 +86,51 @@ def test_place_on_coaster_and_release():
         cup = pybullet.getBasePositionAndOrientation(world.bodies["cup"].id,
                                                      physicsClientId=world.client)
         assert np.linalg.norm(np.array(cup[0][:2]) - coaster[:2]) < 0.02
+
+
+def test_a_grasp_from_above_closes_below_the_top_by_the_palms_depth():
+    cup = SimpleNamespace(height=0.09)          # what grasp_point reads of a body
+    side = grasp_point(cup, [0.5, 0.0, 0.01])
+    above = grasp_point(cup, [0.5, 0.0, 0.01], from_above=True)
+    assert np.isclose(side[2], 0.01 + 0.045)
+    assert np.isclose(above[2], 0.01 + 0.09 - FROM_ABOVE_DEPTH)
+    assert from_above([0.0, 0.05, -1.0]) and not from_above([0.0, -1.0, -0.15])
+
+
+@pytest.mark.sim
+@pytest.mark.parametrize("fraction, upright", [(None, True), (0.5, False)])
+def test_a_cup_grasped_from_above_hangs_upright_where_held_lower_it_tilts(fraction, upright):
+    # the scripted grasp from above, the closing axis across a ball 2.75 cm from the rim:
+    # held on its upper wall the cup hangs upright from the pads and is set down within
+    # millimetres; held at half its height (the side grasp's point) the palm meets the
+    # rim and the cup hangs tilted
+    specs = [ObjectSpec("cup", "cup", (0.5, 0.0)), ObjectSpec("ball", "ball", (0.5, 0.09))]
+    with World(specs) as world:
+        perception = Perception(world)
+        body = world.bodies["cup"]
+        point = (grasp_point(body, perception.pose("cup").position, from_above=True)
+                 if fraction is None else grasp_point(body, perception.pose("cup").position,
+                                                      fraction))
+        down = orientation_from_approach([0.0, 0.0, -1.0], closing=(1.0, 0.0, 0.0))
+        p, q = world.arm.tcp_pose()
+        run(world, Script(p, q, world.arm.opening(), [
+            Waypoint(point + [0, 0, 0.15], down, 0.08, 2.0),
+            Waypoint(point, down, 0.08, 1.0),
+            Waypoint(point, down, 0.0, 0.5),
+            Waypoint(point + [0, 0, 0.15], down, 0.0, 1.0)]))
+        tilt = np.degrees(np.arccos(to_matrix(perception.true_pose("cup").orientation)[2, 2]))
+        assert holding(world, "cup")
+        assert (tilt < 2.0) if upright else (tilt > 5.0), tilt
+        if not upright:
+            return
+        goal = np.array([0.45, -0.2, 0.0])
+        set_down = point - perception.pose("cup").position + goal + [0, 0, 0.15 + 0.005]
+        p, q = world.arm.tcp_pose()
+        run(world, Script(p, q, 0.0, [Waypoint(set_down + [0, 0, 0.1], down, 0.0, 1.5),
+                                      Waypoint(set_down, down, 0.0, 1.0),
+                                      Waypoint(set_down, down, 0.08, 0.4),
+                                      Waypoint(set_down + [0, 0, 0.12], down, 0.08, 0.8)]))
+        world.settle(0.5)
+        cup = perception.true_pose("cup")
+        assert hand_empty(world) and to_matrix(cup.orientation)[2, 2] > np.cos(np.radians(2))
+        assert np.linalg.norm(cup.position[:2] - goal[:2]) < 0.005
