@@ -36,7 +36,6 @@ CLASSES = {
     "exception": "the run raised an error (a bug)",
     "worker lost": "the worker process died, twice (crash, kill, lost node)",
 }
-SET_DOWN = ("place", "retreat")
 
 
 @dataclass(frozen=True)
@@ -63,13 +62,13 @@ def _check_event(check: dict, step: dict, movable: list[str],
                  state: set[tuple[str, ...]] | None) -> Event:
     """The class of a failed check of ``step`` (its ``step_start`` record); ``state`` is
     the state replanned from, when the run replanned."""
-    primitive, args = step["primitive"], step["arguments"]
+    behaviour, args = step["behaviour"], step["arguments"]
     what = f"step {check['step'] + 1} ({' '.join([step['action'], *args])})"
     wrong = [("" if f["expected"] else "not ") + f["fact"] for f in check["facts"]
              if f["expected"] != f["observed"]]
     detail = f"{what}: expected {', '.join(wrong)}"
     if state is not None:
-        carried = args[0] if primitive in (*SET_DOWN, "pour") else None
+        carried = args[0] if behaviour in ("place", "pour") else None
         if carried is not None and ("holding", carried) not in state and not any(
                 f[0] == "at" and f[1] == carried and f[2] == args[-1] for f in state):
             return Event("dropped", detail)
@@ -77,13 +76,12 @@ def _check_event(check: dict, step: dict, movable: list[str],
         if lying:
             return Event("knocked over", f"{detail}; {', '.join(lying)} lying")
     observed = {f["fact"]: f["observed"] for f in check["facts"]}
-    if primitive == "grasp" and not observed.get(f"(holding {args[0]})", True):
+    if behaviour == "grasp" and not observed.get(f"(holding {args[0]})", True):
         if state is None and not observed.get(f"(at {args[0]} {args[1]})", True):
             return Event("knocked over", detail + f"; {args[0]} left its place")
         return Event("grasp missed", detail)
-    kinds = {"pour": "pour short", "release": "release failed"}
-    kinds.update({p: "place missed" for p in SET_DOWN})
-    return Event(kinds.get(primitive, "check failed"), detail)
+    kinds = {"pour": "pour short", "release": "release failed", "place": "place missed"}
+    return Event(kinds.get(behaviour, "check failed"), detail)
 
 
 def _unchecked_kind(why: str) -> str:

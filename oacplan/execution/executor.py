@@ -364,7 +364,8 @@ class Executor:
     def _log_start(self, bound: BoundStep, state) -> None:
         approach = bound.approach.to_json()
         self.log.write("step_start", step=bound.index, primitive=bound.primitive,
-                       action=bound.action, arguments=list(bound.args),
+                       behaviour=bound.behaviour.name, action=bound.action,
+                       arguments=list(bound.args),
                        start={"position": state.position, "quaternion": state.quaternion,
                               "gripper": float(state.gripper[0])},
                        goal={"position": bound.goal.position,

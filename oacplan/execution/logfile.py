@@ -100,6 +100,7 @@ FIELDS = {
     "step_start": {"start": (_start, "{position: [x, y, z], ...}"),
                    "obstacles": (_texts, "a list of object names"),
                    "step?": (_whole, "a whole number"), "action?": (_text, "a schema name"),
+                   "behaviour?": (_text, "a behaviour (grasp, place, pour, release, move)"),
                    "arguments?": (_texts, "a list of object names"),
                    "goal?": (_start, "{position: [x, y, z], ...}"),
                    "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}"),

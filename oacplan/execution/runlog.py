@@ -5,7 +5,8 @@ seconds since the run started, and ``"wall"``, seconds of wall time):
 
 ``start``       task file, seed, planner, options
 ``plan``        the grounded plan (``steps``), cost, the planner's figures
-``step_start``  ``step`` (0-based), primitive, action, arguments, DMP ``start`` and
+``step_start``  ``step`` (0-based), primitive, its ``behaviour`` (grasp, place, ...),
+                action, arguments, DMP ``start`` and
                 ``goal`` (position, quaternion, gripper), ``tau``; ``approach`` (``turn``, degrees;
                 ``coupled``) for a movement made another way than taught
 ``feasibility`` the predicted ``steps`` (clearance, obstacle, arm part, the twin's

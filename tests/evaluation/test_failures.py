@@ -8,12 +8,12 @@ from __future__ import annotations
 
 from oacplan.evaluation.failures import CLASSES, failure_events
 
-GRASP = {"record": "step_start", "step": 0, "primitive": "grasp", "action": "grasp_cup",
-         "arguments": ["cup1", "spot_a"]}
-PLACE = {"record": "step_start", "step": 1, "primitive": "place", "action": "place_cup",
-         "arguments": ["cup1", "spot_a", "spot_b"]}
-POUR = {"record": "step_start", "step": 1, "primitive": "pour", "action": "pour",
-        "arguments": ["bottle", "cup1", "home", "spot_a"]}
+GRASP = {"record": "step_start", "step": 0, "primitive": "grasp", "behaviour": "grasp",
+         "action": "grasp_cup", "arguments": ["cup1", "spot_a"]}
+PLACE = {"record": "step_start", "step": 1, "primitive": "place", "behaviour": "place",
+         "action": "place_cup", "arguments": ["cup1", "spot_a", "spot_b"]}
+POUR = {"record": "step_start", "step": 1, "primitive": "pour", "behaviour": "pour",
+        "action": "pour", "arguments": ["bottle", "cup1", "home", "spot_a"]}
 PLAN = {"record": "plan", "steps": []}
 
 
