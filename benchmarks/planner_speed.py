@@ -127,7 +127,7 @@ def families(sizes: list[int], work: Path):
         task = load_task(yaml_file)
         d, p = work / f"shipped_{n}_domain.pddl", work / f"shipped_{n}_problem.pddl"
         d.write_text(domain_text(task.domain))
-        p.write_text(problem_text(task.problem))
+        p.write_text(problem_text(task.problem, task.domain))
         # oacplan reads the YAML itself (its time includes loading the library);
         # the peers read the PDDL export of the same task.
         yield "shipped", f"shipped water N={n}", str(yaml_file), str(p), None, str(d)

@@ -10,6 +10,7 @@ pre:
   - (holding ?obj)
   - (lifted_from ?obj ?from)
   - (not (pouring ?obj))      # from the pouring posture only `retreat` comes back
+  - (not (held_from_above ?obj))   # held from above, `place_from_above` sets it down
   - (clear ?to)
   - (reachable ?to)
 add:

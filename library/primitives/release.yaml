@@ -11,6 +11,7 @@ add:
   - hand_empty
 delete:
   - (holding ?obj)
+  - (held_from_above ?obj)
 behaviour: release   # the fingers open (execution.behaviours.Release)
 movement:
   demo: ../demos/release.csv

@@ -51,7 +51,7 @@ from oacplan.oac.kinds import read_kind
 from oacplan.oac.learned import LearnedMovement
 from oacplan.oac.movement import Binding, Movement
 from oacplan.world.frames import from_axis_angle, multiply, to_matrix, z_axis
-from oacplan.world.grasp import approach_direction, grasp_point
+from oacplan.world.grasp import approach_direction, grasp_point, taught_from_above
 from oacplan.world.gripper import MAX_OPENING, reach_end
 from oacplan.world.handling import PLACE_GAP, POUR_HEIGHT, POUR_SHORT
 from oacplan.world.placement import grip_width
@@ -226,7 +226,8 @@ class Binder:
               carried: str | None, start: Goal | None,
               demo: Demonstration | None) -> np.ndarray:
         """The bound point of a position binding, from the perceived world now
-        (``start`` and ``demo``, the step's, are read by ``relative`` alone)."""
+        (``start`` and ``demo``, the step's, are read by ``relative``; ``demo`` by
+        ``top`` too, for how it held what it carries)."""
         if binding.kind == "value":
             return np.asarray(binding.value, dtype=float)
         if binding.kind == "keyword":
@@ -252,14 +253,17 @@ class Binder:
             pose_position = pose.position
         if attribute == "position":
             return pose_position.copy()
-        if attribute == "grasp_point" and body is not None:     # a location has none
-            return grasp_point(body, pose_position)
+        if attribute in ("grasp_point", "grasp_point_from_above") and body is not None:
+            # a location has none
+            return grasp_point(body, pose_position,
+                               from_above=attribute == "grasp_point_from_above")
         if attribute == "top":
             top = pose_position.copy()
             if body is not None:
                 top = top + z_axis(pose.orientation) * body.height
             if carried is not None:      # the carried object's bottom goes there
-                lift = grasp_point(self.world.bodies[carried], np.zeros(3))
+                lift = grasp_point(self.world.bodies[carried], np.zeros(3),
+                                   from_above=taught_from_above(demo))
                 top = top + lift + [0.0, 0.0, PLACE_GAP]
             return top
         if attribute == "pour_point":

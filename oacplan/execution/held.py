@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from oacplan.world.frames import from_axis_angle, multiply, to_matrix, z_axis
-from oacplan.world.grasp import grasp_point
+from oacplan.world.grasp import from_above, grasp_point
 from oacplan.world.perception import Perception
 
 
@@ -44,8 +44,9 @@ class HeldPose:
         to_hand = to_matrix(hand).T
         pose = Perception(world).true_pose(name)        # the bottom centre, as felt
         self.taught_axis = to_matrix(upright).T @ np.array([0.0, 0.0, 1.0])
-        self.taught_bottom = -grasp_point(world.bodies[name], np.zeros(3))[2] \
-            * self.taught_axis
+        # held from above as taught if the hand pointed down at the upright pose
+        self.taught_bottom = -grasp_point(world.bodies[name], np.zeros(3), from_above=from_above(
+            z_axis(upright)))[2] * self.taught_axis
         held = to_hand @ z_axis(pose.orientation)
         self.held_bottom = to_hand @ (pose.position - tcp)
         normal = np.cross(held, self.taught_axis)

@@ -150,7 +150,7 @@ def test_fast_downward_solves_what_the_generator_keeps(generated, tmp_path):
         by_rule.setdefault(task.rule, task)
     for rule, task in sorted(by_rule.items()):
         problem = generator.problem(task.name, list(task.placements), task.goal)
-        (tmp_path / "p.pddl").write_text(problem_text(problem))
+        (tmp_path / "p.pddl").write_text(problem_text(problem, generator.domain))
         length, _, _, status = fast_downward(str(tmp_path / "d.pddl"),
                                              str(tmp_path / "p.pddl"), "fd greedy FF", 60)
         assert status == "solved", (rule, task.seed)

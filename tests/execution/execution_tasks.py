@@ -8,12 +8,29 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def write_task(directory: Path, name: str, objects: str, goal: str, extra: str = "") -> Path:
+def write_task(directory: Path, name: str, objects: str, goal: str, extra: str = "",
+               library: Path = ROOT / "library") -> Path:
     path = directory / f"{name}.yaml"
     path.write_text(f"name: {name}\nscene: {ROOT / 'sim/scenes/table.yaml'}\n"
-                    f"library: {ROOT / 'library'}\nobjects:\n{objects}goal:\n{goal}{extra}",
+                    f"library: {library}\nobjects:\n{objects}goal:\n{goal}{extra}",
                     encoding="utf-8")
     return path
+
+
+def side_grasps_only(directory: Path) -> Path:
+    """The shipped library without the grasp and place from above, in ``directory``
+    (its demonstrations and DMPs linked): where a test is about what the planner does
+    when a side grasp is blocked, not about the way round it from above."""
+    library = directory / "side_library"
+    (library / "primitives").mkdir(parents=True)
+    shipped = ROOT / "library"
+    (library / "library.yaml").write_text((shipped / "library.yaml").read_text())
+    for folder in ("demos", "dmps"):
+        (library / folder).symlink_to(shipped / folder)
+    for primitive in (shipped / "primitives").glob("*.yaml"):
+        if "from_above" not in primitive.stem:
+            (library / "primitives" / primitive.name).write_text(primitive.read_text())
+    return library
 
 
 @contextmanager

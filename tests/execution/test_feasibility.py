@@ -17,6 +17,7 @@ from execution_tasks import (
     looked_ahead,
     predicted_first_step,
     predicted_steps,
+    side_grasps_only,
     write_task,
 )
 from oacplan.execution import RunOptions, run_task
@@ -56,7 +57,8 @@ def test_a_grasp_through_a_standing_cup_is_predicted_and_collides(tmp_path):
 
 
 def test_a_blocked_step_is_solved_by_moving_the_blocker_first(tmp_path):
-    task = write_task(tmp_path, "blocked", BLOCKED, GOAL)
+    # with the side grasps only (the grasp from above is another way round cup2)
+    task = write_task(tmp_path, "blocked", BLOCKED, GOAL, library=side_grasps_only(tmp_path))
     # turned more than 90 degrees the grasp comes in from the side away from cup2 and
     # gets through; within 90 degrees every approach is blocked
     result = run_task(task, RunOptions(seed=0, parameters=WITHIN_90))

@@ -20,7 +20,7 @@ def test_writes_domain_and_problem(main, tmp_path, capsys):
     assert main(["pddl", str(DOMAINS / "water_serving.yaml"), "--out", str(out)]) == 0
     task = load_task(DOMAINS / "water_serving.yaml")
     assert (out / "domain.pddl").read_text() == domain_text(task.domain)
-    assert (out / "problem.pddl").read_text() == problem_text(task.problem)
+    assert (out / "problem.pddl").read_text() == problem_text(task.problem, task.domain)
     assert sorted(p.name for p in out.iterdir()) == ["domain.pddl", "problem.pddl"]
     assert capsys.readouterr().out.split() == [str(out / "domain.pddl"),
                                                str(out / "problem.pddl")]

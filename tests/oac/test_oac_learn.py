@@ -185,7 +185,8 @@ def test_unknown_primitive_variant_and_example_movements_are_refused(workspace):
     text = (library / "library.yaml").read_text()
     line, column = where(text, "primitives", nth=text.count("primitives") - 1)
     with pytest.raises(InputError, match=rf"library.yaml:{line}:\d+: --name: unknown "
-                                         r"primitive 'fly' \(the library has grasp, place"):
+                                         r"primitive 'fly' \(the library has grasp, "
+                                         r"grasp_from_above, place"):
         learn_movement(demo, library, "fly")
     grasp = (library / "primitives" / "grasp.yaml").read_text()
     line, column = where(grasp, "variants:")

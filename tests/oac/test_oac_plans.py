@@ -109,7 +109,7 @@ def test_fast_downward_finds_the_same_optimal_length(name, tmp_path):
 
     task = load_task(DOMAINS / f"{name}.yaml")
     (tmp_path / "domain.pddl").write_text(domain_text(task.domain))
-    (tmp_path / "problem.pddl").write_text(problem_text(task.problem))
+    (tmp_path / "problem.pddl").write_text(problem_text(task.problem, task.domain))
     environment = shortcuts.get_environment()
     environment.credits_stream = None
     environment.error_used_name = False     # an object may share its type's name in PDDL

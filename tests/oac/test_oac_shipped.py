@@ -16,12 +16,15 @@ from oacplan.world.teacher import BOTTLE_GRID, BOTTLE_OUTER, CUP_OUTER, GRID
 TASKS = sorted(DOMAINS.glob("*.yaml"))
 
 
-def test_library_has_the_five_primitives_and_their_variants():
+def test_library_has_the_seven_primitives_and_their_variants():
     library = load_library(LIBRARY)
-    assert list(library.primitives) == ["grasp", "place", "pour", "release", "retreat"]
+    assert list(library.primitives) == ["grasp", "grasp_from_above", "place",
+                                        "place_from_above", "pour", "release", "retreat"]
     mapping = {name: (v.primitive, v.name) for name, v in library.variants.items()}
     assert mapping == {"grasp_bottle": ("grasp", "bottle"), "grasp_cup": ("grasp", "cup"),
+                       "grasp_from_above_cup": ("grasp_from_above", "cup"),
                        "place_bottle": ("place", "bottle"), "place_cup": ("place", "cup"),
+                       "place_from_above_cup": ("place_from_above", "cup"),
                        "pour": ("pour", None), "release": ("release", None),
                        "retreat": ("retreat", None)}
     # the folder and the file name the same library

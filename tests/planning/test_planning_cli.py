@@ -93,7 +93,7 @@ def test_yaml_task_plans_and_agrees_with_its_pddl_export(cli, tmp_path):
     from_yaml = json.loads(out)
     task = load_task(task_file)
     (tmp_path / "d.pddl").write_text(domain_text(task.domain))
-    (tmp_path / "p.pddl").write_text(problem_text(task.problem))
+    (tmp_path / "p.pddl").write_text(problem_text(task.problem, task.domain))
     code, out, _ = cli("--pddl", str(tmp_path / "d.pddl"), str(tmp_path / "p.pddl"),
                        "--planner", "astar-lmcut", "--json")
     assert code == 0 and json.loads(out)["cost"] == from_yaml["cost"]
@@ -113,7 +113,7 @@ def test_shipped_tasks_optimal_cost_equals_fast_downward(tmp_path):
     for task_file in sorted((ROOT / "domains").glob("*.yaml")):
         task = load_task(task_file)
         (tmp_path / "d.pddl").write_text(domain_text(task.domain))
-        (tmp_path / "p.pddl").write_text(problem_text(task.problem))
+        (tmp_path / "p.pddl").write_text(problem_text(task.problem, task.domain))
         length, _, _, status = fast_downward(str(tmp_path / "d.pddl"),
                                              str(tmp_path / "p.pddl"), "fd A*+LM-cut", 60)
         assert status == "solved", task_file

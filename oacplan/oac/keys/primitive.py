@@ -22,7 +22,8 @@ from oacplan.oac.keys.values import (
 
 # The points of an object a goal can bind to (oacplan.world.grasp computes them from the
 # perceived pose and the object's geometry).
-POSE_ATTRIBUTES = ("position", "grasp_point", "top", "pour_point", "orientation")
+POSE_ATTRIBUTES = ("position", "grasp_point", "grasp_point_from_above", "top", "pour_point",
+                   "orientation")
 POINTS = POSE_ATTRIBUTES[:-1]
 KEYWORDS = {"position": ("relative",),
             "orientation": ("approach", "demo", "start"),
@@ -137,8 +138,9 @@ GOAL = Section("primitive.movement.goal", "The goal of the movement: where the h
     Key("position", Binding(KEYWORDS["position"], "pose", POINTS, Numbers((3,))),
         "relative: the start plus the demonstrated displacement (turned with the hand); "
         "pose(?x).position: the object's base, .grasp_point: where the fingers close on "
-        "it, .top: where a held object is set down on it, .pour_point: where a pourer "
-        "pours into it; or [x, y, z].", "position: pose(?obj).grasp_point", unit="m",
+        "it, .grasp_point_from_above: where they close on it from above, .top: where a "
+        "held object is set down on it, .pour_point: where a pourer pours into it; or "
+        "[x, y, z].", "position: pose(?obj).grasp_point", unit="m",
         required=True),
     Key("orientation", Binding(KEYWORDS["orientation"], "pose", POSE_ATTRIBUTES[-1:],
                                Numbers((4,))),

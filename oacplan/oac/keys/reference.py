@@ -55,6 +55,8 @@ BINDINGS = [
     ("`pose(?x).position`", "the centre of ?x's bottom (a location: its centre)"),
     ("`pose(?x).grasp_point`", "where the fingers close on ?x: on its axis, half its "
                                "height up"),
+    ("`pose(?x).grasp_point_from_above`", "where the fingers close on ?x coming down from "
+                                          "above: on its axis, 36 mm below its top"),
     ("`pose(?x).top`", "?x's top surface (a location: its centre); with an object in the "
                        "hand, where the hand must be for that object's bottom to rest there"),
     ("`pose(?x).pour_point`", "beside ?x's axis at the pouring height, where a pourer "
