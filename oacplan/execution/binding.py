@@ -254,8 +254,7 @@ class Binder:
         if attribute == "position":
             return pose_position.copy()
         if attribute in ("grasp_point", "grasp_point_from_above") and body is not None:
-            # a location has none
-            return grasp_point(body, pose_position,
+            return grasp_point(body, pose_position,     # (a location has none)
                                from_above=attribute == "grasp_point_from_above")
         if attribute == "top":
             top = pose_position.copy()

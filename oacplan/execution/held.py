@@ -44,9 +44,10 @@ class HeldPose:
         to_hand = to_matrix(hand).T
         pose = Perception(world).true_pose(name)        # the bottom centre, as felt
         self.taught_axis = to_matrix(upright).T @ np.array([0.0, 0.0, 1.0])
-        # held from above as taught if the hand pointed down at the upright pose
-        self.taught_bottom = -grasp_point(world.bodies[name], np.zeros(3), from_above=from_above(
-            z_axis(upright)))[2] * self.taught_axis
+        # taught held from above if the hand pointed down when the object was upright
+        lift = grasp_point(world.bodies[name], np.zeros(3),
+                           from_above=from_above(z_axis(upright)))
+        self.taught_bottom = -lift[2] * self.taught_axis
         held = to_hand @ z_axis(pose.orientation)
         self.held_bottom = to_hand @ (pose.position - tcp)
         normal = np.cross(held, self.taught_axis)

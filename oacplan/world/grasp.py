@@ -89,8 +89,8 @@ def orientation_from_approach(direction, closing=(0.0, 1.0, 0.0)) -> np.ndarray:
 # m below an object's top where the TCP closes in a grasp from above: the Panda's palm
 # is 46.6 mm above the TCP (the fingers sit on the hand at 58.4 mm, the TCP at 105 mm),
 # so the palm stays 11 mm clear of the rim and the pads hold the upper wall, well above
-# a cup's centre of mass (held at half its height, the palm met the rim and the cup
-# hung 38 degrees tilted)
+# a cup's centre of mass, where it hangs upright (held at half its height, the palm met
+# the rim and the cup hung 8-38 degrees tilted)
 FROM_ABOVE_DEPTH = 0.036
 
 
