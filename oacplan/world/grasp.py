@@ -24,6 +24,10 @@ import numpy as np
 from oacplan.world.assets import Body
 from oacplan.world.frames import from_matrix, z_axis
 
+# rad: an approach within this of the vertical is one from above (or below): its hand's
+# closing axis is not set by the approach
+VERTICAL = np.radians(10.0)
+
 
 def approach_direction(velocities, window: int | None = None) -> np.ndarray:
     """Unit approach direction: the mean of the last ``window`` velocity vectors.
@@ -63,7 +67,7 @@ def orientation_from_approach(direction, closing=(0.0, 1.0, 0.0)) -> np.ndarray:
     direction : array (3,)
         Approach direction (need not be unit length).
     closing : array (3,)
-        Closing axis hint, used only when ``direction`` is within 10 degrees of vertical.
+        Closing axis hint, used only when ``direction`` is within :data:`VERTICAL` of vertical.
 
     Raises
     ------
@@ -75,7 +79,7 @@ def orientation_from_approach(direction, closing=(0.0, 1.0, 0.0)) -> np.ndarray:
         raise ValueError(f"direction: expected a non-zero vector (3,), got {direction!r}")
     z = z / np.linalg.norm(z)
     y = np.cross([0.0, 0.0, 1.0], z)
-    if np.linalg.norm(y) < np.sin(np.radians(10.0)):
+    if np.linalg.norm(y) < np.sin(VERTICAL):
         y = np.asarray(closing, dtype=float) - np.dot(closing, z) * z
         if np.linalg.norm(y) < 1e-9:
             raise ValueError("closing: parallel to a vertical approach direction")
@@ -108,10 +112,10 @@ def grasp_point(body: Body, position, height: float = 0.5,
 
 
 def from_above(approach) -> bool:
-    """Whether an approach direction comes down from above (within 10 degrees of
-    vertical, as :func:`orientation_from_approach` tells them)."""
+    """Whether an approach direction comes down from above (within :data:`VERTICAL`
+    of the vertical, as :func:`orientation_from_approach` tells them)."""
     d = np.asarray(approach, dtype=float)
-    return bool(d[2] < -np.cos(np.radians(10.0)) * np.linalg.norm(d))
+    return bool(d[2] < -np.cos(VERTICAL) * np.linalg.norm(d))
 
 
 def taught_from_above(demo) -> bool:
