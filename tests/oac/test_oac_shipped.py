@@ -111,7 +111,7 @@ def test_every_shipped_task_loads_and_validates(path):
 def test_loading_is_deterministic(path):
     first, second = load_task(path), load_task(path)
     assert domain_text(first.domain) == domain_text(second.domain)
-    assert problem_text(first.problem) == problem_text(second.problem)
+    assert problem_text(first.problem, first.domain) == problem_text(second.problem, second.domain)
 
 
 def test_water_serving_initial_state():

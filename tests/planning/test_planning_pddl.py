@@ -115,7 +115,7 @@ def test_problem_errors_name_line_and_column(text, marker, words):
 
 def round_trip(domain, problem):
     domain2 = parse_domain(domain_text(domain))
-    return domain2, parse_problem(problem_text(problem), domain2)
+    return domain2, parse_problem(problem_text(problem, domain), domain2)
 
 
 @pytest.mark.parametrize("domain_name, task", [("gripper", "task03"), ("blocks", "task10")])

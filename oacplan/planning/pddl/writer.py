@@ -73,9 +73,10 @@ def domain_text(domain: Domain) -> str:
     return "".join(out)
 
 
-def problem_text(problem: Problem, domain: Domain | None = None) -> str:
-    """The problem; with its ``domain``, the cost metric when the domain has costs."""
-    costs = domain is not None and uses_costs(domain) and problem.minimize_cost
+def problem_text(problem: Problem, domain: Domain) -> str:
+    """The problem of ``domain``: with the cost metric when the domain has costs (so a
+    problem is never written without the metric its domain's costs call for)."""
+    costs = uses_costs(domain) and problem.minimize_cost
     init = sorted(problem.init, key=lambda a: (a.predicate, a.args))
     goal = [str(a) for a in problem.goal] + [f"(not {a})" for a in problem.negative_goal]
     out = [f"(define (problem {problem.name})\n",
