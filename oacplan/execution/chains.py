@@ -113,28 +113,7 @@ def _excluded(run, bound, blocked) -> tuple[str | None, ...]:
 
 def _predicted(blocked) -> str:
     """What the check predicted of a blocked step (its :class:`StepGeometry`)."""
-    return f"predicted to {_prediction_text(blocked)}: not run"
-
-
-def _prediction_text(blocked) -> str:
-    """``run ...``, ``pass ...``: what a blocked step's geometry would do."""
-    if blocked.spoils is not None:
-        return (f"set its object down where step {blocked.spoils.step + 1} would "
-                + _prediction_text(blocked.spoils))
-    if blocked.runs_into:
-        back = "" if blocked.correction is None else \
-            f", brought back {1e3 * blocked.correction:.0f} mm"
-        return (f"run its {blocked.touched_by} {-1e3 * blocked.touch:.0f} mm "
-                f"into the object it grasps before the fingers close{back}")
-    if blocked.clearance < blocked.margin:
-        return (f"pass {1e3 * blocked.clearance:.0f} mm from "
-                f"{blocked.obstacle} (its {blocked.part})")
-    if blocked.steered:
-        return (f"pass {1e3 * blocked.clearance:.0f} mm from {blocked.obstacle} "
-                f"(its {blocked.part}), steered {1e3 * blocked.arrival:.0f} mm off its goal")
-    # trailing (or a look-ahead's step that gets through only where the arm cannot follow)
-    return (f"have the arm trail it by {1e3 * blocked.lag:.0f} mm and "
-            f"{blocked.lag_angle:.0f} degrees")
+    return f"predicted to {blocked.prediction()}: not run"
 
 
 def _empty_handed(prefix, expected: set) -> int:

@@ -19,8 +19,6 @@ feedback of task-and-motion planning: PDDLStream, Garrett et al. 2020; Srivastav
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-
 import numpy as np
 
 from oacplan.execution.avoidance import coupling_terms
@@ -29,130 +27,13 @@ from oacplan.execution.binding import BoundStep
 from oacplan.execution.correction import Correction, Corrector
 from oacplan.execution.executor import sequence
 from oacplan.execution.parameters import ExecutionParameters
+from oacplan.execution.prediction import Prediction, StepGeometry
 from oacplan.world.arm import ArmState
 from oacplan.world.frames import angle_between, from_matrix, to_matrix
 from oacplan.world.geometry import GeometryMirror
 from oacplan.world.handling import PLACE_GAP
 from oacplan.world.kinematics import KinematicTwin
 from oacplan.world.perception import Perception, Pose
-
-
-@dataclass
-class StepGeometry:
-    """The predicted nearest approach of one step's sweep, against the margin of the
-    part that made it (``margin``): clearance (m), to which obstacle, by which part of
-    the arm (``link5``, ``hand``, a carried object); and
-    ``lag`` and ``lag_angle``, the largest distance (m) and angle (degrees) by which the
-    twin's hand trailed the movement, ``lag_limit`` the most it may (m)."""
-
-    step: int
-    margin: float = 0.0             # m: the nearest part's (its behaviour's for it)
-    clearance: float = float("inf")
-    obstacle: str | None = None
-    part: str | None = None
-    lag: float = 0.0
-    lag_angle: float = 0.0
-    lag_limit: float = float("inf")
-    goal_distance: float | None = None     # m, from the hand to the goal there
-    # m, a grasp's: how far from its grasp point the movement (coupled) has the hand
-    # when the fingers start to close; ``tolerance`` the most it may be
-    arrival: float | None = None
-    tolerance: float = float("inf")
-    # m, a grasp's: the nearest approach of the arm to the object it is to close the
-    # fingers on, while they are still open (under 0: into it), by which part, and how
-    # far into it the arm may run
-    touch: float = float("inf")
-    touched_by: str | None = None
-    touch_margin: float = float("inf")
-    # m, a grasp's: how far it is brought back onto its grasp point (None: it is not)
-    correction: float | None = None
-    # a place's: the next chain's first step (a grasp), predicted from the start
-    # posture with this chain's objects where it leaves them, when no approach of it
-    # gets through because of where this place sets its object down (the nearest-taught
-    # approach's geometry; :mod:`.lookahead`), and the object while whose standing
-    # where it stands the place is blocked
-    spoils: StepGeometry | None = None
-    spoiled_for: str | None = None
-
-    @property
-    def runs_into(self) -> bool:
-        """Whether the arm runs into the object it grasps (more than its margin)."""
-        return self.touch < -self.touch_margin
-
-    @property
-    def steered(self) -> bool:
-        """Whether the coupling has a grasp's hand off its grasp point (more than its
-        tolerance) when the fingers start to close."""
-        return self.arrival is not None and self.arrival > self.tolerance
-
-    @property
-    def trails(self) -> bool:
-        """Whether the twin trailed the movement by more than ``lag_limit``: the arm
-        does not reach the movement's poses (run, the step times out)."""
-        return self.lag > self.lag_limit
-
-    @property
-    def meets(self) -> bool:
-        """Whether the sweep meets something: under its margin, steered off its goal or
-        into the object it grasps."""
-        return self.clearance < self.margin or self.runs_into or self.steered
-
-    @property
-    def blocked(self) -> bool:
-        """Meeting something (:attr:`meets`), trailing its movement, or (a place)
-        spoiling the next step."""
-        return self.meets or self.trails or self.spoils is not None
-
-    def followed(self, parameters) -> bool:
-        """Whether the twin followed the step's movement (within the feasibility
-        ``parameters``' ``turn_lag`` and ``turn_lag_angle``: a turned movement may ask
-        what the arm cannot do)."""
-        return self.lag <= parameters.turn_lag and self.lag_angle <= parameters.turn_lag_angle
-
-    @property
-    def blocker(self) -> str | None:
-        """The obstacle that blocks the step (None: none, or it runs into what it grasps,
-        which no obstacle moved away would change, unless it was steered into it); for a
-        place that spoils the next step, what that step is blocked by or is to grasp
-        (:attr:`spoiled_for`)."""
-        if self.spoils is not None:
-            return self.spoiled_for
-        if self.runs_into and self.correction is None:
-            return None
-        if self.trails and not self.meets:
-            return None     # the arm's own reach, whatever stands beside
-        return self.obstacle
-
-    def to_json(self) -> dict:
-        return {"step": self.step, "obstacle": self.obstacle, "part": self.part,
-                "clearance": None if not np.isfinite(self.clearance) else self.clearance,
-                "margin": self.margin, "lag": self.lag, "lag_angle": self.lag_angle,
-                **({"lag_limit": self.lag_limit} if np.isfinite(self.lag_limit) else {}),
-                **({"goal_distance": self.goal_distance}
-                   if self.goal_distance is not None else {}),
-                **({"arrival": self.arrival, "tolerance": self.tolerance}
-                   if self.arrival is not None else {}),
-                **({"touch": self.touch, "touched_by": self.touched_by,
-                    "touch_margin": self.touch_margin} if np.isfinite(self.touch) else {}),
-                **({"correction": self.correction} if self.correction is not None else {}),
-                **({"spoils": self.spoils.to_json(), "spoiled_for": self.spoiled_for}
-                   if self.spoils is not None else {})}
-
-
-@dataclass
-class Prediction:
-    """The predicted geometry of a chain, step by step, each against its margin
-    (``margin``: the one of steps that do not close the fingers)."""
-
-    steps: list[StepGeometry] = field(default_factory=list)
-    margin: float = 0.0
-    # the objects the chain sets down, where the sweep leaves them (as they will stand)
-    left: dict[str, Pose] = field(default_factory=dict)
-
-    @property
-    def infeasible(self) -> StepGeometry | None:
-        """The first step under its margin or steered off its goal, or None."""
-        return next((s for s in self.steps if s.blocked), None)
 
 
 class FeasibilityCheck:

@@ -84,11 +84,21 @@ def _approach(value) -> bool:
         _number(value.get("turn", 0.0)) and value.get("coupled", False) is False
 
 
+# a step's predicted geometry (oacplan.execution.prediction.StepGeometry.to_json): its
+# distances, angles and names, each checked where present (a distance may be infinite:
+# a tolerance or margin that does not bound)
+_GEOMETRY_NUMBERS = ("margin", "lag", "lag_angle", "lag_limit", "goal_distance", "arrival",
+                     "tolerance", "touch", "touch_margin", "correction")
+_GEOMETRY_NAMES = ("obstacle", "part", "touched_by", "spoiled_for")
+
+
 def _geometry(g) -> bool:
     """A step's predicted geometry: ``{step, clearance, ...}``, and the next step's it
     spoils (``spoils``), likewise."""
     return isinstance(g, dict) and _whole(g.get("step")) and \
         (g.get("clearance") is None or _number(g.get("clearance"))) and \
+        all(_number(g[k]) or g[k] == math.inf for k in _GEOMETRY_NUMBERS if k in g) and \
+        all(g[k] is None or _text(g[k]) for k in _GEOMETRY_NAMES if k in g) and \
         ("spoils" not in g or _geometry(g["spoils"]))
 
 

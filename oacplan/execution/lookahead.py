@@ -11,7 +11,7 @@ also gets through with the object set down ``landing_error`` nearer the other (t
 object lands a few mm off where the sweep leaves it, and a grasp passing a neighbour
 1-2 cm off is steered the more the nearer it passes).  If none does, and the grasp is
 blocked by an object this chain set down or is of one, that object's place is blocked
-(:attr:`~oacplan.execution.feasibility.StepGeometry.spoils`): the runner rules it out,
+(:attr:`~oacplan.execution.prediction.StepGeometry.spoils`): the runner rules it out,
 from anywhere, while the other object stands where it does, and the planner puts the
 object somewhere else.
 """

@@ -11,6 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from oacplan.execution.approaches import describe
+from oacplan.execution.prediction import StepGeometry
 from oacplan.outputs import make_folder, write_whole
 
 
@@ -75,46 +76,13 @@ def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
     approach it tried, if any)."""
     approaches = record.get("approaches", {})
     notes = []
-    for g in record["steps"]:
-        what = _what_blocks(g, record["margin"])
-        if what is not None:
-            approach = describe(approaches.get(str(g["step"]), {}))
-            notes.append(_note(record, f"predicted: step {g['step'] + 1}"
-                                       + (f" {approach}" if approach else "") + " " + what,
-                               width))
+    for g in map(lambda g: StepGeometry.from_json(g, record["margin"]), record["steps"]):
+        if g.blocked:
+            approach = describe(approaches.get(str(g.step), {}))
+            notes.append(_note(record, f"predicted: step {g.step + 1}"
+                                       + (f" {approach}" if approach else "")
+                                       + f" would {g.prediction()}", width))
     return notes
-
-
-def _what_blocks(g: dict, margin: float) -> str | None:
-    """What blocks a step's predicted geometry ``g`` (None: nothing)."""
-    if "spoils" in g:
-        return f"sets its object down where step {g['spoils']['step'] + 1} " + \
-            (_what_blocks(g["spoils"], margin) or _lag(g["spoils"]))
-    close = g["clearance"] is not None and g["clearance"] < g.get("margin", margin)
-    steered = all(isinstance(g.get(k), (int, float)) for k in ("arrival", "tolerance")) \
-        and g["arrival"] > g["tolerance"]
-    into = all(isinstance(g.get(k), (int, float)) for k in ("touch", "touch_margin")) \
-        and g["touch"] < -g["touch_margin"]
-    if close:
-        return f"passes {1e3 * g['clearance']:.0f} mm from {g['obstacle']} ({g['part']})"
-    if into:
-        back = f", brought back {1e3 * g['correction']:.0f} mm" \
-            if isinstance(g.get("correction"), (int, float)) else ""
-        return f"runs its {g['touched_by']} {-1e3 * g['touch']:.0f} mm into what it grasps" \
-            + back
-    if steered:
-        return f"steered {1e3 * g['arrival']:.0f} mm off its goal by {g['obstacle']}"
-    if isinstance(g.get("lag_limit"), (int, float)) and g["lag"] > g["lag_limit"]:
-        return _lag(g)
-    return None
-
-
-def _lag(g: dict) -> str:
-    """How far the twin trailed a step's movement (``g``: its geometry)."""
-    lag, angle = g.get("lag"), g.get("lag_angle")
-    if isinstance(lag, (int, float)) and isinstance(angle, (int, float)):
-        return f"has the arm trail it by {1e3 * lag:.0f} mm and {angle:.0f} degrees"
-    return "is blocked"
 
 
 def _note(record: dict, text: str, width: int) -> tuple[str, ...]:

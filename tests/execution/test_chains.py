@@ -10,8 +10,8 @@ from pathlib import Path
 from types import SimpleNamespace
 
 from oacplan.execution.approaches import Approach
-from oacplan.execution.chains import _empty_handed, _excluded, _prediction_text, _trials
-from oacplan.execution.feasibility import StepGeometry
+from oacplan.execution.chains import _empty_handed, _excluded, _trials
+from oacplan.execution.prediction import StepGeometry
 from oacplan.execution.parameters import ExecutionParameters
 from oacplan.oac import load_task
 from oacplan.planning.planner import plan
@@ -107,7 +107,7 @@ def test_a_step_the_arm_cannot_follow_is_blocked_by_no_obstacle():
     pour = StepGeometry(1, margin=0.005, clearance=0.063, obstacle="cup", part="bottle",
                         lag=0.098, lag_angle=13.3, lag_limit=0.06)
     assert pour.trails and pour.blocked and pour.blocker is None
-    assert "trail it by 98 mm" in _prediction_text(pour)
+    assert "trail it by 98 mm" in pour.prediction()
     # trailing and too near the cup as well: moving the cup may help
     assert replace(pour, clearance=0.001).blocker == "cup"
     assert not replace(pour, lag=0.047).blocked

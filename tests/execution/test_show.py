@@ -47,14 +47,16 @@ def test_the_blocked_steps_say_why_with_their_approach():
     lines = table([FEASIBILITY]).splitlines()
     notes = [line.split("  ", 2)[-1].strip() for line in lines if "predicted:" in line]
     assert notes == [
-        "predicted: step 1 turned +40 deg runs its leftfinger 11 mm into what it grasps",
-        "predicted: step 2 uncoupled steered 28 mm off its goal by box1",
-        "predicted: step 3 passes -30 mm from bottle (cup1)",      # step 4: within margin
-        "predicted: step 5 sets its object down where step 7 steered 50 mm off its goal by "
-        "cup3",
-        "predicted: step 6 sets its object down where step 9 has the arm trail it by 31 mm "
-        "and 12 degrees",
-        "predicted: step 7 has the arm trail it by 98 mm and 13 degrees"]   # step 8: within
+        "predicted: step 1 turned +40 deg would run its leftfinger 11 mm into the object it "
+        "grasps before the fingers close",
+        "predicted: step 2 uncoupled would pass 15 mm from box1 (its hand), steered 28 mm "
+        "off its goal",
+        "predicted: step 3 would pass -30 mm from bottle (its cup1)",   # step 4: within margin
+        "predicted: step 5 would set its object down where step 7 would pass 15 mm from "
+        "cup3 (its hand), steered 50 mm off its goal",
+        "predicted: step 6 would set its object down where step 9 would have the arm trail "
+        "it by 31 mm and 12 degrees",
+        "predicted: step 7 would have the arm trail it by 98 mm and 13 degrees"]   # step 8: within
 
 
 def test_an_approach_is_logged_as_what_differs_from_the_taught_movement():
@@ -73,6 +75,19 @@ def test_a_log_with_a_malformed_approach_is_refused_by_line(tmp_path, approach):
     with pytest.raises(InputError) as error:
         read_log(log)
     assert ":2:" in str(error.value) and "approaches" in str(error.value)
+
+
+@pytest.mark.parametrize("field, value", [("lag", "far"), ("touch", None),
+                                          ("touched_by", 3), ("correction", True)])
+def test_a_log_with_a_malformed_prediction_is_refused_by_line(tmp_path, field, value):
+    log = tmp_path / "run.jsonl"
+    steps = [{**FEASIBILITY["steps"][0], field: value}, *FEASIBILITY["steps"][1:]]
+    records = [{"record": "start", "time": 0.0, "wall": 0.0, "task": "t.yaml", "seed": 0},
+               {**FEASIBILITY, "steps": steps}]
+    log.write_text("".join(json.dumps(r) + "\n" for r in records), encoding="utf-8")
+    with pytest.raises(InputError) as error:
+        read_log(log)
+    assert ":2:" in str(error.value) and "steps" in str(error.value)
 
 
 def test_a_grasp_brought_back_onto_its_grasp_point_says_by_how_much():
