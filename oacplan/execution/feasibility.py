@@ -6,7 +6,7 @@ kinematically -- the sequenced DMPs as bound, with the obstacle coupling they wi
 with (Pastor eq. 10), the arm following them by the controller's inverse kinematics on a
 twin (:class:`~oacplan.world.kinematics.KinematicTwin`) -- and the arm's links, the hand
 and the object it carries are swept through FCL against every object the step may not
-touch, at their perceived poses.  An object the hand grasps sits in it as it did when
+touch, at their perceived poses, and the links' lowest point is kept over the table.  An object the hand grasps sits in it as it did when
 the fingers closed, and is swept from the end of its grasp; one it releases stays where
 it is.
 
@@ -79,7 +79,8 @@ class FeasibilityCheck:
         prediction = Prediction([StepGeometry(b.index, b.behaviour.clearance_margin,
                                               tolerance=b.behaviour.arrival_tolerance,
                                               touch_margin=p.feasibility.touch_margin,
-                                              lag_limit=p.feasibility.follow_lag)
+                                              lag_limit=p.feasibility.follow_lag,
+                                              table_margin=p.feasibility.margin)
                                  for b in steps], p.feasibility.margin)
         limit = int(sum(p.chain.timeout * b.tau for b in steps) / self.dt)
         clearances = self._sweep(steps[0], held, prediction.steps[0])
@@ -198,14 +199,18 @@ class FeasibilityCheck:
     def _sweep(self, bound: BoundStep, held: dict, record: StepGeometry,
                pose: tuple[np.ndarray, np.ndarray] | None = None, open_: bool = True) -> list:
         """The twin's clearances to ``bound``'s obstacles now (``pose``: its hand's, if
-        read already this tick); the nearest is kept, and while the fingers are
-        ``open_`` the nearest approach to the object they are to close on."""
+        read already this tick); the nearest is kept, its lowest point over the table,
+        and while the fingers are ``open_`` the nearest approach to the object they are
+        to close on."""
         touching = bound.target is not None and open_
-        if not (bound.obstacles or touching):
-            return []
         tcp, hand = self.twin.tcp_pose() if pose is None else pose
         geometry = self.twin.geometry
         geometry.update()
+        height, part = geometry.lowest()        # over the table top, the plane z = 0
+        if height < record.table:
+            record.table, record.table_part = height, part
+        if not (bound.obstacles or touching):
+            return []
         if touching:
             touch = geometry.clearances(self.mirror, [bound.target], couple=0.0)
             if touch and touch[0].distance < record.touch:

@@ -87,9 +87,10 @@ def _approach(value) -> bool:
 # a step's predicted geometry (oacplan.execution.prediction.StepGeometry.to_json): its
 # distances, angles and names, each checked where present (a distance may be infinite:
 # a tolerance or margin that does not bound)
-_GEOMETRY_NUMBERS = ("margin", "lag", "lag_angle", "lag_limit", "goal_distance", "arrival",
-                     "tolerance", "touch", "touch_margin", "correction")
-_GEOMETRY_NAMES = ("obstacle", "part", "touched_by", "spoiled_for")
+_GEOMETRY_NUMBERS = ("margin", "lag", "lag_angle", "lag_limit", "goal_distance", "table",
+                     "table_margin", "arrival", "tolerance", "touch", "touch_margin",
+                     "correction")
+_GEOMETRY_NAMES = ("obstacle", "part", "table_part", "touched_by", "spoiled_for")
 
 
 def _geometry(g) -> bool:

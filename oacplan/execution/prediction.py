@@ -19,7 +19,9 @@ class StepGeometry:
     part that made it (``margin``): clearance (m), to which obstacle, by which part of
     the arm (``link5``, ``hand``, a carried object); and
     ``lag`` and ``lag_angle``, the largest distance (m) and angle (degrees) by which the
-    twin's hand trailed the movement, ``lag_limit`` the most it may (m)."""
+    twin's hand trailed the movement, ``lag_limit`` the most it may (m); ``table``, the
+    height (m) of the arm's lowest point over the table top, by which part
+    (``table_part``), and the least it may be (``table_margin``)."""
 
     step: int
     margin: float = 0.0             # m: the nearest part's (its behaviour's for it)
@@ -30,6 +32,9 @@ class StepGeometry:
     lag_angle: float = 0.0
     lag_limit: float = float("inf")
     goal_distance: float | None = None     # m, from the hand to the goal there
+    table: float = float("inf")
+    table_part: str | None = None
+    table_margin: float = 0.0
     # m, a grasp's: how far from its grasp point the movement (coupled) has the hand
     # when the fingers start to close; ``tolerance`` the most it may be
     arrival: float | None = None
@@ -68,10 +73,16 @@ class StepGeometry:
         return self.lag > self.lag_limit
 
     @property
+    def rests(self) -> bool:
+        """Whether the arm comes down onto the table (nearer than ``table_margin``):
+        pressed on it, the arm stops following its movement."""
+        return self.table < self.table_margin
+
+    @property
     def meets(self) -> bool:
-        """Whether the sweep meets something: under its margin, steered off its goal or
-        into the object it grasps."""
-        return self.clearance < self.margin or self.runs_into or self.steered
+        """Whether the sweep meets something: under its margin, steered off its goal,
+        into the object it grasps or onto the table."""
+        return self.clearance < self.margin or self.runs_into or self.steered or self.rests
 
     @property
     def blocked(self) -> bool:
@@ -93,8 +104,8 @@ class StepGeometry:
         (:attr:`spoiled_for`)."""
         if self.spoils is not None:
             return self.spoiled_for
-        if self.runs_into and self.correction is None:
-            return None
+        if self.rests or (self.runs_into and self.correction is None):
+            return None     # the table, or the object itself: nothing moved away helps
         if self.trails and not self.meets:
             return None     # the arm's own reach, whatever stands beside
         return self.obstacle
@@ -110,6 +121,10 @@ class StepGeometry:
                 f", brought back {1e3 * self.correction:.0f} mm"
             return (f"run its {self.touched_by} {-1e3 * self.touch:.0f} mm "
                     f"into the object it grasps before the fingers close{back}")
+        if self.rests:
+            if self.table < 0.0:
+                return f"run its {self.table_part} {-1e3 * self.table:.0f} mm into the table"
+            return f"bring its {self.table_part} down to {1e3 * self.table:.0f} mm over the table"
         if self.clearance < self.margin:
             return f"pass {1e3 * self.clearance:.0f} mm from {self.obstacle} (its {self.part})"
         if self.steered:
@@ -129,6 +144,8 @@ class StepGeometry:
                    obstacle=g.get("obstacle"), part=g.get("part"),
                    lag=g.get("lag", 0.0), lag_angle=g.get("lag_angle", 0.0),
                    lag_limit=g.get("lag_limit", inf), goal_distance=g.get("goal_distance"),
+                   table=g.get("table", inf), table_part=g.get("table_part"),
+                   table_margin=g.get("table_margin", 0.0),
                    arrival=g.get("arrival"), tolerance=g.get("tolerance", inf),
                    touch=g.get("touch", inf), touched_by=g.get("touched_by"),
                    touch_margin=g.get("touch_margin", inf), correction=g.get("correction"),
@@ -142,6 +159,8 @@ class StepGeometry:
                 **({"lag_limit": self.lag_limit} if np.isfinite(self.lag_limit) else {}),
                 **({"goal_distance": self.goal_distance}
                    if self.goal_distance is not None else {}),
+                **({"table": self.table, "table_part": self.table_part,
+                    "table_margin": self.table_margin} if np.isfinite(self.table) else {}),
                 **({"arrival": self.arrival, "tolerance": self.tolerance}
                    if self.arrival is not None else {}),
                 **({"touch": self.touch, "touched_by": self.touched_by,

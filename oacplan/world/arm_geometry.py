@@ -115,6 +115,7 @@ class ArmGeometry:
         body, client = arm.body, arm.client
         self.names: dict[int, str] = {}
         self.objects: dict[int, fcl.CollisionObject] = {}
+        self.vertices: dict[int, np.ndarray] = {}          # (V, 3), collision frame
         self.local: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self.radius: dict[int, float] = {}
         for link in self.links:
@@ -127,6 +128,7 @@ class ArmGeometry:
             vertices, triangles = _read_obj(Path(shape[4].decode()))
             vertices = vertices * np.asarray(shape[3])
             self.objects[link] = fcl.CollisionObject(_convex(vertices, triangles))
+            self.vertices[link] = vertices
             # The collision frame relative to the link's inertial frame (what
             # getLinkState reports first).
             self.local[link] = (np.asarray(shape[5]), to_matrix(from_pybullet(shape[6])))
@@ -161,6 +163,16 @@ class ArmGeometry:
             self.parts[i][1].setTransform(fcl.Transform(self._rotations[i] @ local,
                                                         self.centres[i]))
         return self.parts[i][1]
+
+    def lowest(self) -> tuple[float, str]:
+        """The height (m, world z) of the mirrored links' lowest point at the last
+        :meth:`update`, and that link's name: a convex mesh's lowest point is its lowest
+        vertex."""
+        heights = [self.centres[i, 2] + float(np.min(self.vertices[link] @ (
+                   self._rotations[i] @ self.local[link][1])[2]))
+                   for i, link in enumerate(self.links)]
+        i = int(np.argmin(heights))
+        return heights[i], self.names[self.links[i]]
 
     def clearances(self, mirror: GeometryMirror, obstacles, held=(), within: float = 0.25,
                    couple: float = 0.10) -> list[Clearance]:

@@ -62,7 +62,7 @@ def first_chain(task: Path, approaches: dict | None = None, parameters=None):
 
 def predicted_first_step(task: Path, approaches: dict | None = None, parameters=None):
     """The plan of ``task`` (seed 0) and its first step's predicted geometry
-    (:class:`~oacplan.execution.feasibility.StepGeometry`), bound with ``approaches``
+    (:class:`~oacplan.execution.prediction.StepGeometry`), bound with ``approaches``
     (with ``parameters``: see :func:`first_chain`)."""
     steps, geometry = predicted_steps(task, approaches, parameters)
     return steps, geometry[0]
@@ -88,7 +88,7 @@ def looked_ahead(task: Path, approaches: dict, following, parameters=None):
     with a look-ahead to ``following`` (a plan step, after the chain), then run in the
     simulator, unchecked, and the arm taken to its start posture: the prediction, the
     chain's outcomes, the objects' poses then and ``following`` bound and predicted as
-    it would be then (its :class:`~oacplan.execution.feasibility.StepGeometry`; with
+    it would be then (its :class:`~oacplan.execution.prediction.StepGeometry`; with
     ``parameters``: see :func:`first_chain`)."""
     from oacplan.execution.chains import _prediction, bind_plan
 

@@ -1,6 +1,6 @@
 """The geometry of a step, predicted before it runs: a grasp whose path runs through a
 standing cup is predicted to collide (and does, in the simulator), one that runs into
-its own object likewise, a place whose object cannot be taken again from where it
+its own object likewise, one that brings the hand down onto the table likewise, a place whose object cannot be taken again from where it
 lands, or lands in the way of the next grasp, is predicted so, a pour the arm cannot
 follow is predicted (and times out), and a task whose direct step is blocked is solved
 by moving the blocker first."""
@@ -10,10 +10,12 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
+import pybullet
 import pytest
 
 from execution_tasks import (
     executed_first_chain,
+    first_chain,
     looked_ahead,
     predicted_first_step,
     predicted_steps,
@@ -91,6 +93,36 @@ def test_a_grasp_that_runs_into_its_own_object_is_predicted_and_knocks_it(tmp_pa
     # (brought back onto its grasp point, the hand closes on it turned 24 degrees off)
     end = executed_first_chain(task, turned)[0]
     assert end["tracking_error"]["max"] > 0.05 and end["goal_error"]["angle_deg"] > 10.0
+
+
+def test_a_grasp_that_comes_down_onto_the_table_is_predicted_and_presses_on_it(tmp_path):
+    # tuning seed 2's layout: the cup grasp at spot_a turned -150 degrees comes in from
+    # the far side, round cup2, with the hand and wrist lower than the table top
+    objects = ("  coaster1: {type: coaster, position: [0.572, 0.215]}\n"
+               "  bottle: {type: bottle, position: [0.32, -0.118]}\n"
+               "  cup1: {type: cup, at: spot_a}\n  cup2: {type: cup, position: [0.527, 0.112]}\n"
+               "  box1: {type: thing, kind: box, at: spot_f}\n")
+    task = write_task(tmp_path, "table", objects, "  - (at cup1 coaster1)\n  - hand_empty\n")
+    turned = {0: Approach(turn=-150.0)}
+    with first_chain(task, turned) as (run, steps, chain):
+        assert str(steps[0]) == "(grasp_cup cup1 spot_a)"
+        grasp = run.feasibility.predict(chain).steps[0]
+        assert grasp.rests and grasp.table < -0.02 and grasp.blocker is None   # 45 mm
+        assert grasp.clearance > grasp.margin        # no object in its way
+        # the simulator agrees: run unchecked, the arm presses on the table and does
+        # not follow its movement
+        world, pressed = run.world, []
+        step = world.step
+
+        def stepped(n=1):
+            step(n)
+            pressed.append(bool(pybullet.getContactPoints(
+                bodyA=world.arm.body, bodyB=world.table, physicsClientId=world.client)))
+        world.step = stepped
+        end = run.executor.run(chain[:1], steps[:1]).records[0].summary()
+    assert sum(pressed) > 100 and end["tracking_error"]["max"] > 0.05
+    _, taught = predicted_first_step(task)
+    assert not taught.rests and taught.table > 0.015   # taught, the wrist clears it: 24 mm
 
 
 def test_a_place_looks_ahead_to_the_grasp_that_takes_its_object_again(tmp_path):

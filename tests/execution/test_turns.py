@@ -1,5 +1,6 @@
 """Other approaches: a grasp whose taught approach is blocked is bound turned about the
-vertical through its goal, and the turned movement still closes on the grasp point; what
+vertical through its goal, and the turned movement still closes on the grasp point (one
+turned down onto the table is ruled out, and the cup taken from above); what
 the coupling does to a grasp or a place is predicted, and a grasp it steers off its
 grasp point is brought back onto it."""
 
@@ -92,24 +93,23 @@ def test_a_blocked_grasp_runs_turned_and_the_simulator_agrees(tmp_path):
 
 
 # a ball 15 cm beside cup1 on the taught approach's side: within 90 degrees of it every
-# approach passes through the ball or asks the wrist more than it can give
+# approach passes through the ball or asks the wrist more than it can give; beyond, the
+# hand comes in from the far side with the wrist below the table top
 BALL_BESIDE = ("  coaster: {type: coaster, at: spot_f}\n  cup1: {type: cup, at: spot_a}\n"
                "  ball: {type: ball, at: spot_b}\n")
 
 
-def test_a_grasp_blocked_from_its_side_comes_from_the_other_and_its_place_turns_with_it(
+def test_a_grasp_blocked_from_its_side_and_down_to_the_table_beyond_is_taken_from_above(
         tmp_path):
     task = write_task(tmp_path, "ball_beside", BALL_BESIDE, GOAL)
-    # the grasp turned alone: the carry to the coaster would have to turn the wrist
-    # as far, and the twin trails the place (the feasibility's turn_lag, 2 cm)
-    _, alone = predicted_steps(task, {0: Approach(turn=120.0)})
-    assert not alone[0].blocked and alone[1].lag > PARAMETERS.feasibility.turn_lag
+    for turn in (120.0, 150.0):
+        _, turned = predicted_steps(task, {0: Approach(turn=turn), 1: Approach(turn=turn)})
+        assert turned[0].rests and turned[0].blocker is None
     result = run_task(task, RunOptions(seed=0))
-    assert result.success and result.replans == 0, result.reason
+    assert result.success and result.replans == 1, result.reason
     starts = [r for r in result.records if r["record"] == "step_start"]
     ends = [r for r in result.records if r["record"] == "step_end"]
-    turn = starts[0]["approach"]["turn"]
-    assert abs(turn) > 90.0 and starts[1]["approach"]["turn"] == turn
+    assert starts[0]["action"] == "grasp_from_above_cup"
     assert ends[0]["outcome"] == "ok" and ends[0]["goal_error"]["position_mm"] < 5.0
     assert min(e["min_clearance"] for e in ends) > PARAMETERS.feasibility.margin
 
