@@ -1,14 +1,14 @@
 """The geometry of a bound chain, checked before it runs (task-and-motion feedback).
 
 A plan is symbolic: a grasp at a place is possible, for the planner, whatever stands
-beside it.  Before a chain of bound steps runs, its movements are rolled out
+beside it. Before a chain of bound steps runs, its movements are rolled out
 kinematically -- the sequenced DMPs as bound, with the obstacle coupling they will run
 with (Pastor eq. 10), the arm following them by the controller's inverse kinematics on a
 twin (:class:`~oacplan.world.kinematics.KinematicTwin`) -- and the arm's links, the hand
 and the object it carries are swept through FCL against every object the step may not
-touch, at their perceived poses, and the links' lowest point is kept over the table.  An object the hand grasps sits in it as it did when
-the fingers closed, and is swept from the end of its grasp; one it releases stays where
-it is.
+touch, at their perceived poses, and the links' lowest point is kept over the table. An
+object the hand grasps sits in it as it did when the fingers closed, and is swept from
+the end of its grasp; one it releases stays where it is.
 
 A step whose predicted clearance falls under a margin is infeasible (:class:`Prediction`):
 the runner then tries the step's alternatives, or tells the planner that this ground

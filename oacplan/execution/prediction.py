@@ -127,7 +127,7 @@ class StepGeometry:
             return f"bring its {self.table_part} down to {1e3 * self.table:.0f} mm over the table"
         if self.clearance < self.margin:
             return f"pass {1e3 * self.clearance:.0f} mm from {self.obstacle} (its {self.part})"
-        if self.steered:
+        if self.steered and self.arrival is not None:       # (steered: it has arrived)
             return (f"pass {1e3 * self.clearance:.0f} mm from {self.obstacle} "
                     f"(its {self.part}), steered {1e3 * self.arrival:.0f} mm off its goal")
         # trailing (or a look-ahead's step that gets through only where the arm cannot follow)

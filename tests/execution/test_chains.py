@@ -11,8 +11,8 @@ from types import SimpleNamespace
 
 from oacplan.execution.approaches import Approach
 from oacplan.execution.chains import _empty_handed, _excluded, _trials
-from oacplan.execution.prediction import StepGeometry
 from oacplan.execution.parameters import ExecutionParameters
+from oacplan.execution.prediction import StepGeometry
 from oacplan.oac import load_task
 from oacplan.planning.planner import plan
 

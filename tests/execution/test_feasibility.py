@@ -1,9 +1,9 @@
 """The geometry of a step, predicted before it runs: a grasp whose path runs through a
 standing cup is predicted to collide (and does, in the simulator), one that runs into
-its own object likewise, one that brings the hand down onto the table likewise, a place whose object cannot be taken again from where it
-lands, or lands in the way of the next grasp, is predicted so, a pour the arm cannot
-follow is predicted (and times out), and a task whose direct step is blocked is solved
-by moving the blocker first."""
+its own object likewise, one that brings the hand down onto the table likewise, a place
+whose object cannot be taken again from where it lands, or lands in the way of the next
+grasp, is predicted so, a pour the arm cannot follow is predicted (and times out), and a
+task whose direct step is blocked is solved by moving the blocker first."""
 
 from __future__ import annotations
 
