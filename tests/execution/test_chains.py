@@ -111,3 +111,12 @@ def test_a_step_the_arm_cannot_follow_is_blocked_by_no_obstacle():
     # trailing and too near the cup as well: moving the cup may help
     assert replace(pour, clearance=0.001).blocker == "cup"
     assert not replace(pour, lag=0.047).blocked
+
+
+def test_a_step_down_onto_the_table_is_blocked_by_no_obstacle():
+    # a grasp turned round to the far side: the wrist 3 mm over the table (test_feasibility)
+    low = StepGeometry(0, margin=0.012, clearance=0.004, obstacle="cup2", part="hand",
+                       table=0.003, table_part="link7", table_margin=0.005)
+    assert low.rests and low.blocked and low.blocker is None    # moving cup2 cannot help
+    assert low.prediction() == "bring its link7 down to 3 mm over the table"
+    assert not replace(low, table=0.02, clearance=0.05).blocked

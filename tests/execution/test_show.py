@@ -40,6 +40,12 @@ FEASIBILITY = {
          "lag": 0.098, "lag_angle": 13.3, "lag_limit": 0.06},
         {"step": 7, "obstacle": "cup", "part": "hand", "clearance": 0.06, "margin": 0.005,
          "lag": 0.047, "lag_angle": 7.3, "lag_limit": 0.06},
+        {"step": 8, "obstacle": "cup", "part": "hand", "clearance": 0.06, "margin": 0.005,
+         "lag": 0.01, "lag_angle": 0.1, "table": -0.011, "table_part": "link6",
+         "table_margin": 0.005},
+        {"step": 9, "obstacle": "cup", "part": "hand", "clearance": 0.06, "margin": 0.005,
+         "lag": 0.01, "lag_angle": 0.1, "table": 0.007, "table_part": "link7",
+         "table_margin": 0.005},
     ]}
 
 
@@ -56,7 +62,8 @@ def test_the_blocked_steps_say_why_with_their_approach():
         "cup3 (its hand), steered 50 mm off its goal",
         "predicted: step 6 would set its object down where step 9 would have the arm trail "
         "it by 31 mm and 12 degrees",
-        "predicted: step 7 would have the arm trail it by 98 mm and 13 degrees"]   # step 8: within
+        "predicted: step 7 would have the arm trail it by 98 mm and 13 degrees",   # step 8: within
+        "predicted: step 9 would run its link6 11 mm into the table"]   # step 10: over it
 
 
 def test_an_approach_is_logged_as_what_differs_from_the_taught_movement():
