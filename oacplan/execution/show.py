@@ -76,7 +76,7 @@ def _blocked(record: dict, width: int) -> list[tuple[str, ...]]:
     approach it tried, if any)."""
     approaches = record.get("approaches", {})
     notes = []
-    for g in map(lambda g: StepGeometry.from_json(g, record["margin"]), record["steps"]):
+    for g in (StepGeometry.from_json(step, record["margin"]) for step in record["steps"]):
         if g.blocked:
             approach = describe(approaches.get(str(g.step), {}))
             notes.append(_note(record, f"predicted: step {g.step + 1}"

@@ -168,9 +168,10 @@ class ArmGeometry:
         """The height (m, world z) of the mirrored links' lowest point at the last
         :meth:`update`, and that link's name: a convex mesh's lowest point is its lowest
         vertex."""
-        heights = [self.centres[i, 2] + float(np.min(self.vertices[link] @ (
-                   self._rotations[i] @ self.local[link][1])[2]))
-                   for i, link in enumerate(self.links)]
+        heights = []
+        for i, link in enumerate(self.links):
+            up = (self._rotations[i] @ self.local[link][1])[2]    # world z in its frame
+            heights.append(self.centres[i, 2] + float(np.min(self.vertices[link] @ up)))
         i = int(np.argmin(heights))
         return heights[i], self.names[self.links[i]]
 
