@@ -12,8 +12,8 @@ predecessor's goal -- and run as one sequenced movement (:mod:`.executor`), exce
 a step starting far below where its movement was taught to start (a grasp after a
 release) begins a new chain from the start posture (:func:`run_plan`).  When a
 step fails (a check of its effects, or a collision), the world's state becomes the new
-initial state and the planner replans, at most ``max_replans`` times; the hand first
-backs off to its start posture.
+initial state and the planner replans (:mod:`.budget`: at most ``max_replans`` times
+after steps that failed); the hand first backs off to its start posture.
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ from pathlib import Path
 
 from oacplan.execution.behaviours import BEHAVIOURS
 from oacplan.execution.binding import Binder, learned_movements
+from oacplan.execution.budget import ReplanBudget
 from oacplan.execution.chains import run_plan
 from oacplan.execution.exclusions import Attempt, Exclusion, excluding, original_step
 from oacplan.execution.executor import Executor
@@ -170,7 +171,8 @@ class _Run:
         task, options = prepared.task, prepared.options
         self.task, self.options, self.world, self.log = task, options, world, log
         self.replans = 0
-        self.replans_geometric = 0      # of them, for steps the geometry ruled out
+        self.budget = ReplanBudget(options.max_replans,
+                                   options.parameters.feasibility.max_replans)
         self.perception = Perception(self.world)
         self.mirror = GeometryMirror(self.perception)
         self.arm = ArmGeometry(self.world.arm)
@@ -332,7 +334,7 @@ def _plan_and_execute(run: _Run) -> RunResult:
             break
         why = outcome.reason or ("the goal does not hold: " + ", ".join(
             f for f, v in values.items() if not v))
-        if _budget_spent(run, outcome.infeasible is not None):
+        if not run.budget.spend(bool(outcome.records), outcome.infeasible is not None):
             reason = f"gave up after {run.replans} replans: {why}"
             break
         problem = _replan(run, result.steps, outcome, why)
@@ -356,20 +358,10 @@ def _no_plan_reason(run: _Run, failure: NoPlan) -> str:
     return reason
 
 
-def _budget_spent(run: _Run, geometric: bool) -> bool:
-    """Whether the replans of this kind are used up: a step the geometry ruled out cost
-    no execution, so those replans have their own (larger) budget, the others the
-    user's ``--max-replans``."""
-    if geometric:
-        return run.replans_geometric >= run.options.parameters.feasibility.max_replans
-    return run.replans - run.replans_geometric >= run.options.max_replans
-
-
 def _replan(run: _Run, steps, outcome, why: str) -> Problem:
     """Count and log a replan; the problem from the world's state now."""
     monitor = run.monitor
     run.replans += 1
-    run.replans_geometric += outcome.infeasible is not None
     failed_in = frozenset(monitor.expected)
     # Back off to the start posture: the movements were taught from there, and
     # a hand stuck at an obstacle must leave it before anything else.
