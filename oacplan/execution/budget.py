@@ -2,10 +2,12 @@
 
 A step that ran and failed (a check of its effects, a collision) cost an execution:
 those replans are the user's ``--max-replans``.  A step the geometric check ruled out
-cost a plan and a rollout only, and a plan that ran steps before its block made
-progress (a crowded table is cleared one object at a time, each move its own replan),
-so those replans are counted in a row, from the last plan that ran a step
-(``FeasibilityParameters.max_replans``).
+cost a plan and a rollout only, and is counted in a row: from the last replan at which
+more of the goal held than ever before in the run.  A crowded table is cleared one
+object at a time, each move a replan of its own, and the goal's facts come true as it
+goes; a plan that only carries objects from place to place never brings a new one, so
+the run stops within ``in_a_row`` replans of its best, and within ``in_a_row`` times
+the goal's facts plus one in all.
 """
 
 from __future__ import annotations
@@ -16,19 +18,20 @@ from dataclasses import dataclass
 @dataclass
 class ReplanBudget:
     """The replans left of each kind (``after_failure``: the user's ``--max-replans``;
-    ``in_a_row``: geometric replans with no step run between them)."""
+    ``in_a_row``: geometric replans since more of the goal held than ever before)."""
 
     after_failure: int
     in_a_row: int
     failures: int = 0
     stalled: int = 0
+    best: int = -1          # the most goal facts that held at a replan so far
 
-    def spend(self, ran_steps: bool, geometric: bool) -> bool:
-        """Count a replan after a plan that ``ran_steps`` (or not) and ended blocked by
-        the check (``geometric``) or failed; False, and nothing counted, when the
-        budget of its kind is used up."""
-        if ran_steps:
-            self.stalled = 0
+    def spend(self, goal_held: int, geometric: bool) -> bool:
+        """Count a replan with ``goal_held`` of the goal's facts holding, after a step
+        the check ruled out (``geometric``) or one that failed; False, and nothing
+        counted, when the budget of its kind is used up."""
+        if goal_held > self.best:
+            self.best, self.stalled = goal_held, 0
         if geometric:
             if self.stalled >= self.in_a_row:
                 return False

@@ -143,10 +143,10 @@ class FeasibilityParameters:
     # feedback (40/s, 1.3 per step) still converges and the hand moves at most 5 cm per
     # step, 1-2 cm near its goals, where obstacles are passed closely
     ticks: int = 8
-    # replans in a row for steps the check ruled out, with no step run between them,
-    # before the run gives up: each costs a plan and a rollout, no execution; a blocker
-    # moved out of the way takes one or two.  A plan that ran steps made progress (a
-    # crowded table clears one object at a time), so the count starts again
+    # replans in a row for steps the check ruled out before the run gives up, counted
+    # from the last replan at which more of the goal held than ever before
+    # (:mod:`oacplan.execution.budget`): each costs a plan and a rollout, no execution;
+    # a blocker moved out of the way takes one or two
     max_replans: int = 8
     # degrees: the other approaches tried, in order, for a grasp or pour the check rules
     # out, its movement turned about the vertical through its goal.  A neighbour blocks

@@ -334,7 +334,7 @@ def _plan_and_execute(run: _Run) -> RunResult:
             break
         why = outcome.reason or ("the goal does not hold: " + ", ".join(
             f for f, v in values.items() if not v))
-        if not run.budget.spend(bool(outcome.records), outcome.infeasible is not None):
+        if not run.budget.spend(sum(values.values()), outcome.infeasible is not None):
             reason = f"gave up after {run.replans} replans: {why}"
             break
         problem = _replan(run, result.steps, outcome, why)
