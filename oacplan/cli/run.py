@@ -44,7 +44,8 @@ def register(subparsers, help: str) -> None:
     parser.add_argument("--randomize", action="store_true",
                         help="jitter the objects' poses within their places (seeded)")
     parser.add_argument("--max-replans", type=non_negative_int, default=3, metavar="N",
-                        help="give up after N replans (default 3)")
+                        help="give up after N replans for steps that failed (default 3; "
+                             "steps the check rules out have a budget of their own)")
     parser.add_argument("--no-avoidance", action="store_true",
                         help="no obstacle coupling (collisions are still checked)")
     parser.add_argument("--no-check", action="store_true",

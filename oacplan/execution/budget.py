@@ -17,8 +17,9 @@ from dataclasses import dataclass
 
 @dataclass
 class ReplanBudget:
-    """The replans left of each kind (``after_failure``: the user's ``--max-replans``;
-    ``in_a_row``: geometric replans since more of the goal held than ever before)."""
+    """The limits of each kind of replan (``after_failure``: the user's
+    ``--max-replans``; ``in_a_row``: geometric replans since more of the goal held than
+    ever before) and what was spent of them."""
 
     after_failure: int
     in_a_row: int
