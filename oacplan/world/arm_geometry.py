@@ -155,13 +155,15 @@ class ArmGeometry:
             self._rotations[i] = rotation
         self._stale = set(range(len(self.links)))
 
+    def _frame(self, i: int) -> np.ndarray:
+        """Part ``i``'s collision frame's rotation in the world at the last :meth:`update`."""
+        return self._rotations[i] @ self.local[self.links[i]][1]
+
     def _placed(self, i: int):
         """Part ``i``'s FCL object, its transform set to the last :meth:`update`."""
         if i in self._stale:
             self._stale.discard(i)
-            local = self.local[self.links[i]][1]
-            self.parts[i][1].setTransform(fcl.Transform(self._rotations[i] @ local,
-                                                        self.centres[i]))
+            self.parts[i][1].setTransform(fcl.Transform(self._frame(i), self.centres[i]))
         return self.parts[i][1]
 
     def lowest(self) -> tuple[float, str]:
@@ -170,7 +172,7 @@ class ArmGeometry:
         vertex."""
         heights = []
         for i, link in enumerate(self.links):
-            up = (self._rotations[i] @ self.local[link][1])[2]    # world z in its frame
+            up = self._frame(i)[2]          # world z in the collision frame
             heights.append(self.centres[i, 2] + float(np.min(self.vertices[link] @ up)))
         i = int(np.argmin(heights))
         return heights[i], self.names[self.links[i]]
