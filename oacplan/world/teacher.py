@@ -52,6 +52,11 @@ TEMPO = (0.9, 1.1)              # segment duration scale
 # (0.58, 0.0)); tilted, 17.8 mm of clearance and 0.1-0.3 mm tracking.
 CUP_APPROACH = np.array([0.0, -1.0, -0.15]) / np.hypot(1.0, 0.15)
 BOTTLE_APPROACH = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
+# The bottle is also taken from the right, the diagonal's mirror image: a cup standing
+# on the diagonal's way in (up to 0.25 m to the bottle's near left) is then behind the
+# hand.  Taught, not turned: a turned movement started from the start posture comes in
+# askew and runs the open fingers into the bottle (oacplan.execution.approaches).
+BOTTLE_FROM_RIGHT = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
 # A cup is also taken straight down from above (oacplan.world.grasp.FROM_ABOVE_DEPTH:
 # the pads on its upper wall, the palm over the rim), the fingers closing along world y:
 # the hand and wrist stay above what stands beside it (balls, boxes, other cups).
@@ -339,6 +344,7 @@ def record_library(directory, seed: int = 0) -> list[Demo]:
               for i, xy in enumerate(BOTTLE_GRID)]
     demos += outer_demonstrations(seed)
     demos += from_above_demonstrations(seed)
+    demos += from_right_demonstrations(seed)
     for demo in demos:
         write_csv(directory / f"{demo.name}.csv", demo)
     return demos
@@ -368,6 +374,14 @@ def from_above_demonstrations(seed: int = 0) -> list[Demo]:
              for i, xy in enumerate(points)]
             + [above.place("cup", home, xy, FROM_ABOVE, f"place_cup_from_above_{i}")
                for i, xy in enumerate(points)])
+
+
+def from_right_demonstrations(seed: int = 0) -> list[Demo]:
+    """The bottle grasped from the right (:data:`BOTTLE_FROM_RIGHT`) at every point of
+    :data:`BOTTLE_GRID` and :data:`BOTTLE_OUTER`; their own stream."""
+    right = Teacher(seed + 5)
+    return [right.grasp("bottle", xy, BOTTLE_FROM_RIGHT, f"grasp_bottle_from_right_{i}")
+            for i, xy in enumerate(BOTTLE_GRID + BOTTLE_OUTER)]
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -1,0 +1,41 @@
+"""A bottle the taught diagonal grasp cannot reach past a cup is taken from the right:
+the planner chooses grasp_from_right where every approach of the diagonal is predicted
+blocked, and the simulator agrees: the bottle ends where the goal puts it, the cup
+stands where it stood, nothing touched."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from execution_tasks import write_task
+from oacplan.execution import RunOptions, run_task
+from oacplan.world.frames import z_axis
+
+pytestmark = pytest.mark.sim
+
+# the bottle at spot_g, a cup 0.26 m to its near left: on the diagonal's way in, whose
+# coupling steers the hand off the grasp point and whose correction then runs a finger
+# into the bottle, by every turn (tuning seed 152 of the task generator)
+BEHIND = ("  cup1: {type: cup, position: [0.586, 0.039]}\n"
+          "  bottle: {type: bottle, at: spot_g}\n")
+GOAL = "  - (at bottle spot_e)\n  - (at cup1 cup1_stands)\n  - hand_empty\n"
+
+
+def test_a_bottle_behind_a_cup_is_taken_from_the_right(tmp_path):
+    task = write_task(tmp_path, "behind", BEHIND, GOAL)
+    result = run_task(task, RunOptions(seed=0))
+    # the world's check: the bottle stands at spot_e, the cup where it stood (``at`` is
+    # observed of objects standing), the hand empty
+    assert result.success, result.reason
+    replan = next(r for r in result.records if r["record"] == "replan")
+    assert replan["excluded"][0]["action"] == "grasp_bottle"
+    assert "predicted to" in replan["reason"]
+    starts = [r for r in result.records if r["record"] == "step_start"]
+    assert starts[0]["action"] == "grasp_from_right_bottle"
+    # the hand came in from the right: pointing along +y (and +x) when the fingers closed
+    approach = z_axis(np.array(starts[0]["goal"]["quaternion"]))
+    assert approach[1] > 0.5 and abs(approach[2]) < 0.2
+    ends = [r for r in result.records if r["record"] == "step_end"]
+    assert all(r["outcome"] == "ok" for r in ends)
+    assert not any(r["record"] == "collision" for r in result.records)
