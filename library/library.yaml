@@ -31,6 +31,7 @@ predicates:
   clear: {place: support}                   # nothing stands at place
   lifted_from: {obj: graspable, place: support}   # obj is held in the air, taken from place
   held_from_above: {obj: graspable}          # obj was grasped from above (and is set down so)
+  held_from_right: {obj: graspable}          # obj was grasped from the right (and is set down so)
   pouring: {obj: graspable}                 # obj is held in the pouring posture over a cup
   filled: {obj: graspable}                  # obj contains water
   reachable: {place: support}               # the arm can grasp at / place on place
@@ -38,7 +39,7 @@ predicates:
 
 # Facts the plan keeps track of and the world is not asked about (how the hand got where
 # it is); after each step every other fact a primitive changes is checked in the world.
-bookkeeping: [lifted_from, pouring, held_from_above]
+bookkeeping: [lifted_from, pouring, held_from_above, held_from_right]
 
 # Thresholds of the rules that derive static facts from the scene (oacplan.oac.derive):
 geometry:

@@ -2,11 +2,12 @@
 # Grasp from the right: the bottle's side grasp taught coming in from the right, the
 # mirror image of grasp.yaml's diagonal (oacplan.world.teacher.BOTTLE_FROM_RIGHT).  A
 # cup standing up to 25 cm to the bottle's near left is in the diagonal's way (the hand
-# 0.2 m wide, link 7 behind it) and behind this one.  Held so, the bottle sits in the
-# fingers as after the diagonal (at mid-height, upright), so placing, pouring and the
-# retreat are the same primitives: their movements end in their taught orientation.
-# It costs more than the taught grasp, so the planner takes it where that one is ruled
-# out (a predicted contact excludes a grounded action).
+# 0.2 m wide, link 7 behind it) and behind this one.  It costs more than the taught
+# grasp, so the planner takes it where that one is ruled out (a predicted contact
+# excludes a grounded action).  How the bottle is held decides what sets it down:
+# held_from_right admits only place_from_right (the diagonal's place would turn the
+# wrist a quarter turn on the way); the pour ends in its taught posture, whichever side
+# the bottle was taken from, and the retreat sets it down from there.
 name: grasp_from_right
 description: Take a bottle from where it stands, from the right; it ends held in the air.
 parameters: {obj: graspable, from: support}
@@ -17,6 +18,7 @@ pre:
 add:
   - (holding ?obj)
   - (lifted_from ?obj ?from)
+  - (held_from_right ?obj)
   - (clear ?from)
 delete:
   - hand_empty

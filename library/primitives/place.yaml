@@ -11,6 +11,7 @@ pre:
   - (lifted_from ?obj ?from)
   - (not (pouring ?obj))      # from the pouring posture only `retreat` comes back
   - (not (held_from_above ?obj))   # held from above, `place_from_above` sets it down
+  - (not (held_from_right ?obj))   # held from the right, `place_from_right` sets it down
   - (clear ?to)
   - (reachable ?to)
 add:

@@ -17,6 +17,8 @@ pre:
 add:
   - (filled ?cup)
   - (pouring ?src)
+delete:
+  - (held_from_right ?src)   # it pours, and ends, in the taught posture
 behaviour: pour   # held at full tilt for its water (execution.behaviours.Pour)
 movement:
   demo: ../demos/pour.csv

@@ -12,6 +12,7 @@ add:
 delete:
   - (holding ?obj)
   - (held_from_above ?obj)
+  - (held_from_right ?obj)
 behaviour: release   # the fingers open (execution.behaviours.Release)
 movement:
   demo: ../demos/release.csv

@@ -378,10 +378,14 @@ def from_above_demonstrations(seed: int = 0) -> list[Demo]:
 
 def from_right_demonstrations(seed: int = 0) -> list[Demo]:
     """The bottle grasped from the right (:data:`BOTTLE_FROM_RIGHT`) at every point of
-    :data:`BOTTLE_GRID` and :data:`BOTTLE_OUTER`; their own stream."""
+    :data:`BOTTLE_GRID` and :data:`BOTTLE_OUTER`, and set down there so (lifted at its
+    home as by that grasp); their own stream."""
     right = Teacher(seed + 5)
-    return [right.grasp("bottle", xy, BOTTLE_FROM_RIGHT, f"grasp_bottle_from_right_{i}")
-            for i, xy in enumerate(BOTTLE_GRID + BOTTLE_OUTER)]
+    points = BOTTLE_GRID + BOTTLE_OUTER
+    return ([right.grasp("bottle", xy, BOTTLE_FROM_RIGHT, f"grasp_bottle_from_right_{i}")
+             for i, xy in enumerate(points)]
+            + [right.place("bottle", BOTTLE_HOME, xy, BOTTLE_FROM_RIGHT,
+                           f"place_bottle_from_right_{i}") for i, xy in enumerate(points)])
 
 
 def main(argv: list[str] | None = None) -> int:

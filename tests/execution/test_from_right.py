@@ -1,7 +1,8 @@
 """A bottle the taught diagonal grasp cannot reach past a cup is taken from the right:
 the planner chooses grasp_from_right where every approach of the diagonal is predicted
-blocked, and the simulator agrees: the bottle ends where the goal puts it, the cup
-stands where it stood, nothing touched."""
+blocked, sets the bottle down from the right (held_from_right admits no other place),
+and the simulator agrees: the bottle ends where the goal puts it, the cup stands where
+it stood, nothing touched."""
 
 from __future__ import annotations
 
@@ -32,7 +33,8 @@ def test_a_bottle_behind_a_cup_is_taken_from_the_right(tmp_path):
     assert replan["excluded"][0]["action"] == "grasp_bottle"
     assert "predicted to" in replan["reason"]
     starts = [r for r in result.records if r["record"] == "step_start"]
-    assert starts[0]["action"] == "grasp_from_right_bottle"
+    assert [r["action"] for r in starts] == ["grasp_from_right_bottle",
+                                             "place_from_right_bottle", "release"]
     # the hand came in from the right: pointing along +y (and +x) when the fingers closed
     approach = z_axis(np.array(starts[0]["goal"]["quaternion"]))
     assert approach[1] > 0.5 and abs(approach[2]) < 0.2

@@ -16,17 +16,18 @@ from oacplan.world.teacher import BOTTLE_GRID, BOTTLE_OUTER, CUP_OUTER, GRID
 TASKS = sorted(DOMAINS.glob("*.yaml"))
 
 
-def test_library_has_the_eight_primitives_and_their_variants():
+def test_library_has_the_nine_primitives_and_their_variants():
     library = load_library(LIBRARY)
     assert list(library.primitives) == ["grasp", "grasp_from_above", "grasp_from_right",
-                                        "place", "place_from_above", "pour", "release",
-                                        "retreat"]
+                                        "place", "place_from_above", "place_from_right",
+                                        "pour", "release", "retreat"]
     mapping = {name: (v.primitive, v.name) for name, v in library.variants.items()}
     assert mapping == {"grasp_bottle": ("grasp", "bottle"), "grasp_cup": ("grasp", "cup"),
                        "grasp_from_above_cup": ("grasp_from_above", "cup"),
                        "grasp_from_right_bottle": ("grasp_from_right", "bottle"),
                        "place_bottle": ("place", "bottle"), "place_cup": ("place", "cup"),
                        "place_from_above_cup": ("place_from_above", "cup"),
+                       "place_from_right_bottle": ("place_from_right", "bottle"),
                        "pour": ("pour", None), "release": ("release", None),
                        "retreat": ("retreat", None)}
     # the folder and the file name the same library
