@@ -58,12 +58,16 @@ def test_the_shipped_demonstrations_are_the_seeded_teachers(tmp_path):
     # the first recording of each of record_library's teachers, byte for byte
     from pathlib import Path
 
-    from oacplan.world.teacher import APPROACH, BOTTLE_GRID, GRID, SINGLE
+    from oacplan.world.teacher import (APPROACH, BOTTLE_FROM_RIGHT, BOTTLE_GRID, GRID,
+                                       SINGLE)
     shipped = Path(__file__).resolve().parents[2] / "library" / "demos"
-    for teacher, kind, xy, name in ((Teacher(0), "cup", SINGLE["grasp_cup"], "grasp_cup"),
-                                    (Teacher(1), "cup", GRID[0], "grasp_cup_0"),
-                                    (Teacher(2), "bottle", BOTTLE_GRID[0], "grasp_bottle_0")):
-        recorded = teacher.grasp(kind, xy, APPROACH[kind], name)
+    for teacher, kind, xy, approach, name in (
+            (Teacher(0), "cup", SINGLE["grasp_cup"], APPROACH["cup"], "grasp_cup"),
+            (Teacher(1), "cup", GRID[0], APPROACH["cup"], "grasp_cup_0"),
+            (Teacher(2), "bottle", BOTTLE_GRID[0], APPROACH["bottle"], "grasp_bottle_0"),
+            (Teacher(5), "bottle", BOTTLE_GRID[0], BOTTLE_FROM_RIGHT,
+             "grasp_bottle_from_right_0")):
+        recorded = teacher.grasp(kind, xy, approach, name)
         write_csv(tmp_path / f"{name}.csv", recorded)
         again, taught = read_csv(tmp_path / f"{name}.csv"), read_csv(shipped / f"{name}.csv")
         # the same recording up to the physics' rounding on another CPU: two machines'
