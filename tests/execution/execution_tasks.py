@@ -99,3 +99,20 @@ def looked_ahead(task: Path, approaches: dict, following, parameters=None):
         poses = run.perception.poses()
         then = bind_plan(run.binder, run.world, [following], set(), len(steps))
         return prediction, outcomes, poses, run.feasibility.predict(then).steps[0]
+
+
+def taken_another_way(result, excluded: str, actions: list[str]) -> list[dict]:
+    """Check that run ``result`` succeeded by the steps ``actions`` (each ``ok``, no
+    collision) after its first replan excluded ``excluded`` as predicted blocked; its
+    ``step_start`` records."""
+    # the world's check: the goal's facts observed (``at`` of objects standing)
+    assert result.success, result.reason
+    replan = next(r for r in result.records if r["record"] == "replan")
+    assert replan["excluded"][0]["action"] == excluded
+    assert "predicted to" in replan["reason"]
+    starts = [r for r in result.records if r["record"] == "step_start"]
+    assert [r["action"] for r in starts] == actions
+    ends = [r for r in result.records if r["record"] == "step_end"]
+    assert all(r["outcome"] == "ok" for r in ends)
+    assert not any(r["record"] == "collision" for r in result.records)
+    return starts

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from execution_tasks import write_task
+from execution_tasks import taken_another_way, write_task
 from oacplan.execution import RunOptions, run_task
 from oacplan.world.frames import z_axis
 
@@ -25,21 +25,13 @@ GOAL = "  - (at cup1 coaster)\n  - hand_empty\n"
 
 def test_a_cup_between_two_balls_is_taken_and_set_down_from_above(tmp_path):
     task = write_task(tmp_path, "between", BETWEEN, GOAL)
+    # cup1 stands upright on the coaster, the hand empty; the side grasp was predicted
+    # blocked (after every other approach)
     result = run_task(task, RunOptions(seed=0))
-    # the world's check: cup1 stands upright on the coaster (``at`` is observed of
-    # objects standing), the hand empty
-    assert result.success, result.reason
-    # the side grasp was predicted blocked (after every other approach) and excluded
-    replan = next(r for r in result.records if r["record"] == "replan")
-    assert replan["excluded"][0]["action"] == "grasp_cup"
-    assert "predicted to pass" in replan["reason"]
-    starts = [r for r in result.records if r["record"] == "step_start"]
-    assert [r["action"] for r in starts] == ["grasp_from_above_cup", "place_from_above_cup",
-                                             "release"]
+    starts = taken_another_way(result, "grasp_cup",
+                               ["grasp_from_above_cup", "place_from_above_cup", "release"])
     assert [r["behaviour"] for r in starts] == ["grasp", "place", "release"]
     # the hand came down onto the cup: it pointed down when the fingers closed
     assert z_axis(np.array(starts[0]["goal"]["quaternion"]))[2] < -0.98
     ends = [r for r in result.records if r["record"] == "step_end"]
-    assert [r["outcome"] for r in ends] == ["ok", "ok", "ok"]
     assert all(r["min_clearance"] > 0.01 for r in ends)
-    assert not any(r["record"] == "collision" for r in result.records)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from execution_tasks import write_task
+from execution_tasks import taken_another_way, write_task
 from oacplan.execution import RunOptions, run_task
 from oacplan.world.frames import z_axis
 
@@ -25,19 +25,10 @@ GOAL = "  - (at bottle spot_e)\n  - (at cup1 cup1_stands)\n  - hand_empty\n"
 
 def test_a_bottle_behind_a_cup_is_taken_from_the_right(tmp_path):
     task = write_task(tmp_path, "behind", BEHIND, GOAL)
-    result = run_task(task, RunOptions(seed=0))
-    # the world's check: the bottle stands at spot_e, the cup where it stood (``at`` is
-    # observed of objects standing), the hand empty
-    assert result.success, result.reason
-    replan = next(r for r in result.records if r["record"] == "replan")
-    assert replan["excluded"][0]["action"] == "grasp_bottle"
-    assert "predicted to" in replan["reason"]
-    starts = [r for r in result.records if r["record"] == "step_start"]
-    assert [r["action"] for r in starts] == ["grasp_from_right_bottle",
-                                             "place_from_right_bottle", "release"]
+    # the bottle stands at spot_e, the cup where it stood, the hand empty
+    starts = taken_another_way(run_task(task, RunOptions(seed=0)), "grasp_bottle",
+                               ["grasp_from_right_bottle", "place_from_right_bottle",
+                                "release"])
     # the hand came in from the right: pointing along +y (and +x) when the fingers closed
     approach = z_axis(np.array(starts[0]["goal"]["quaternion"]))
     assert approach[1] > 0.5 and abs(approach[2]) < 0.2
-    ends = [r for r in result.records if r["record"] == "step_end"]
-    assert all(r["outcome"] == "ok" for r in ends)
-    assert not any(r["record"] == "collision" for r in result.records)
