@@ -1,8 +1,8 @@
 # yaml-language-server: $schema=../../oacplan/schemas/primitive.schema.json
 # Grasp from the right: the bottle's side grasp taught coming in from the right, the
 # mirror image of grasp.yaml's diagonal (oacplan.world.teacher.BOTTLE_FROM_RIGHT).  A
-# cup standing up to 25 cm to the bottle's near left is in the diagonal's way (the hand
-# 0.2 m wide, link 7 behind it) and behind this one.  It costs more than the taught
+# cup standing to the bottle's near left is in the diagonal's way (the hand 0.2 m wide,
+# link 7 behind it) and behind this one.  It costs more than the taught
 # grasp, so the planner takes it where that one is ruled out (a predicted contact
 # excludes a grounded action).  How the bottle is held decides what sets it down:
 # held_from_right admits only place_from_right (the diagonal's place would turn the

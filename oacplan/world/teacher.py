@@ -53,9 +53,9 @@ TEMPO = (0.9, 1.1)              # segment duration scale
 CUP_APPROACH = np.array([0.0, -1.0, -0.15]) / np.hypot(1.0, 0.15)
 BOTTLE_APPROACH = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
 # The bottle is also taken from the right, the diagonal's mirror image: a cup standing
-# on the diagonal's way in (up to 0.25 m to the bottle's near left) is then behind the
-# hand.  Taught, not turned: a turned movement started from the start posture comes in
-# askew and runs the open fingers into the bottle (oacplan.execution.approaches).
+# on the diagonal's way in, to the bottle's near left, is then behind the hand.  Taught,
+# not turned: a turned movement started from the start posture comes in askew and runs
+# the open fingers into the bottle (oacplan.execution.approaches).
 BOTTLE_FROM_RIGHT = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
 # A cup is also taken straight down from above (oacplan.world.grasp.FROM_ABOVE_DEPTH:
 # the pads on its upper wall, the palm over the rim), the fingers closing along world y:
