@@ -58,8 +58,7 @@ def test_the_shipped_demonstrations_are_the_seeded_teachers(tmp_path):
     # the first recording of each of record_library's teachers, byte for byte
     from pathlib import Path
 
-    from oacplan.world.teacher import (APPROACH, BOTTLE_FROM_RIGHT, BOTTLE_GRID, GRID,
-                                       SINGLE)
+    from oacplan.world.teacher import APPROACH, BOTTLE_FROM_RIGHT, BOTTLE_GRID, GRID, SINGLE
     shipped = Path(__file__).resolve().parents[2] / "library" / "demos"
     for teacher, kind, xy, approach, name in (
             (Teacher(0), "cup", SINGLE["grasp_cup"], APPROACH["cup"], "grasp_cup"),
