@@ -86,6 +86,30 @@ def test_c_heuristics_against_python_hmax_and_each_other(domain, name):
         assert set(preferred) <= set(task.applicable(state))
 
 
+@needs_c
+@pytest.mark.parametrize("domain, name", TASKS)
+def test_python_ff_equals_c_ff_with_its_preferred_operators(domain, name):
+    # Equal supporters, so the same relaxed plan: GBFS then finds the same plan
+    # whether or not the extension was compiled on this machine.
+    task = ground(*read(*files(domain, name)))
+    ff, ff_py = FFHeuristic(task), python_only(FFHeuristic(task))
+    assert ff.native is not None
+    for state in walk(task, 40, 2):
+        assert ff.evaluate(state) == ff_py.evaluate(state)
+
+
+def test_without_the_c_extension_the_shipped_tasks_have_the_same_plans(monkeypatch):
+    from oacplan.oac import load_task
+    from oacplan.planning import task as task_module
+    from oacplan.planning.planner import plan
+
+    tasks = [load_task(p) for p in sorted((ROOT / "domains").glob("*.yaml"))]
+    with_c = [plan(t.domain, t.problem).steps for t in tasks]
+    monkeypatch.setattr(task_module, "_Successors", None)
+    monkeypatch.setattr(relaxation, "_Relaxation", None)
+    assert [plan(t.domain, t.problem).steps for t in tasks] == with_c
+
+
 def adl_files(task: str) -> tuple[str, str]:
     adl = ROOT / "tests" / "data" / "adl"
     return str(adl / f"{task}-domain.pddl"), str(adl / f"{task}-problem.pddl")

@@ -68,7 +68,11 @@ class RelaxedTask:
         """Fact costs and best supporters (None for facts in ``state``/unreached).
 
         A bucket queue stands in for the priority queue: costs are non-negative
-        integers, so the facts are settled bucket by bucket in cost order.
+        integers, so the facts are settled bucket by bucket in cost order, each bucket
+        a stack (the last fact reached at a cost settles first, as in Fast Downward
+        and the C code): a supporter is the first operator to reach a fact at its
+        cost, so the order decides between equal ones, and with it the relaxed plan,
+        the preferred operators and the plan the search finds.
         """
         cost = [INF] * self.n_facts
         supporter: list[int | None] = [None] * self.n_facts
@@ -92,7 +96,8 @@ class RelaxedTask:
         level = 0
         while level < len(buckets) and left:
             bucket = buckets[level]
-            for f in bucket:  # zero-cost operators may append to this bucket
+            while bucket:  # zero-cost operators may push onto this bucket
+                f = bucket.pop()
                 if cost[f] != level:
                     continue  # settled earlier at a lower cost
                 if goal_bits >> f & 1 and level:
