@@ -8,7 +8,9 @@ process, so start-up is what a user waits for:
   :meth:`oacplan.dmp.Sequencer.step`, noticed by a wrapper the child installs), wall
   seconds, and the child's CPU seconds until then (the machine is shared: CPU time is
   the steadier figure when other processes run);
-- **binding**, **execution**: the run's own figures (:class:`oacplan.execution.RunResult`);
+- **binding**, **check**, **execution**: the run's own figures
+  (:class:`oacplan.execution.RunResult`; the check is the geometric check of each chain
+  before it runs, the kinematic twin's rollouts);
 - **physics-only**: as many ``pybullet.stepSimulation`` calls as the run made from its
   first control tick on, on the same world built afresh (the task's objects at the
   same poses), nothing else; **exec/phys** is execution over physics-only (1.0 would be
@@ -73,7 +75,8 @@ def child(task: str, seed: int, randomize: bool, perturb: str | None) -> None:
                                                            else [])
     code = main(argv + (["--perturb", perturb] if perturb else []))
     result = figures.pop("result")
-    figures.update(code=code, binding=result.binding, execution=result.execution,
+    figures.update(code=code, binding=result.binding, check=result.check,
+                   execution=result.execution,
                    simulated=result.simulated, success=result.success,
                    physics_only=physics_only(task, seed, randomize, figures["calls"],
                                              simulate))
@@ -138,13 +141,13 @@ def main() -> None:
     tasks = args.tasks or sorted(str(p.relative_to(ROOT)) for p in (ROOT / "domains").glob(
         "*.yaml"))
     print(f"{'task':<16} {'ok':<3} {'start-up s':>10} {'(cpu s)':>8} {'bind s':>7} "
-          f"{'exec s':>7} {'phys s':>7} {'exec/phys':>9} {'in-run':>7} {'steps':>6} "
+          f"{'check s':>7} {'exec s':>7} {'phys s':>7} {'exec/phys':>9} {'in-run':>7} {'steps':>6} "
           f"{'sim s':>6} {'RTF':>5}")
     for task in tasks:
         f = measure(task, args)
         print(f"{Path(task).stem:<16} {'yes' if f['success'] else 'no':<3} "
               f"{f['startup']:10.2f} {f['cpu']:8.2f} {f['binding']:7.3f} "
-              f"{f['execution']:7.2f} {f['physics_only']:7.2f} "
+              f"{f['check']:7.2f} {f['execution']:7.2f} {f['physics_only']:7.2f} "
               f"{f['execution'] / f['physics_only']:9.1f} "
               f"{f['inside'] / f['execution']:7.0%} {f['calls']:6d} {f['simulated']:6.1f} "
               f"{f['simulated'] / f['execution']:5.1f}")

@@ -145,7 +145,7 @@ def execute(spec: RunSpec) -> dict:
             events = failure_events(result.records, movable(task))
             record.update(outcome(events, result.reason, result))
             timing = {"planning": result.planning, "binding": result.binding,
-                      "execution": result.execution}
+                      "check": result.check, "execution": result.execution}
         except InputError as error:
             reason = str(error).replace(str(path), spec.file)
             record.update(outcome([Event("rejected", reason)], reason))

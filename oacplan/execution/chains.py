@@ -237,7 +237,7 @@ def _prediction(run, chain: list, timing: dict,
     prediction = run.feasibility.predict(chain)
     if following is not None and prediction.infeasible is None:
         look_ahead(run, chain, prediction, *following)
-    timing["feasibility"] = timing.get("feasibility", 0.0) + time.perf_counter() - clock
+    timing["feasibility"] += time.perf_counter() - clock
     run.log.write("feasibility", margin=prediction.margin,
                   steps=[g.to_json() for g in prediction.steps],
                   **({"approaches": {str(k): a.to_json() for k, a in approaches.items()}}

@@ -85,6 +85,7 @@ class RunResult:
     planning: float
     binding: float
     execution: float
+    check: float            # the geometric check of the chains before they ran
     simulated: float
     records: list[dict]
 
@@ -301,7 +302,7 @@ def _exclusions(run: _Run, steps, outcome, failed_in: frozenset, state: set,
 def _plan_and_execute(run: _Run) -> RunResult:
     """Plan, execute and replan until the goal holds or replanning gives up."""
     task, options = run.task, run.options
-    timing = {"planning": 0.0, "binding": 0.0, "execution": 0.0}
+    timing = {"planning": 0.0, "binding": 0.0, "execution": 0.0, "feasibility": 0.0}
     log, monitor = run.log, run.monitor
     success, reason, total_steps = False, "", 0
     problem = task.problem
@@ -342,7 +343,8 @@ def _plan_and_execute(run: _Run) -> RunResult:
     log.write("done", success=success, reason=reason, goal=values, replans=run.replans,
               interrupted=False, timing=timing)
     return RunResult(success, reason, values, run.replans, total_steps, timing["planning"],
-                     timing["binding"], timing["execution"], run.world.time,
+                     timing["binding"], timing["execution"], timing["feasibility"],
+                     run.world.time,
                      list(log.records))
 
 

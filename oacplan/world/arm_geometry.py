@@ -23,7 +23,7 @@ import numpy as np
 
 from oacplan.world.bullet import pybullet
 from oacplan.world.frames import from_pybullet, to_matrix
-from oacplan.world.geometry import GeometryMirror
+from oacplan.world.geometry import GeometryMirror, bounding_radius
 
 # PyBullet link indices: 3 panda_link4 ... 6 panda_link7, 8 the hand, 9 and 10 the fingers.
 LINKS = (3, 4, 5, 6, 8, 9, 10)
@@ -118,6 +118,8 @@ class ArmGeometry:
         self.vertices: dict[int, np.ndarray] = {}          # (V, 3), collision frame
         self.local: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self.radius: dict[int, float] = {}
+        self._middle: dict[int, np.ndarray] = {}           # the tight sphere's centre, inertial
+        tight = []
         for link in self.links:
             info = pybullet.getJointInfo(body, link, physicsClientId=client)
             self.names[link] = info[12].decode().replace("panda_", "")
@@ -133,8 +135,14 @@ class ArmGeometry:
             # getLinkState reports first).
             self.local[link] = (np.asarray(shape[5]), to_matrix(from_pybullet(shape[6])))
             self.radius[link] = float(np.max(np.linalg.norm(vertices, axis=1)))
+            # a sphere about the mesh's box centre: far tighter than about the frame
+            middle = (vertices.min(axis=0) + vertices.max(axis=0)) / 2.0
+            tight.append(float(np.max(np.linalg.norm(vertices - middle, axis=1))))
+            self._middle[link] = self.local[link][0] + self.local[link][1] @ middle
         self.sizes = np.array([self.radius[k] for k in self.links])
+        self.tight_sizes = np.array(tight)
         self.centres = np.zeros((len(self.links), 3))      # collision frames, world
+        self.middles = np.zeros((len(self.links), 3))      # the tight spheres', world
         self._rotations = np.zeros((len(self.links), 3, 3))   # inertial frames, world
         self.parts = [(self.names[k], self.objects[k]) for k in self.links]
         self.update()
@@ -152,6 +160,7 @@ class ArmGeometry:
         for i, (link, state) in enumerate(zip(self.links, states, strict=True)):
             rotation = to_matrix(from_pybullet(state[1]))
             self.centres[i] = np.asarray(state[0]) + rotation @ self.local[link][0]
+            self.middles[i] = np.asarray(state[0]) + rotation @ self._middle[link]
             self._rotations[i] = rotation
         self._stale = set(range(len(self.links)))
 
@@ -169,59 +178,77 @@ class ArmGeometry:
     def lowest(self) -> tuple[float, str]:
         """The height (m, world z) of the mirrored links' lowest point at the last
         :meth:`update`, and that link's name: a convex mesh's lowest point is its lowest
-        vertex."""
-        heights = []
-        for i, link in enumerate(self.links):
+        vertex, and no lower than its tight sphere's bottom, so only the links whose
+        sphere reaches below the lowest vertex found are searched (in link order on a
+        tie)."""
+        best, found = float("inf"), 0
+        bottoms = self.middles[:, 2] - self.tight_sizes
+        for i in np.argsort(bottoms, kind="stable"):
+            if bottoms[i] > best:
+                break
             up = self._frame(i)[2]          # world z in the collision frame
-            heights.append(self.centres[i, 2] + float(np.min(self.vertices[link] @ up)))
-        i = int(np.argmin(heights))
-        return heights[i], self.names[self.links[i]]
+            height = self.centres[i, 2] + float(np.min(self.vertices[self.links[i]] @ up))
+            if height < best or (height == best and i < found):
+                best, found = height, int(i)
+        return best, self.names[self.links[found]]
 
     def clearances(self, mirror: GeometryMirror, obstacles, held=(), within: float = 0.25,
                    couple: float = 0.10) -> list[Clearance]:
         """The nearest arm part to each obstacle nearer than ``couple`` (m), and to the
         nearest obstacle of all if it is within ``within``, in ``obstacles``' order.
 
-        The distance between bounding spheres is a lower bound of the exact one: pairs
-        are measured by FCL in the order of that bound, and a pair whose bound cannot
-        beat what is known is not (an obstacle's part no nearer than its nearest so far;
-        an obstacle beyond ``couple`` no nearer than the nearest obstacle so far).
-        ``held`` names objects in the hand: they count as parts of the arm.
+        Two lower bounds of a pair's exact distance come from bounding spheres: about
+        each part's frame and the obstacle's centre, radius plus height (``within``
+        selects the pairs by it), and the tight spheres (:func:`bounding_radius`, a
+        mesh's box centre), by which pairs are measured in order and left unmeasured
+        when they cannot beat what is known (a part no nearer than its obstacle's
+        nearest so far; an obstacle beyond ``couple`` no nearer than the nearest
+        obstacle so far). ``held`` names objects in the hand: they count as parts of
+        the arm.
         """
         parts, where, size = self.parts, self.centres, self.sizes
+        middle, tight = self.middles, self.tight_sizes
         if held:
             parts = parts + [(h, mirror.objects[h]) for h in held]
-            where = np.vstack([where] + [mirror.objects[h].getTranslation() for h in held])
+            at = [mirror.objects[h].getTranslation() for h in held]
+            where, middle = np.vstack([where] + at), np.vstack([middle] + at)
             size = np.concatenate([size, [mirror.bodies[h].radius + mirror.bodies[h].height
                                           for h in held]])
+            tight = np.concatenate([tight, [bounding_radius(mirror.bodies[h]) for h in held]])
         names = list(obstacles)
         if not names:
             return []
         targets = np.array([mirror.objects[n].getTranslation() for n in names])
-        reach = np.array([mirror.bodies[n].radius + mirror.bodies[n].height for n in names])
+        bodies = [mirror.bodies[n] for n in names]
+        reach = np.array([b.radius + b.height for b in bodies])
         gaps = np.sqrt(np.sum((where[None, :, :] - targets[:, None, :]) ** 2, axis=2)) \
             - size[None, :] - reach[:, None]
+        bounds = np.sqrt(np.sum((middle[None, :, :] - targets[:, None, :]) ** 2, axis=2)) \
+            - tight[None, :] - np.array([bounding_radius(b) for b in bodies])[:, None]
         nearest = float("inf")
         found: dict[int, Clearance] = {}
         for o in np.argsort(gaps.min(axis=1), kind="stable"):
-            bound = gaps[o].min()
-            if bound > within or (bound >= couple and bound >= nearest):
-                break           # the rest are farther still: neither coupled nor nearest
-            best = self._nearest_part(mirror.objects[names[o]], names[o], parts, gaps[o],
-                                      within)
-            if best is not None:
-                found[o] = best
-                nearest = min(nearest, best.distance)
+            if gaps[o].min() > within:
+                break           # the rest are beyond ``within`` too
+            bound = bounds[o][gaps[o] <= within].min()
+            if bound >= couple and bound >= nearest:
+                continue        # neither coupled nor the nearest
+            best = self._nearest_part(mirror.objects[names[o]], names[o], parts,
+                                      bounds[o], gaps[o] <= within)
+            found[o] = best
+            nearest = min(nearest, best.distance)
         return [found[o] for o in sorted(found)
                 if found[o].distance < couple or found[o].distance == nearest]
 
-    def _nearest_part(self, target, name: str, parts, gaps: np.ndarray,
-                      within: float) -> Clearance | None:
-        """The part nearest to obstacle ``target`` among those whose bound ``gaps`` is
-        within ``within`` (None if none is)."""
+    def _nearest_part(self, target, name: str, parts, bounds: np.ndarray,
+                      candidates: np.ndarray) -> Clearance:
+        """The part nearest to obstacle ``target`` among the ``candidates`` (a mask, at
+        least one), measured in the order of their lower ``bounds``."""
         best = None
-        for i in np.argsort(gaps, kind="stable"):
-            if gaps[i] > within or (best is not None and gaps[i] >= best.distance):
+        for i in np.argsort(bounds, kind="stable"):
+            if not candidates[i]:
+                continue
+            if best is not None and bounds[i] >= best.distance:
                 break
             part, obj = parts[i]
             if i < len(self.links):

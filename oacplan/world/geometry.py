@@ -43,6 +43,16 @@ def shape_of(body: Body):
     return fcl.Box(*body.size)
 
 
+def bounding_radius(body: Body) -> float:
+    """Radius (m) of the smallest sphere about the centre of :func:`shape_of` that holds
+    the shape: a distance between such spheres bounds the shapes' from below."""
+    if body.shape == "sphere":
+        return body.size[0] / 2.0
+    if body.shape in ("container", "cylinder"):
+        return float(np.hypot(body.size[0] / 2.0, body.size[1] / 2.0))
+    return float(np.linalg.norm(body.size)) / 2.0
+
+
 class GeometryMirror:
     """FCL collision objects for every object of a world, at perceived poses.
 

@@ -14,11 +14,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from oacplan.world.arm import Panda
+from oacplan.world.arm import ArmState, Panda
 from oacplan.world.arm_geometry import ArmGeometry
 from oacplan.world.bullet import pybullet
 from oacplan.world.control import Gains, TaskSpaceController
 from oacplan.world.gripper import MAX_OPENING
+
+_REST = np.zeros(7)
 
 
 class KinematicTwin:
@@ -50,7 +52,10 @@ class KinematicTwin:
                opening: float | None = None) -> None:
         """One control period towards the desired TCP pose and velocity (the
         controller's IK with ideal tracking of its joint reference)."""
-        state = self.arm.state()
+        # the twin is at rest where it was put: its joints are ``q``, read back only
+        # for the hand's pose (the IK reads nothing else)
+        tcp, hand = self.arm.tcp_pose()
+        state = ArmState(self.q, _REST, tcp, hand, _REST[:3], _REST[:3], self.opening)
         qd = self.controller.joint_velocity(state, position, quaternion, velocity,
                                             angular_velocity)
         self.q = np.clip(self.q + qd * self.controller.dt, self.controller.lower,

@@ -93,7 +93,8 @@ def looked_ahead(task: Path, approaches: dict, following, parameters=None):
     from oacplan.execution.chains import _prediction, bind_plan
 
     with first_chain(task, approaches, parameters) as (run, steps, chain):
-        prediction = _prediction(run, chain, {}, approaches, (len(steps), following))
+        prediction = _prediction(run, chain, {"feasibility": 0.0}, approaches,
+                                 (len(steps), following))
         outcomes = [r.summary()["outcome"] for r in run.executor.run(chain, steps).records]
         run.executor.go_to(*run.home)
         poses = run.perception.poses()
