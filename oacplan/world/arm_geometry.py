@@ -258,4 +258,5 @@ class ArmGeometry:
             if best is None or d < best.distance:
                 best = Clearance(name, part, d, np.array(out.nearest_points[0]),
                                  np.array(out.nearest_points[1]))
+        assert best is not None, "no candidate part"
         return best

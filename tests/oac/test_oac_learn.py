@@ -186,7 +186,7 @@ def test_unknown_primitive_variant_and_example_movements_are_refused(workspace):
     line, column = where(text, "primitives", nth=text.count("primitives") - 1)
     with pytest.raises(InputError, match=rf"library.yaml:{line}:\d+: --name: unknown "
                                          r"primitive 'fly' \(the library has grasp, "
-                                         r"grasp_from_above, place"):
+                                         r"grasp_from_above, grasp_from_right, place"):
         learn_movement(demo, library, "fly")
     grasp = (library / "primitives" / "grasp.yaml").read_text()
     line, column = where(grasp, "variants:")
