@@ -4,6 +4,8 @@ a killed worker's run is run again; a run lost twice is reported, never dropped.
 The runs are the cheapest there are: the shipped pick_and_place (3 steps, poses jittered,
 a push) at two seeds, and six generated tasks planned in 3 steps.  The local backend's
 tests run the first four; the comparison with Ray, all eight (where Ray is installed).
+The worker killed mid-run runs water_serving, long enough to be still running when it is
+killed.
 """
 
 from __future__ import annotations
@@ -72,8 +74,10 @@ def test_two_workers_give_what_one_gives(specs, two_workers):
     assert all(r["steps"] >= 3 for r in two_workers if r["task"] == "pick_and_place")
 
 
-def test_a_killed_worker_is_run_again(specs, two_workers):
-    """The first record to arrive kills the other run's worker; that run runs again."""
+def test_a_killed_worker_is_run_again(specs):
+    """The first record to arrive (pick_and_place's, 3 steps) kills the worker of the
+    other run, water_serving (6 steps, some 6 s longer: still running then, whatever the
+    machine's speed); that run runs again and gives the record an undisturbed run gives."""
     killed: list[int] = []
 
     def kill_the_others(record: dict) -> None:
@@ -82,11 +86,14 @@ def test_a_killed_worker_is_run_again(specs, two_workers):
                 killed.append(child.pid)
                 os.kill(child.pid, signal.SIGKILL)
 
-    records = _run(LocalBackend(workers=2), specs[:2], kill_the_others)
+    serving = next(s for s in shipped_runs(range(1)) if s.task == "water_serving")
+    pair = [specs[0], RunSpec(1, serving.seed, serving.task, serving.file)]
+    records = _run(LocalBackend(workers=2), pair, kill_the_others)
     assert len(killed) == 1
     again = [r for r in records if r["wall"]["attempts"] == 2]
-    assert len(records) == 2 and len(again) == 1
-    assert without_wall(again[0]) == without_wall(two_workers[again[0]["run"]])
+    assert len(records) == 2 and [r["run"] for r in again] == [1]
+    undisturbed = _run(LocalBackend(workers=1), pair[1:])
+    assert without_wall(again[0]) == without_wall(undisturbed[0])
 
 
 def test_a_run_lost_twice_is_reported_as_such(specs):
