@@ -1,9 +1,14 @@
 """Suite-wide rules: a test that starts the simulator is marked ``sim``, so that
-``pytest -m "not sim"`` is the fast subset without it."""
+``pytest -m "not sim"`` is the fast subset without it; hypothesis draws the same
+examples on every run and machine (a property test that fails, fails again)."""
 
 from __future__ import annotations
 
 import pytest
+from hypothesis import settings
+
+settings.register_profile("repeatable", derandomize=True)
+settings.load_profile("repeatable")
 
 
 @pytest.fixture(autouse=True)

@@ -13,6 +13,10 @@ from oacplan.dmp import _quaternion as quat
 SETTINGS = settings(max_examples=20, deadline=None)
 
 
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.linalg.norm(v)
+
+
 @st.composite
 def demonstrations(draw):
     """Rest-to-rest demos: minimum jerk plus up to three sine detours in its phase,
@@ -69,8 +73,9 @@ def test_random_rotations_stay_unit_and_are_reproduced(seed):
     t = np.linspace(0.0, float(rng.uniform(0.5, 2.0)), 400)
     s = t / t[-1]
     mj = (10 * s ** 3 - 15 * s ** 4 + 6 * s ** 5)[:, None]
-    turn = rng.normal(size=3) * rng.uniform(0.0, 3.0) / np.sqrt(3)
-    detour = rng.normal(size=3) * 0.3 * np.sin(np.pi * mj)
+    # at most 2.8 rad from the goal: the goal-relative rotation vector exists below pi
+    turn = _unit(rng.normal(size=3)) * rng.uniform(0.0, 2.5)
+    detour = _unit(rng.normal(size=3)) * 0.3 * np.sin(np.pi * mj)
     start = quat.exp_rotation(rng.normal(size=3))
     q = quat.multiply(quat.exp_rotation(turn * mj + detour), start)
     q *= np.where(rng.random(400) < 0.3, -1.0, 1.0)[:, None]        # random sign flips
