@@ -23,7 +23,7 @@ import numpy as np
 
 from oacplan.world.bullet import pybullet
 from oacplan.world.frames import from_pybullet, to_matrix
-from oacplan.world.geometry import GeometryMirror, bounding_radius
+from oacplan.world.geometry import GeometryMirror
 
 # PyBullet link indices: 3 panda_link4 ... 6 panda_link7, 8 the hand, 9 and 10 the fingers.
 LINKS = (3, 4, 5, 6, 8, 9, 10)
@@ -199,8 +199,8 @@ class ArmGeometry:
 
         Two lower bounds of a pair's exact distance come from bounding spheres: about
         each part's frame and the obstacle's centre, radius plus height (``within``
-        selects the pairs by it), and the tight spheres (:func:`bounding_radius`, a
-        mesh's box centre), by which pairs are measured in order and left unmeasured
+        selects the pairs by it), and the tight spheres (``mirror.bounds``, a mesh's box
+        centre), by which pairs are measured in order and left unmeasured
         when they cannot beat what is known (a part no nearer than its obstacle's
         nearest so far; an obstacle beyond ``couple`` no nearer than the nearest
         obstacle so far). ``held`` names objects in the hand: they count as parts of
@@ -214,27 +214,27 @@ class ArmGeometry:
             where, middle = np.vstack([where] + at), np.vstack([middle] + at)
             size = np.concatenate([size, [mirror.bodies[h].radius + mirror.bodies[h].height
                                           for h in held]])
-            tight = np.concatenate([tight, [bounding_radius(mirror.bodies[h]) for h in held]])
+            tight = np.concatenate([tight, [mirror.bounds[h] for h in held]])
         names = list(obstacles)
         if not names:
             return []
         targets = np.array([mirror.objects[n].getTranslation() for n in names])
-        bodies = [mirror.bodies[n] for n in names]
-        reach = np.array([b.radius + b.height for b in bodies])
+        reach = np.array([mirror.bodies[n].radius + mirror.bodies[n].height for n in names])
         gaps = np.sqrt(np.sum((where[None, :, :] - targets[:, None, :]) ** 2, axis=2)) \
             - size[None, :] - reach[:, None]
         bounds = np.sqrt(np.sum((middle[None, :, :] - targets[:, None, :]) ** 2, axis=2)) \
-            - tight[None, :] - np.array([bounding_radius(b) for b in bodies])[:, None]
+            - tight[None, :] - np.array([mirror.bounds[n] for n in names])[:, None]
+        candidates = gaps <= within
         nearest = float("inf")
         found: dict[int, Clearance] = {}
         for o in np.argsort(gaps.min(axis=1), kind="stable"):
             if gaps[o].min() > within:
                 break           # the rest are beyond ``within`` too
-            bound = bounds[o][gaps[o] <= within].min()
+            bound = bounds[o][candidates[o]].min()
             if bound >= couple and bound >= nearest:
                 continue        # neither coupled nor the nearest
             best = self._nearest_part(mirror.objects[names[o]], names[o], parts,
-                                      bounds[o], gaps[o] <= within)
+                                      bounds[o], candidates[o])
             found[o] = best
             nearest = min(nearest, best.distance)
         return [found[o] for o in sorted(found)

@@ -66,6 +66,7 @@ class GeometryMirror:
         self.perception = perception
         self.bodies = perception.world.bodies
         self.objects = {name: fcl.CollisionObject(shape_of(b)) for name, b in self.bodies.items()}
+        self.bounds = {name: bounding_radius(b) for name, b in self.bodies.items()}
         self._set: dict[str, tuple[float, ...]] = {}
         self.update()
 
