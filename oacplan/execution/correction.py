@@ -12,7 +12,9 @@ movement's velocity, each ending at rest.  The movement resumes from the point a
 where the taught movement is at rest too (the teacher's reach ends before its fingers
 close), so from then on it is the taught one: the fingers close on the point and the
 lift follows.  Each step is checked once, when it first comes to where it acts
-(:class:`Corrector`).
+(:class:`Corrector`).  The way follows the point while the hand is on it: an object
+that a steered finger pushes moves its grasp point, and the hand goes to where the point
+is now (its shift since the way began, taken in on the way's own minimum-jerk profile).
 """
 
 from __future__ import annotations
@@ -76,16 +78,29 @@ class Correction:
             position, velocity = position + self.velocity * T * h, velocity + self.velocity * dh
         return position, velocity
 
+    def following(self, now: float, point) -> tuple[np.ndarray, np.ndarray]:
+        """The hand's position and velocity at ``now`` on the way to ``point``, where the
+        point is now: the way shifted by how far it moved, in proportion to the way's
+        minimum-jerk progress (none at its start, all at its end)."""
+        position, velocity = self.at(now)
+        moved = np.asarray(point, dtype=float) - self.point
+        if not moved.any():
+            return position, velocity
+        total = sum(self.durations)
+        s, ds = min_jerk(min(max((now - self.began) / total, 0.0), 1.0))
+        return position + moved * s, velocity + moved * ds / total
+
     def done(self, now: float) -> bool:
         """Whether the hand's way has ended at ``now``."""
         return now - self.began >= sum(self.durations) - 1e-9
 
-    def resume(self, state: SequenceState) -> SequenceState:
-        """``state`` with its movement at the point, at rest, to go on from there."""
+    def resume(self, state: SequenceState, point) -> SequenceState:
+        """``state`` with its movement at ``point`` (where the point is now), at rest, to
+        go on from there."""
         cs = state.cartesian
         lin = cs.linear
         y, yd, ydd = lin.y.copy(), lin.yd.copy(), lin.ydd.copy()
-        y[:3], yd[:3], ydd[:3] = self.point, 0.0, 0.0
+        y[:3], yd[:3], ydd[:3] = point, 0.0, 0.0
         linear = replace(lin, y=y, yd=yd, ydd=ydd, history=())
         return replace(state, state=replace(cs, linear=linear))
 
@@ -114,7 +129,10 @@ class Corrector:
                     self.active = Correction.toward(state, via, point, now, self.parameters)
         if self.active is None:
             return state, None
+        point = bound.behaviour.acting_point(bound, state.cartesian, goal)
+        if point is None:
+            point = self.active.point
         if self.active.done(now):
-            state, self.active = self.active.resume(state), None
+            state, self.active = self.active.resume(state, point), None
             return state, None
-        return state, self.active.at(now)
+        return state, self.active.following(now, point)

@@ -141,9 +141,9 @@ class FeasibilityCheck:
         of step ``active`` onto where it acts for a tick, its phase held in ``cs``,
         uncoupled: its lag and its clearances."""
         if record.correction is None and correction is not None:
-            # what the steered hand or its way back touches is pushed off the point it is
-            # brought back to: it may not touch it at all
-            record.correction, record.touch_margin = correction.distance, 0.0
+            # what the steered hand or its way back touches is pushed sideways
+            record.correction = correction.distance
+            record.touch_margin = self.parameters.feasibility.corrected_touch_margin
         self.twin.follow(way[0], cs.quaternion, way[1], np.zeros(3), active.start.gripper)
         return self._sweep(active, held, record, self._lagged(record, way[0], cs.quaternion))
 

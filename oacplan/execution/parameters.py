@@ -136,9 +136,12 @@ class FeasibilityParameters:
     # m the arm may be predicted to run into the object it is to grasp before the
     # fingers close: a finger grazing it pushes it aside, and the grasp closes off its
     # point but holds it (8 mm into a cup: closed 16 mm off, held); the hand running
-    # 5-7 cm into a bottle knocks it over.  A grasp brought back onto its grasp point may
-    # not touch it at all: steered off, a finger pushes it aside of where the hand goes back
+    # 5-7 cm into a bottle knocks it over
     touch_margin: float = 0.02
+    # m, the same for a grasp brought back onto its grasp point: a steered finger pushes
+    # the object sideways, where a bottle tips, but the hand goes back to where it is
+    # pushed (:mod:`.correction`)
+    corrected_touch_margin: float = 0.005
     # physics ticks per step of the kinematic rollout: 30 Hz, at which the IK's
     # feedback (40/s, 1.3 per step) still converges and the hand moves at most 5 cm per
     # step, 1-2 cm near its goals, where obstacles are passed closely

@@ -88,15 +88,17 @@ def test_a_place_whose_object_cannot_be_taken_again_is_ruled_out_from_anywhere()
     assert _excluded(run, bound, place) == ("bottle", None, "spot_b")
 
 
-def test_a_grasp_brought_back_may_not_touch_its_object_and_is_blocked_by_what_steered_it():
+def test_a_grasp_brought_back_may_graze_its_object_less_and_is_blocked_by_what_steered_it():
     # serve_far's bottle re-grasp beside cup3 (tuning seed 9): 13 mm from cup3, a
-    # finger 5 mm into the bottle; steered 18 mm off and brought back, the bottle pushed
+    # finger 5.3 mm into the bottle; steered 18 mm off and brought back, the bottle pushed
     # 5.5 mm before and 6.5 mm while it was, and the grasp closed 6.5 mm off
     taught = StepGeometry(3, margin=0.012, clearance=0.0134, obstacle="cup3", part="hand",
                           touch=-0.0053, touched_by="rightfinger", touch_margin=0.02)
     assert not taught.blocked
-    brought_back = replace(taught, correction=0.018, touch_margin=0.0)
+    corrected = ExecutionParameters().feasibility.corrected_touch_margin
+    brought_back = replace(taught, correction=0.018, touch_margin=corrected)
     assert brought_back.blocked and brought_back.blocker == "cup3"
+    assert not replace(brought_back, touch=-0.003).blocked
     # run into, not steered: no neighbour moved away would change it
     assert replace(taught, touch=-0.03).blocker is None
 

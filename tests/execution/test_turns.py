@@ -139,22 +139,25 @@ def test_a_grasp_the_coupling_steers_off_its_grasp_point_is_brought_back_onto_it
     assert missed["goal_error"]["position_mm"] > 1e3 * PARAMETERS.chain.grasp_tolerance
 
 
-def test_a_grasp_steered_into_its_object_is_not_brought_back_and_the_simulator_agrees(
-        tmp_path):
+def test_a_grasp_steered_into_its_object_follows_it_back_and_the_simulator_agrees(tmp_path):
     # cup3 12 mm from the hand of the bottle grasp at spot_b steers it 11 mm off, and a
-    # finger 3 mm into the bottle: brought back, it would close on a point the finger has
-    # pushed the bottle off
+    # finger 3 mm into the bottle (within the corrected grasp's 5 mm): brought back, the
+    # hand goes to where the finger has pushed the bottle (a way back to the point as it
+    # was bound closed 9 mm off it), and the chain sets the bottle down at spot_e
     task = write_task(tmp_path, "steered_into",
                       "  bottle: {type: bottle, at: spot_b, contains: water}\n"
                       "  cup3: {type: cup, position: [0.39, 0.07]}\n",
                       "  - (at bottle spot_e)\n  - hand_empty\n")
     _, grasp = predicted_first_step(task)
     assert grasp.clearance > grasp.margin and grasp.correction > grasp.tolerance
-    assert grasp.touch < 0.0 and grasp.runs_into and grasp.blocker == "cup3"
-    # run anyway: brought back, it closes off the grasp point all the same (9 mm)
-    end = executed_first_chain(task, {})[0]
-    assert end["correction"] > PARAMETERS.chain.grasp_tolerance
-    assert end["goal_error"]["position_mm"] > 1e3 * PARAMETERS.chain.grasp_tolerance
+    assert -PARAMETERS.feasibility.corrected_touch_margin < grasp.touch < 0.0
+    assert not grasp.blocked
+    ends = executed_first_chain(task, {})
+    assert ends[0]["correction"] > PARAMETERS.chain.grasp_tolerance
+    # the measured hand as the fingers start to close, against the bottle's grasp point
+    # where the bottle is then
+    assert ends[0]["goal_error"]["position_mm"] < 1.0
+    assert [end["outcome"] for end in ends] == ["ok"] * len(ends)
 
 
 def test_where_the_coupling_steers_a_place_is_predicted_and_the_object_lands_there(tmp_path):
