@@ -15,10 +15,11 @@ from oacplan.world.frames import z_axis
 
 pytestmark = pytest.mark.sim
 
-# the bottle at spot_g, a cup 0.26 m to its near left: on the diagonal's way in, whose
-# coupling steers the hand off the grasp point and whose correction then runs a finger
-# into the bottle, by every turn (tuning seed 152 of the task generator)
-BEHIND = ("  cup1: {type: cup, position: [0.586, 0.039]}\n"
+# the bottle at spot_g, a cup 0.22 m to its near left: on the diagonal's way in, link 7
+# passes through it (16 mm), and no turn of it gets past (tuning seed 152 of the task
+# generator put the cup 3 cm further out, where the diagonal's hand, steered off the
+# grasp point, grazes the bottle 5 mm or less on its way back and gets through)
+BEHIND = ("  cup1: {type: cup, position: [0.61, 0.0]}\n"
           "  bottle: {type: bottle, at: spot_g}\n")
 GOAL = "  - (at bottle spot_e)\n  - (at cup1 cup1_stands)\n  - hand_empty\n"
 

@@ -44,9 +44,10 @@ def test_a_bottle_turned_in_the_hand_is_poured_at_the_taught_tilt(tmp_path):
     assert result.success, result.reason
     pour = next(r["pour"] for r in result.records
                 if r["record"] == "step_end" and r["action"] == "pour")
-    # what the grasp left, this test's case: 2.2 degrees (3-5 before a grasp was
-    # brought back onto its grasp point; 0.3 unmoved)
-    assert pour["turned_in_hand"] > 1.5
+    # what the grasp left, this test's case: 1.1 degrees (2.2 before the way back
+    # followed the moved bottle, 3-5 before a grasp was brought back onto its grasp
+    # point; 0.3 unmoved)
+    assert pour["turned_in_hand"] > 0.8
     # the bottle's own tilt when the stream had given the target: at the taught full
     # tilt, less the bottle's sag in the fingers (uncorrected: 95.6-97.6 degrees)
     assert np.degrees(POUR_TILT) - 3.0 < pour["tilt_at_release"] < np.degrees(POUR_TILT)
