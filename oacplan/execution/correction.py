@@ -55,6 +55,11 @@ class Correction:
                    np.asarray(point, dtype=float), durations, now)
 
     @property
+    def duration(self) -> float:
+        """How long (s) the whole way takes."""
+        return sum(self.durations)
+
+    @property
     def distance(self) -> float:
         """How far (m) the movement had the hand from the point."""
         return float(np.linalg.norm(self.point - self.start))
@@ -86,13 +91,12 @@ class Correction:
         moved = np.asarray(point, dtype=float) - self.point
         if not moved.any():
             return position, velocity
-        total = sum(self.durations)
-        s, ds = min_jerk(min(max((now - self.began) / total, 0.0), 1.0))
-        return position + moved * s, velocity + moved * ds / total
+        s, ds = min_jerk((now - self.began) / self.duration)
+        return position + moved * s, velocity + moved * ds / self.duration
 
     def done(self, now: float) -> bool:
         """Whether the hand's way has ended at ``now``."""
-        return now - self.began >= sum(self.durations) - 1e-9
+        return now - self.began >= self.duration - 1e-9
 
     def resume(self, state: SequenceState, point) -> SequenceState:
         """``state`` with its movement at ``point`` (where the point is now), at rest, to
