@@ -47,6 +47,17 @@ def terminate_as_interrupt() -> Iterator[None]:
         signal.signal(signal.SIGTERM, previous)
 
 
+def ignore_from_now() -> None:
+    """SIGINT and SIGTERM are ignored for the rest of the process.
+
+    For the moment a command's outcome is decided: the interpreter's own shutdown puts
+    back the default action of a signal it handles (killing the process silently), but
+    not of an ignored one.
+    """
+    for s in _SIGNALS:
+        signal.signal(s, signal.SIG_IGN)
+
+
 _PENDING: list[int] = []          # signals that arrived while deferred
 
 
