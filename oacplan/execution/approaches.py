@@ -1,11 +1,12 @@
-"""Other ways to the same goal: a bound movement turned, or uncoupled.
+"""Other ways to the same goal: a bound movement turned, uncoupled, or set aside.
 
 When the geometric check rules a bound step out (:mod:`.feasibility`), the step's
 behaviour offers other approaches (:meth:`~oacplan.execution.behaviours.Behaviour.
 approaches`): a grasp, a place or a pour comes in from another side (the movement
 turned about the vertical through its goal); a grasp the coupling would steer off its
-grasp point runs without it.  All keep the goal, so the step's effects are the
-planner's.
+grasp point runs without it.  A place blocked at its goal may set its object down
+elsewhere within its place, away from what blocks it (:mod:`.chains`).  All keep the
+step's effects the planner's.
 """
 
 from __future__ import annotations
@@ -21,11 +22,17 @@ from oacplan.world.frames import from_axis_angle, from_matrix, multiply, to_matr
 @dataclass(frozen=True)
 class Approach:
     """How a step's movement differs from its taught one: turned by ``turn`` degrees
-    about the vertical through its goal, and ``coupled`` to the obstacles (Pastor eq.
-    10) or not."""
+    about the vertical through its goal, ``coupled`` to the obstacles (Pastor eq. 10)
+    or not, and its goal moved ``shift`` (m, x and y) on the table."""
 
     turn: float = 0.0
     coupled: bool = True
+    shift: tuple[float, float] = (0.0, 0.0)
+
+    @property
+    def aside(self) -> np.ndarray:
+        """The goal's shift (3,), m."""
+        return np.array([self.shift[0], self.shift[1], 0.0])
 
     def apply(self, dmp: CartesianDMP, offset: np.ndarray) -> tuple[CartesianDMP, np.ndarray]:
         """``dmp`` and its goal ``offset`` (what the taught movement did after its goal
@@ -33,12 +40,15 @@ class Approach:
         if self.turn:
             vertical = to_matrix(from_axis_angle([0.0, 0.0, 1.0], np.radians(self.turn)))
             dmp, offset = turned(dmp, vertical), vertical @ offset
+        if any(self.shift):
+            offset = offset + self.aside
         return dmp, offset
 
     def to_json(self) -> dict:
         """The fields that differ from the taught movement's."""
         return {**({"turn": self.turn} if self.turn else {}),
-                **({} if self.coupled else {"coupled": False})}
+                **({} if self.coupled else {"coupled": False}),
+                **({"shift": list(self.shift)} if any(self.shift) else {})}
 
     def describe(self) -> str:
         """``turned +40 deg``, ``uncoupled`` (empty for the taught movement)."""
@@ -52,6 +62,8 @@ def describe(fields: dict) -> str:
         parts.append(f"turned {fields['turn']:+.0f} deg")
     if fields.get("coupled") is False:
         parts.append("uncoupled")
+    if fields.get("shift"):
+        parts.append(f"set down {1e3 * float(np.hypot(*fields['shift'])):.0f} mm aside")
     return ", ".join(parts)
 
 

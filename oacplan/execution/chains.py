@@ -142,19 +142,20 @@ def _other_approaches(run, steps, first: int, chain: list, blocked, timing: dict
 
     A blocked step is bound again with each of its behaviour's approaches (turned,
     uncoupled: :mod:`.approaches`) and the steps that turn with it (:func:`_trials`),
-    the steps after it bound from its new goal.  Of the
-    approaches with which the twin follows every step it sweeps
-    (:meth:`StepGeometry.followed`) and the step clears its margin, the one that gets
-    the chain farthest is kept, and of those the one with the most clearance; the
-    first (the nearest the taught movement) that gets the whole chain through with room
-    (``room`` times its margin) ends the search.  Then the next blocked step is tried
-    likewise.
+    then, a place blocked at its goal, set down aside (:func:`_set_aside`), the steps
+    after it bound from its new goal.  Of the approaches with which the twin follows
+    every step it sweeps (:meth:`StepGeometry.followed`) and the step clears its
+    margin, the one that gets the chain farthest is kept, and of those the one with the
+    most clearance; the first (the nearest the taught movement) that gets the whole
+    chain through with room (``room`` times its margin) ends the search.  Then the next
+    blocked step is tried likewise.
     """
     p = run.options.parameters.feasibility
     chosen: dict[int, Approach] = {}
     while blocked is not None and blocked.step not in chosen:
         best = None
-        for approaches in _trials(chain, blocked.step - first, first):
+        k = blocked.step - first
+        for approaches in (*_trials(chain, k, first), *_set_aside(run, chain[k], blocked)):
             trial = {**chosen, **approaches}
             clock = time.perf_counter()
             candidate = bind_plan(run.binder, run.world, steps, run.monitor.expected, first,
@@ -196,6 +197,29 @@ def _trials(chain: list, k: int, first: int):
             yield own
             if places:
                 yield {**own, **{first + j: Approach(turn=approach.turn) for j in places}}
+
+
+def _set_aside(run, step, blocked):
+    """The approaches to try for a ``step`` that sets its object down at a named place
+    (not on an object), ``blocked`` at its goal (within ``goal_region``) by passing an
+    obstacle under its margin: the taught movement with its goal moved ``place_shift``
+    of the place's radius away from the obstacle, then 45 and 90 degrees either side of
+    that (by plan index)."""
+    p = run.options.parameters.feasibility
+    if not step.behaviour.goal_alone or blocked.clearance >= blocked.margin or \
+            blocked.goal_distance is None or blocked.goal_distance > p.goal_region:
+        return
+    place = run.world.layout.locations.get(
+        run.binder.argument(step, step.movement.goal["position"].variable))
+    if place is None:
+        return
+    away = step.goal.position[:2] - run.perception.pose(blocked.obstacle).position[:2]
+    heading = float(np.arctan2(away[1], away[0]))
+    length = p.place_shift * place.radius
+    for side in (0.0, 45.0, -45.0, 90.0, -90.0):
+        angle = heading + np.radians(side)
+        shift = (round(length * float(np.cos(angle)), 4), round(length * float(np.sin(angle)), 4))
+        yield {step.index: Approach(shift=shift)}
 
 
 def _grasp_of(chain: list, k: int) -> int | None:

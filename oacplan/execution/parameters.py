@@ -173,6 +173,11 @@ class FeasibilityParameters:
     # m: a place blocked with the hand this near its goal is blocked at the goal (a hand's
     # length, 10 cm: the descent onto the place), so from wherever the object comes
     goal_region: float = 0.10
+    # share of its place's radius by which a place blocked at its goal may set its
+    # object down aside (away from what blocks it, and 45 and 90 degrees either side of
+    # that): half the 4 cm, so a place that ends 18 mm off its goal (the most seen in
+    # tuning runs) still has its object stand at its place
+    place_shift: float = 0.5
     # what clearing a step "with room" takes, its margin this many times over: the
     # approach search stops at the first approach that clears the chain with room
     room: float = 2.0

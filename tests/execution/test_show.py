@@ -71,9 +71,13 @@ def test_an_approach_is_logged_as_what_differs_from_the_taught_movement():
     both = Approach(turn=-20.0, coupled=False)
     assert both.to_json() == {"turn": -20.0, "coupled": False}
     assert both.describe() == "turned -20 deg, uncoupled"
+    aside = Approach(shift=(0.0, -0.02))
+    assert aside.to_json() == {"shift": [0.0, -0.02]}
+    assert aside.describe() == "set down 20 mm aside"
 
 
-@pytest.mark.parametrize("approach", [{"turn": "40"}, {"lift": 0.1}, {"coupled": True}])
+@pytest.mark.parametrize("approach", [{"turn": "40"}, {"lift": 0.1}, {"coupled": True},
+                                      {"shift": [0.02]}, {"shift": "0.02, 0"}])
 def test_a_log_with_a_malformed_approach_is_refused_by_line(tmp_path, approach):
     log = tmp_path / "run.jsonl"
     records = [{"record": "start", "time": 0.0, "wall": 0.0, "task": "t.yaml", "seed": 0},

@@ -56,8 +56,10 @@ class Place(Behaviour):
         return bound.goal.quaternion if bound.carried is not None else None
 
     def end_arrival(self, bound, state) -> float | None:
-        # where it sets the object down: the coupling may have steered it off there
-        return float(np.linalg.norm(state.position - bound.goal.position))
+        # where it sets the object down: the coupling may have steered it off there;
+        # against its place's centre if it is set down aside
+        return float(np.linalg.norm(state.position - bound.goal.position
+                                    + bound.approach.aside))
 
     @property
     def arrival_tolerance(self) -> float:
