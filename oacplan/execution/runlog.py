@@ -123,6 +123,11 @@ class RunLog:
             pass        # nothing more can be done: the records before it are on disk
         os.close(fd)
 
+    @property
+    def ended(self) -> bool:
+        """Whether the log has its ``done`` record (nothing follows it)."""
+        return bool(self.records) and self.records[-1]["record"] == "done"
+
     def of(self, record: str) -> list[dict]:
         return [r for r in self.records if r["record"] == record]
 

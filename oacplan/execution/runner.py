@@ -235,7 +235,8 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
     OutputError
         The log or video could not be written during the run.
     KeyboardInterrupt
-        After the log's ``done`` record (``interrupted``) is written.
+        After the log's ``done`` record (``interrupted``) is written; one that comes
+        after the run's own ``done`` record (as the run closes) leaves the log as it is.
     """
     options = options or RunOptions()
     prepared = prepare(path_or_task, options)
@@ -257,7 +258,8 @@ def run_task(path_or_task, options: RunOptions | None = None) -> RunResult:
             run.recorder.close()
         return result
     except KeyboardInterrupt as interrupt:
-        if log is not None:
+        # after the done record (the signal came as the run closed) the log stands
+        if log is not None and not log.ended:
             log.write("done", success=False, reason="interrupted", goal={},
                       replans=run.replans if run is not None else 0, interrupted=True,
                       signal=signal.Signals(signal_number(interrupt)).name)

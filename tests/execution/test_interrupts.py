@@ -1,5 +1,6 @@
 """A stopped run: SIGINT at any moment and SIGTERM mid-run leave a valid log ending in
-``done`` (or no log at all), one line on stderr, and exit 128 + the signal."""
+one ``done`` (or no log at all), one line on stderr, and exit 128 + the signal; a signal
+after the run's ``done`` record, as the run closes, leaves its log as it was."""
 
 from __future__ import annotations
 
@@ -32,18 +33,23 @@ def wait_for(predicate, limit: float = 120.0) -> None:
 
 def assert_stopped_cleanly(run, log, signum: int) -> list[dict] | None:
     _, err = run.communicate(timeout=120)
-    if run.returncode == 0:          # it finished before the signal: a complete log
-        records = read_log(log)
-        assert records[-1]["record"] == "done" and records[-1]["success"] is True
-        return records
-    assert run.returncode == 128 + signum, err
-    assert err.strip().splitlines() == ["oacplan: interrupted"]
-    if not log.exists():
-        return None                  # stopped before the log was opened: nothing written
+    if run.returncode != 0:
+        assert run.returncode == 128 + signum, err
+        assert err.strip().splitlines() == ["oacplan: interrupted"]
+        if not log.exists():
+            return None              # stopped before the log was opened: nothing written
     records = read_log(log)          # valid JSON Lines, every line complete
     assert records[0]["record"] == "start"
-    assert records[-1]["record"] == "done" and records[-1]["interrupted"] is True
-    assert records[-1]["signal"] == signal.Signals(signum).name
+    done = [r for r in records if r["record"] == "done"]
+    assert done == records[-1:]      # one done record, the last
+    if done[0]["interrupted"]:
+        assert run.returncode == 128 + signum
+        assert done[0]["signal"] == signal.Signals(signum).name
+    else:
+        # it ended before the signal (0), or the signal came as it closed, after its
+        # done record (128 + the signal): the whole run's log, its one step done
+        assert done[0]["success"] is True
+        assert [r["outcome"] for r in records if r["record"] == "step_end"] == ["ok"]
     return records
 
 
@@ -80,3 +86,26 @@ def test_sigint_while_preparing_stops_cleanly(grasp_task, tmp_path):
     run.send_signal(signal.SIGINT)
     records = assert_stopped_cleanly(run, log, signal.SIGINT)
     assert records is None or records[-1]["interrupted"] is True
+
+
+def test_an_interrupt_after_the_runs_done_record_leaves_the_log_as_it_is(grasp_task,
+                                                                          tmp_path,
+                                                                          monkeypatch):
+    # as when a signal arrives while the done record is written (held back until it is
+    # on disk) or as the run closes: the log is the whole run's, with one done record
+    from oacplan.execution import RunOptions, run_task, runner
+
+    finished = runner._plan_and_execute
+
+    def then_interrupted(run):
+        finished(run)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(runner, "_plan_and_execute", then_interrupted)
+    log = tmp_path / "run.jsonl"
+    with pytest.raises(KeyboardInterrupt):
+        run_task(grasp_task, RunOptions(seed=0, log=log))
+    records = read_log(log)
+    assert [r["record"] for r in records].count("done") == 1
+    assert records[-1]["record"] == "done" and records[-1]["success"] is True
+    assert records[-1]["interrupted"] is False
