@@ -51,7 +51,8 @@ class Approach:
                 **({"shift": list(self.shift)} if any(self.shift) else {})}
 
     def describe(self) -> str:
-        """``turned +40 deg``, ``uncoupled`` (empty for the taught movement)."""
+        """``turned +40 deg``, ``uncoupled``, ``set down 20 mm aside`` (empty for the
+        taught movement)."""
         return describe(self.to_json())
 
 
