@@ -123,18 +123,19 @@ class Corrector:
         """The state to go on from, and the hand's position and velocity at ``now``
         while the movement is held for a correction (None: it is not); ``bound`` is the
         active step, ``goal()`` its goal now."""
-        if self.active is None and self.acted != state.index:
-            point = bound.behaviour.acting_point(bound, state.cartesian, goal)
-            if point is not None:
-                self.acted = state.index
-                if np.linalg.norm(point - state.cartesian.position) > \
-                        bound.behaviour.arrival_tolerance:
-                    via = bound.behaviour.way_back(state.cartesian, point)
-                    self.active = Correction.toward(state, via, point, now, self.parameters)
-        if self.active is None:
+        if self.active is None and self.acted == state.index:
             return state, None
         point = bound.behaviour.acting_point(bound, state.cartesian, goal)
-        if point is None:
+        if self.active is None:
+            if point is None:
+                return state, None
+            self.acted = state.index
+            if np.linalg.norm(point - state.cartesian.position) <= \
+                    bound.behaviour.arrival_tolerance:
+                return state, None
+            via = bound.behaviour.way_back(state.cartesian, point)
+            self.active = Correction.toward(state, via, point, now, self.parameters)
+        elif point is None:
             point = self.active.point
         if self.active.done(now):
             state, self.active = self.active.resume(state, point), None

@@ -80,10 +80,14 @@ def _seen(value) -> bool:
 
 
 def _approach(value) -> bool:
-    shift = value.get("shift", [0.0, 0.0]) if isinstance(value, dict) else None
-    return isinstance(value, dict) and set(value) <= {"turn", "coupled", "shift"} and \
-        _number(value.get("turn", 0.0)) and value.get("coupled", False) is False and \
-        isinstance(shift, list) and len(shift) == 2 and all(_number(v) for v in shift)
+    if not isinstance(value, dict) or not set(value) <= {"turn", "coupled", "shift"}:
+        return False
+    shift = value.get("shift", [0.0, 0.0])
+    return _number(value.get("turn", 0.0)) and value.get("coupled", False) is False and \
+        isinstance(shift, list) and len(shift) == 2 and all(map(_number, shift))
+
+
+_APPROACH = "{turn: degrees, coupled: false, shift: [x, y] m}"
 
 
 # a step's predicted geometry (oacplan.execution.prediction.StepGeometry.to_json): its
@@ -117,7 +121,7 @@ FIELDS = {
                    "arguments?": (_texts, "a list of object names"),
                    "goal?": (_start, "{position: [x, y, z], ...}"),
                    "obstacle_poses?": (_seen, "a mapping name -> {position, radius, height}"),
-                   "approach?": (_approach, "{turn: degrees, coupled: false, shift: [x, y] m}")},
+                   "approach?": (_approach, _APPROACH)},
     "step_end": {"step": (_whole, "a whole number"), "action": (_text, "a schema name"),
                  "arguments": (_texts, "a list of object names"),
                  "outcome": (_text, "an outcome"),
@@ -139,7 +143,7 @@ FIELDS = {
                               "a list of {step, clearance, obstacle, part}"),
                     "approaches?": (lambda v: isinstance(v, dict) and all(
                         _approach(a) for a in v.values()),
-                        "a mapping step -> {turn: degrees, coupled: false, shift: [x, y] m}")},
+                        f"a mapping step -> {_APPROACH}")},
     "done": {"success": (lambda v: isinstance(v, bool), "true or false"),
              "reason": (_text, "a text"), "goal": (_goal, "a mapping fact -> true/false"),
              "replans": (_whole, "a whole number")},

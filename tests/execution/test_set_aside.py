@@ -15,9 +15,10 @@ from oacplan.execution.parameters import ExecutionParameters
 pytestmark = pytest.mark.sim
 
 HOME = np.array([0.55, -0.30])          # the scene's place "home", radius 4 cm
-CUP = np.array([0.55, -0.15])           # 15 cm behind it, on the side the hand comes down
-# the taught place's hand passes the cup 4.9 mm off near its goal (the margin is 5 mm),
-# and every turned or uncoupled place of the bottle there is blocked too
+CUP = np.array([0.55, -0.16])           # 14 cm behind it, on the side the hand comes down
+# the taught place's hand passes the cup 4.2 mm off near its goal (the margin is 5 mm),
+# every turned or uncoupled place of the bottle there is blocked too, and set down 20 mm
+# aside it passes 8 mm off
 OBJECTS = ("  bottle: {type: bottle, at: spot_f, contains: water}\n"
            f"  cup3: {{type: cup, position: [{CUP[0]}, {CUP[1]}]}}\n")
 GOAL = "  - (at bottle home)\n  - hand_empty\n"
